@@ -1,0 +1,1 @@
+facetray_add_test(cell_builder_test SOURCES cell_builder_test.cpp LIBS facetray_mesh)
