@@ -9,6 +9,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra)
+# Vulkan structs are initialised as `VkXxxInfo info{VK_STRUCTURE_TYPE_XXX};` (the rest zeroed),
+# which -Wextra would flag on every struct.
+add_compile_options(-Wno-missing-field-initializers)
 
 option(FACETRAY_BUILD_TESTS "Build the test suite" ON)
 

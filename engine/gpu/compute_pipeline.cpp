@@ -1,0 +1,99 @@
+#include "gpu/compute_pipeline.h"
+
+#include <stdexcept>
+
+#include "gpu/context.h"
+#include "gpu/memory.h"
+#include "shader_registry.h"
+
+namespace facetray::gpu {
+
+namespace {
+
+VkDescriptorType descriptorType(BindingType type) {
+    switch (type) {
+        case BindingType::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        case BindingType::UniformBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        case BindingType::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    }
+    return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
+
+}  // namespace
+
+ComputePipeline::ComputePipeline(Context& context, const ComputePipelineDesc& desc) : context_(context), desc_(desc) {
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    for (uint32_t i = 0; i < desc.bindings.size(); ++i)
+        bindings.push_back({i, descriptorType(desc.bindings[i]), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    setInfo.bindingCount = static_cast<uint32_t>(bindings.size());
+    setInfo.pBindings = bindings.data();
+    check(vkCreateDescriptorSetLayout(context.device(), &setInfo, nullptr, &setLayout_), "vkCreateDescriptorSetLayout");
+
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, desc.pushConstantBytes};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout_;
+    layoutInfo.pushConstantRangeCount = desc.pushConstantBytes ? 1 : 0;
+    layoutInfo.pPushConstantRanges = &range;
+    check(vkCreatePipelineLayout(context.device(), &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
+
+    std::span<const uint32_t> code = shaders::spirv(desc.shader);
+    VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    moduleInfo.codeSize = code.size_bytes();
+    moduleInfo.pCode = code.data();
+    VkShaderModule module;
+    check(vkCreateShaderModule(context.device(), &moduleInfo, nullptr, &module), "vkCreateShaderModule");
+
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = module;
+    info.stage.pName = "main";
+    info.layout = layout_;
+    VkResult result = vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
+    vkDestroyShaderModule(context.device(), module, nullptr);
+    check(result, ("vkCreateComputePipelines(" + desc.shader + ")").c_str());
+}
+
+ComputePipeline::~ComputePipeline() {
+    vkDestroyPipeline(context_.device(), pipeline_, nullptr);
+    vkDestroyPipelineLayout(context_.device(), layout_, nullptr);
+    vkDestroyDescriptorSetLayout(context_.device(), setLayout_, nullptr);
+}
+
+void ComputePipeline::dispatch(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants,
+                               uint32_t groupsX, uint32_t groupsY, uint32_t groupsZ) const {
+    if (resources.size() != desc_.bindings.size())
+        throw std::invalid_argument(desc_.shader + ": dispatch binds " + std::to_string(resources.size()) +
+                                    " resources but the pipeline declares " + std::to_string(desc_.bindings.size()));
+    std::vector<VkDescriptorBufferInfo> bufferInfos(resources.size());
+    std::vector<VkDescriptorImageInfo> imageInfos(resources.size());
+    std::vector<VkWriteDescriptorSet> writes;
+    for (uint32_t i = 0; i < resources.size(); ++i) {
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstBinding = i;
+        write.descriptorCount = 1;
+        write.descriptorType = descriptorType(desc_.bindings[i]);
+        if (desc_.bindings[i] == BindingType::StorageImage) {
+            if (!resources[i].image) throw std::invalid_argument(desc_.shader + ": binding " + std::to_string(i) + " needs an image");
+            imageInfos[i] = {VK_NULL_HANDLE, resources[i].image->view(), VK_IMAGE_LAYOUT_GENERAL};
+            write.pImageInfo = &imageInfos[i];
+        } else {
+            if (!resources[i].buffer) throw std::invalid_argument(desc_.shader + ": binding " + std::to_string(i) + " needs a buffer");
+            bufferInfos[i] = {resources[i].buffer->handle(), 0, VK_WHOLE_SIZE};
+            write.pBufferInfo = &bufferInfos[i];
+        }
+        writes.push_back(write);
+    }
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+    if (!writes.empty())
+        context_.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0,
+                                      static_cast<uint32_t>(writes.size()), writes.data());
+    if (desc_.pushConstantBytes)
+        vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, desc_.pushConstantBytes, pushConstants);
+    vkCmdDispatch(cmd, groupsX, groupsY, groupsZ);
+}
+
+}  // namespace facetray::gpu

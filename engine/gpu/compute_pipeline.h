@@ -1,0 +1,57 @@
+// A compute pipeline built from an embedded shader, with its resources bound through
+// push descriptors (no descriptor pools: every dispatch names what it reads and writes).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace facetray::gpu {
+
+class Context;
+class Buffer;
+class Image;
+
+enum class BindingType { StorageBuffer, UniformBuffer, StorageImage };
+
+struct ComputePipelineDesc {
+    std::string shader;                 // file name in shaders/comp, e.g. "march_structured.comp"
+    std::vector<BindingType> bindings;  // binding i of set 0
+    uint32_t pushConstantBytes = 0;
+};
+
+// One resource bound to one binding of a dispatch: exactly one of the two is set.
+struct BoundResource {
+    const Buffer* buffer = nullptr;
+    const Image* image = nullptr;
+    BoundResource(const Buffer& b) : buffer(&b) {}
+    BoundResource(const Image& i) : image(&i) {}
+};
+
+class ComputePipeline {
+public:
+    ComputePipeline(Context& context, const ComputePipelineDesc& desc);
+    ~ComputePipeline();
+    ComputePipeline(const ComputePipeline&) = delete;
+    ComputePipeline& operator=(const ComputePipeline&) = delete;
+
+    const std::string& name() const { return desc_.shader; }
+
+    // Binds the resources in binding order, pushes the constants and dispatches groups.
+    void dispatch(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants,
+                  uint32_t groupsX, uint32_t groupsY = 1, uint32_t groupsZ = 1) const;
+
+private:
+    Context& context_;
+    ComputePipelineDesc desc_;
+    VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+    VkPipelineLayout layout_ = VK_NULL_HANDLE;
+    VkPipeline pipeline_ = VK_NULL_HANDLE;
+};
+
+inline uint32_t groupCount(uint32_t items, uint32_t groupSize) { return (items + groupSize - 1) / groupSize; }
+
+}  // namespace facetray::gpu

@@ -1,0 +1,113 @@
+// The Vulkan instance, the chosen physical device, one compute queue and the command
+// pool everything else records into.
+//
+// Device choice: FACETRAY_DEVICE=cpu (and every test) picks Mesa's lavapipe; otherwise
+// the best device (discrete > integrated > virtual > CPU). FACETRAY_VALIDATION=1 turns on
+// the Khronos validation layer; every message it prints is counted, and tests fail on any.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace facetray::gpu {
+
+// Any Vulkan failure: the message names the call and the VkResult.
+class GpuError : public std::runtime_error {
+public:
+    GpuError(const std::string& what, VkResult result) : std::runtime_error(what), result_(result) {}
+    VkResult result() const { return result_; }
+
+private:
+    VkResult result_;
+};
+
+// Allocation failed for lack of device or host memory; callers may retry with less.
+class OutOfDeviceMemory : public GpuError {
+public:
+    using GpuError::GpuError;
+};
+
+// The device was lost (driver reset, hang, fault). Nothing on it can be used any more.
+class DeviceLost : public GpuError {
+public:
+    using GpuError::GpuError;
+};
+
+// Throws the matching GpuError subclass when result is not VK_SUCCESS.
+void check(VkResult result, const char* call);
+
+const char* resultName(VkResult result);
+
+struct ContextOptions {
+    bool validation = false;  // Khronos validation layer
+    bool preferCpu = false;   // lavapipe even when a GPU is present
+    // Receives every validation message; the default prints to stderr.
+    std::function<void(const std::string&)> onValidationMessage;
+
+    // Options from the environment: FACETRAY_VALIDATION=1, FACETRAY_DEVICE=cpu.
+    static ContextOptions fromEnvironment();
+};
+
+class Context {
+public:
+    explicit Context(const ContextOptions& options = ContextOptions::fromEnvironment());
+    ~Context();
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
+
+    VkInstance instance() const { return instance_; }
+    VkPhysicalDevice physicalDevice() const { return physical_; }
+    VkDevice device() const { return device_; }
+    VkQueue queue() const { return queue_; }
+    uint32_t queueFamily() const { return queueFamily_; }
+    VkCommandPool commandPool() const { return commandPool_; }
+
+    const std::string& deviceName() const { return deviceName_; }
+    const VkPhysicalDeviceProperties& properties() const { return properties_; }
+    const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memoryProperties_; }
+    double timestampPeriodNs() const { return properties_.limits.timestampPeriod; }
+    bool timestampsSupported() const { return timestampValidBits_ != 0; }
+
+    PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
+
+    // Validation messages seen so far (0 when validation is off).
+    uint32_t validationMessageCount() const { return validationMessages_; }
+
+    // Records commands into a fresh primary command buffer, submits it and waits.
+    void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
+
+    uint32_t findMemoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
+                            VkMemoryPropertyFlags preferred) const;
+
+private:
+    static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                        VkDebugUtilsMessageTypeFlagsEXT,
+                                                        const VkDebugUtilsMessengerCallbackDataEXT*,
+                                                        void*);
+    void createInstance(const ContextOptions& options);
+    void pickPhysicalDevice(bool preferCpu);
+    void createDevice();
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t queueFamily_ = 0;
+    uint32_t timestampValidBits_ = 0;
+    VkCommandPool commandPool_ = VK_NULL_HANDLE;
+    VkFence fence_ = VK_NULL_HANDLE;
+    VkPhysicalDeviceProperties properties_{};
+    VkPhysicalDeviceMemoryProperties memoryProperties_{};
+    std::string deviceName_;
+    std::function<void(const std::string&)> onValidationMessage_;
+    uint32_t validationMessages_ = 0;
+};
+
+}  // namespace facetray::gpu

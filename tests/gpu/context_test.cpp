@@ -1,0 +1,64 @@
+#include <gtest/gtest.h>
+
+#include "gpu/compute_pipeline.h"
+#include "gpu/memory.h"
+#include "support/gpu_test.h"
+
+namespace facetray::gpu {
+namespace {
+
+class ContextTest : public testing::GpuTest {};
+
+TEST_F(ContextTest, TestsRunOnLavapipe) {
+    EXPECT_EQ(context().properties().deviceType, VK_PHYSICAL_DEVICE_TYPE_CPU);
+    EXPECT_NE(context().deviceName().find("llvmpipe"), std::string::npos) << context().deviceName();
+}
+
+TEST_F(ContextTest, BufferRoundTrip) {
+    std::vector<uint32_t> words = {1, 2, 3, 0xdeadbeef};
+    Buffer buffer(context(), words.size() * sizeof(uint32_t));
+    buffer.upload<uint32_t>(words);
+    EXPECT_EQ(buffer.download<uint32_t>(), words);
+}
+
+TEST_F(ContextTest, AllocationsAreCounted) {
+    VkDeviceSize before = AllocationCounter::current();
+    {
+        Buffer buffer(context(), 1 << 20);
+        EXPECT_GE(AllocationCounter::current(), before + (1 << 20));
+    }
+    EXPECT_EQ(AllocationCounter::current(), before);
+}
+
+TEST_F(ContextTest, ImageClearAndDownload) {
+    Image image(context(), 3, 2, VK_FORMAT_R32G32B32A32_SFLOAT);
+    const float value[4] = {0.25f, 0.5f, 0.75f, 1.0f};
+    context().submitAndWait([&](VkCommandBuffer cmd) { image.recordClear(cmd, value); });
+    auto texels = image.download();
+    ASSERT_EQ(texels.size(), 3u * 2u * 16u);
+    const float* f = reinterpret_cast<const float*>(texels.data());
+    for (int i = 0; i < 6; ++i)
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(f[4 * i + c], value[c]);
+}
+
+TEST_F(ContextTest, DispatchWithWrongBindingCountIsRefused) {
+    ComputePipeline pipeline(context(), {"buffer_axpy.comp",
+                                         {BindingType::StorageBuffer, BindingType::StorageBuffer, BindingType::StorageBuffer},
+                                         16});
+    Buffer only(context(), 64);
+    BoundResource one[] = {only};
+    context().submitAndWait([&](VkCommandBuffer cmd) {
+        uint32_t push[4] = {};
+        EXPECT_THROW(pipeline.dispatch(cmd, one, push, 1), std::invalid_argument);
+    });
+}
+
+TEST(ContextErrors, UnknownShaderNameIsAClearError) {
+    ContextOptions options;
+    options.preferCpu = true;
+    Context context(options);
+    EXPECT_THROW(ComputePipeline(context, {"no_such_shader.comp", {}, 0}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace facetray::gpu
