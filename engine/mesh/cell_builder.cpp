@@ -260,55 +260,62 @@ Mesh CellBuilder::finish(std::vector<glm::dvec3> points) {
     for (uint32_t c = 0; c < cells; ++c)
         std::fill(instanceCell.begin() + cellFaceBegin_[c], instanceCell.begin() + cellFaceBegin_[c + 1], c);
 
-    // Sorted vertex sets, hashed: equal sets meet after sorting the hashes.
-    std::vector<uint32_t> sortedVertices(vertices_);
-    struct Key {
-        uint64_t hash;
-        uint32_t instance;
+    auto faceText = [&](uint32_t i) { return describeFace(vertices_.data() + vertexBegin_[i], vertexBegin_[i + 1] - vertexBegin_[i]); };
+    std::vector<uint32_t> sortedA, sortedB;
+    auto sortedSet = [&](uint32_t i, std::vector<uint32_t>& out) {
+        out.assign(vertices_.begin() + vertexBegin_[i], vertices_.begin() + vertexBegin_[i + 1]);
+        std::sort(out.begin(), out.end());
     };
-    std::vector<Key> keys(instances);
+
+    // Match faces by vertex set. Instances are bucketed by their smallest point id (a
+    // counting sort, which keeps memory access local on ordered meshes), then sorted by a
+    // hash of the sorted set inside each bucket; equal hashes are compared exactly.
+    // mate[i] is the other instance of the same face, or -1 on the boundary.
+    std::vector<uint64_t> setHash(instances);
+    std::vector<uint32_t> bucketBegin(points.size() + 1, 0);
     for (uint32_t i = 0; i < instances; ++i) {
-        auto b = sortedVertices.begin() + vertexBegin_[i], e = sortedVertices.begin() + vertexBegin_[i + 1];
-        std::sort(b, e);
-        if (auto dup = std::adjacent_find(b, e); dup != e)
+        sortedSet(i, sortedA);
+        if (auto dup = std::adjacent_find(sortedA.begin(), sortedA.end()); dup != sortedA.end())
             fail("cell " + std::to_string(instanceCell[i]) + ", face " + std::to_string(i - cellFaceBegin_[instanceCell[i]]) +
                  " uses point " + std::to_string(*dup) + " twice");
-        uint64_t h = mix(static_cast<uint64_t>(e - b));
-        for (auto it = b; it != e; ++it) h = mix(h ^ *it);
-        keys[i] = {h, i};
+        uint64_t h = mix(sortedA.size());
+        for (uint32_t v : sortedA) h = mix(h ^ v);
+        setHash[i] = h;
+        ++bucketBegin[sortedA[0] + 1];
     }
-    std::sort(keys.begin(), keys.end(),
-              [](const Key& a, const Key& b) { return a.hash != b.hash ? a.hash < b.hash : a.instance < b.instance; });
-
-    auto sameSet = [&](uint32_t a, uint32_t b) {
-        const uint32_t na = vertexBegin_[a + 1] - vertexBegin_[a], nb = vertexBegin_[b + 1] - vertexBegin_[b];
-        return na == nb && std::equal(sortedVertices.begin() + vertexBegin_[a], sortedVertices.begin() + vertexBegin_[a + 1],
-                                      sortedVertices.begin() + vertexBegin_[b]);
-    };
-    auto faceText = [&](uint32_t i) { return describeFace(vertices_.data() + vertexBegin_[i], vertexBegin_[i + 1] - vertexBegin_[i]); };
-
-    // mate[i]: the other instance of the same face, or -1 on the boundary.
-    std::vector<int32_t> mate(instances, -1);
-    for (size_t g = 0; g < keys.size();) {
-        size_t end = g + 1;
-        while (end < keys.size() && keys[end].hash == keys[g].hash) ++end;
-        for (size_t a = g; a < end; ++a) {
-            const uint32_t ia = keys[a].instance;
-            if (mate[ia] != -1) continue;
-            for (size_t b = a + 1; b < end; ++b) {
-                const uint32_t ib = keys[b].instance;
-                if (!sameSet(ia, ib)) continue;
-                if (mate[ia] != -1)
-                    fail("face " + faceText(ia) + " is shared by more than two cells: cells " +
-                         std::to_string(instanceCell[ia]) + ", " + std::to_string(instanceCell[mate[ia]]) + " and " +
-                         std::to_string(instanceCell[ib]));
-                if (instanceCell[ia] == instanceCell[ib])
-                    fail("cell " + std::to_string(instanceCell[ia]) + " has face " + faceText(ia) + " twice");
-                mate[ia] = static_cast<int32_t>(ib);
-                mate[ib] = static_cast<int32_t>(ia);
-            }
+    for (size_t p = 0; p < points.size(); ++p) bucketBegin[p + 1] += bucketBegin[p];
+    std::vector<uint32_t> bucketed(instances);
+    {
+        std::vector<uint32_t> cursor(bucketBegin.begin(), bucketBegin.end() - 1);
+        for (uint32_t i = 0; i < instances; ++i) {
+            const uint32_t* v = vertices_.data() + vertexBegin_[i];
+            bucketed[cursor[*std::min_element(v, v + (vertexBegin_[i + 1] - vertexBegin_[i]))]++] = i;
         }
-        g = end;
+    }
+    std::vector<int32_t> mate(instances, -1);
+    for (size_t p = 0; p < points.size(); ++p) {
+        const auto b = bucketed.begin() + bucketBegin[p], e = bucketed.begin() + bucketBegin[p + 1];
+        std::sort(b, e, [&](uint32_t x, uint32_t y) { return setHash[x] != setHash[y] ? setHash[x] < setHash[y] : x < y; });
+        for (auto run = b; run != e;) {
+            auto runEnd = run + 1;
+            while (runEnd != e && setHash[*runEnd] == setHash[*run]) ++runEnd;
+            for (auto a = run; a != runEnd; ++a) {
+                if (mate[*a] != -1) continue;
+                sortedSet(*a, sortedA);
+                for (auto c = a + 1; c != runEnd; ++c) {
+                    sortedSet(*c, sortedB);
+                    if (sortedA != sortedB) continue;
+                    if (mate[*a] != -1)
+                        fail("face " + faceText(*a) + " is shared by more than two cells: cells " + std::to_string(instanceCell[*a]) +
+                             ", " + std::to_string(instanceCell[mate[*a]]) + " and " + std::to_string(instanceCell[*c]));
+                    if (instanceCell[*a] == instanceCell[*c])
+                        fail("cell " + std::to_string(instanceCell[*a]) + " has face " + faceText(*a) + " twice");
+                    mate[*a] = static_cast<int32_t>(*c);
+                    mate[*c] = static_cast<int32_t>(*a);
+                }
+            }
+            run = runEnd;
+        }
     }
 
     Mesh mesh;
