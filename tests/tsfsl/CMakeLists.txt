@@ -1,0 +1,5 @@
+add_library(facetray_tsfsl_test_support STATIC test_meshes.cpp tsfsl_checks.cpp)
+target_include_directories(facetray_tsfsl_test_support PUBLIC ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(facetray_tsfsl_test_support PUBLIC facetray_tsfsl GTest::gtest)
+
+facetray_add_test(tsfsl_test SOURCES tsfsl_test.cpp LIBS facetray_tsfsl_test_support)
