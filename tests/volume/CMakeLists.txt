@@ -1,0 +1,2 @@
+facetray_add_test(scene_camera_test SOURCES camera_test.cpp LIBS facetray_scene_core)
+facetray_add_test(scene_transfer_function_test SOURCES transfer_function_test.cpp LIBS facetray_scene_core)
