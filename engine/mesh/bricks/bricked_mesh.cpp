@@ -1,0 +1,57 @@
+#include "mesh/bricks/bricked_mesh.h"
+
+#include <string>
+
+#include "mesh/bricks/submesh.h"
+#include "mesh/tsfsl/layout.h"
+
+namespace facetray::mesh::bricks {
+namespace {
+
+Brick makeBrick(const Mesh& mesh, const CellFaces& cellFaces, const Bounds& box, const std::vector<uint32_t>& cells,
+                uint32_t brickIndex) {
+    Submesh sub = extractSubmesh(mesh, cellFaces, cells);
+    sub.mesh.sourceName = mesh.sourceName + " (brick " + std::to_string(brickIndex) + ")";
+    Brick brick;
+    brick.box = box;
+    brick.tsfsl = tsfsl::buildTsfsl(sub.mesh);
+    for (uint32_t f = 0; f < sub.mesh.faceCount(); ++f) {
+        if (!sub.mesh.isBoundaryFace(f)) continue;
+        // Face sequence generation turns every boundary face toward its one cell, so a ray
+        // entering there starts in front of it.
+        brick.boundaryFaces.push_back(
+            tsfsl::encodeBoundaryEntry(brick.tsfsl.faceAddress[f], true, mesh.isBoundaryFace(sub.globalFaces[f])));
+    }
+    brick.globalCells = std::move(sub.globalCells);
+    brick.globalPoints = std::move(sub.globalPoints);
+    brick.globalFaces = std::move(sub.globalFaces);
+    return brick;
+}
+
+}  // namespace
+
+size_t BrickedMesh::deviceBytes() const {
+    size_t bytes = 0;
+    for (const Brick& b : bricks) bytes += b.deviceBytes();
+    return bytes;
+}
+
+uint64_t BrickedMesh::cellsStored() const {
+    uint64_t cells = 0;
+    for (const Brick& b : bricks) cells += b.globalCells.size();
+    return cells;
+}
+
+BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick) {
+    BrickedMesh result;
+    KdPartition partition = buildKdTree(mesh, cellBounds(mesh), maxCellsPerBrick);
+    const CellFaces cellFaces = CellFaces::build(mesh);
+    result.tree = std::move(partition.tree);
+    for (uint32_t leaf = 0; leaf < result.tree.leafCount(); ++leaf) {
+        result.bricks.push_back(makeBrick(mesh, cellFaces, result.tree.leafBox(leaf), partition.leafCells[leaf], leaf));
+        partition.leafCells[leaf] = {};
+    }
+    return result;
+}
+
+}  // namespace facetray::mesh::bricks

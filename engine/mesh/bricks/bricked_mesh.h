@@ -1,0 +1,43 @@
+// A mesh cut into kD-tree bricks, each with its own packed TSFSL array over local indices,
+// its vertex array, its submesh boundary faces (where rays enter) and the maps back to the
+// mesh (thesis §2.4.2.1, Figure 2.17). docs/tsfsl-layout.md describes what the GPU reads.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "mesh/bricks/kd_tree.h"
+#include "mesh/mesh.h"
+#include "mesh/tsfsl/packed.h"
+
+namespace facetray::mesh::bricks {
+
+inline constexpr uint32_t kDefaultMaxCellsPerBrick = 65536;
+
+struct Brick {
+    Bounds box;                          // the kD-tree leaf box; cells may reach beyond it
+    std::vector<uint32_t> globalCells;   // local cell -> mesh cell
+    std::vector<uint32_t> globalPoints;  // local vertex -> mesh point (the first pointCount vertices)
+    std::vector<uint32_t> globalFaces;   // local face -> mesh face
+    tsfsl::PackedTsfsl tsfsl;
+    // One entry per submesh boundary face (encodeBoundaryEntry in mesh/tsfsl/layout.h): its
+    // header address, the flag a ray entering through it starts with, and whether it lies on
+    // the mesh boundary (otherwise its other cell belongs to another brick's submesh only).
+    std::vector<uint32_t> boundaryFaces;
+
+    // What the renderer keeps on the device: words, vertices and the boundary face list.
+    size_t deviceBytes() const { return tsfsl.bytes() + boundaryFaces.size() * sizeof(uint32_t); }
+};
+
+struct BrickedMesh {
+    KdTree tree;
+    std::vector<Brick> bricks;  // indexed by kD-tree leaf
+
+    size_t deviceBytes() const;
+    uint64_t cellsStored() const;  // sum of submesh sizes: cells near brick walls count twice
+};
+
+BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick = kDefaultMaxCellsPerBrick);
+
+}  // namespace facetray::mesh::bricks

@@ -1,0 +1,48 @@
+// The kD-tree that cuts a mesh into bricks (thesis §2.3.1.1, §2.4.2.1). Leaves are bricks;
+// a brick's submesh is every cell whose bounding box overlaps the leaf box (cells are not
+// clipped). Splits are at the median cell centre along the longest axis of the node's cell
+// centres, until every leaf's submesh holds at most maxCellsPerBrick cells.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/mesh.h"
+
+namespace facetray::mesh::bricks {
+
+struct KdNode {
+    Bounds box;
+    int axis = -1;       // -1 for a leaf
+    double split = 0.0;  // children[0] holds coordinates below split on axis
+    uint32_t children[2] = {0, 0};
+    uint32_t leaf = 0;   // leaf index (brick) when axis == -1
+};
+
+struct KdTree {
+    std::vector<KdNode> nodes;       // nodes[0] is the root
+    std::vector<uint32_t> leafNodes;  // leaf index -> node index
+
+    uint32_t leafCount() const { return static_cast<uint32_t>(leafNodes.size()); }
+    const Bounds& leafBox(uint32_t leaf) const { return nodes[leafNodes[leaf]].box; }
+
+    // Leaves in front-to-back order for an orthographic view looking along viewDirection.
+    std::vector<uint32_t> frontToBack(const glm::dvec3& viewDirection) const;
+    // Leaves in front-to-back order seen from a perspective eye point.
+    std::vector<uint32_t> frontToBackFromEye(const glm::dvec3& eye) const;
+};
+
+// Bounding box of every cell, from its faces' vertices.
+std::vector<Bounds> cellBounds(const Mesh& mesh);
+
+struct KdPartition {
+    KdTree tree;
+    std::vector<std::vector<uint32_t>> leafCells;  // per leaf: its submesh cells, increasing
+};
+
+// Throws MeshError when maxCellsPerBrick is too small for a single cell's neighbourhood.
+KdPartition buildKdTree(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, uint32_t maxCellsPerBrick);
+
+}  // namespace facetray::mesh::bricks
