@@ -4,3 +4,4 @@ target_link_libraries(facetray_tsfsl_test_support PUBLIC facetray_tsfsl GTest::g
 
 facetray_add_test(tsfsl_test SOURCES tsfsl_test.cpp LIBS facetray_tsfsl_test_support)
 facetray_add_test(bricks_test SOURCES bricks_test.cpp LIBS facetray_tsfsl_test_support)
+facetray_add_test(statistics_test SOURCES statistics_test.cpp LIBS facetray_tsfsl_test_support)
