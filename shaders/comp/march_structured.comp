@@ -1,0 +1,118 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Structured-brick marching: every pixel's ray through one axis-aligned brick of
+// vertex-centred voxels, composited into the accumulation image. Bricks are dispatched
+// one after another in front-to-back order. The specification is the C++ reference in
+// engine/volume/reference_marcher.{h,cpp}; this shader performs the same operations.
+//
+// Descriptor set 0 (mirrored in engine/volume/march_params.h):
+//   binding 0  uniform buffer  MarchFrame (std140, 128 bytes)
+//   binding 1  storage buffer  float voxels[], readonly, x fastest, bricks at resolution.w
+//   binding 2  storage buffer  vec4 transfer_table[], readonly
+//   binding 3  storage image   rgba32f accumulation, read and written
+//   push constants             MarchBrick (std430, 64 bytes)
+// Local size 8x8x1; dispatch ceil(width / 8) x ceil(height / 8) x 1.
+//
+// Samples lie at t = k * step along the unit-direction ray, for t in [t_enter, t_exit)
+// of the brick box, so adjacent bricks continue one sample sequence.
+
+#define MARCH_FRAME_BINDING 0
+#define VOXEL_BINDING 1
+#define TRANSFER_TABLE_BINDING 2
+#define ACCUMULATION_BINDING 3
+#include "march_params.glsl"
+
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+
+layout(std430, set = 0, binding = VOXEL_BINDING) readonly buffer Voxels {
+    float voxels[];
+};
+
+layout(set = 0, binding = ACCUMULATION_BINDING, rgba32f) uniform image2D accumulation_image;
+
+const float FAR_AWAY = 3.0e38;
+
+// The ray parameters [t_enter, t_exit) of the ray (t >= 0) inside the brick box.
+bool intersectBrick(Ray ray, out float t_enter, out float t_exit) {
+    t_enter = 0.0;
+    t_exit = FAR_AWAY;
+    for (int a = 0; a < 3; ++a) {
+        const float o = ray.origin[a], d = ray.direction[a];
+        if (d == 0.0) {
+            if (o < brick.bounds_min[a] || o > brick.bounds_max[a]) return false;
+            continue;
+        }
+        const float inverse = 1.0 / d;
+        const float t0 = (brick.bounds_min[a] - o) * inverse;
+        const float t1 = (brick.bounds_max[a] - o) * inverse;
+        t_enter = max(t_enter, min(t0, t1));
+        t_exit = min(t_exit, max(t0, t1));
+    }
+    return t_enter < t_exit;
+}
+
+// The smallest k with k * step >= t.
+float firstSampleIndex(float t, float step) {
+    float k = ceil(t / step);
+    if (k * step < t) k += 1.0;
+    if (k > 0.0 && (k - 1.0) * step >= t) k -= 1.0;
+    return k;
+}
+
+float lerpScalar(float a, float b, float f) { return a + (b - a) * f; }
+
+float sampleBrick(vec3 p) {
+    const uvec3 res = brick.resolution.xyz;
+    const vec3 last = vec3(res - 1u);
+    const vec3 g = clamp((p - brick.bounds_min.xyz) * brick.voxel_scale.xyz, vec3(0.0), last);
+    const vec3 cell = min(floor(g), last - 1.0);
+    const vec3 f = g - cell;
+    const uint row = res.x, slice = res.x * res.y;
+    const uint base = brick.resolution.w + uint(cell.x) + row * (uint(cell.y) + res.y * uint(cell.z));
+    const float x00 = lerpScalar(voxels[base], voxels[base + 1u], f.x);
+    const float x10 = lerpScalar(voxels[base + row], voxels[base + row + 1u], f.x);
+    const float x01 = lerpScalar(voxels[base + slice], voxels[base + slice + 1u], f.x);
+    const float x11 = lerpScalar(voxels[base + slice + row], voxels[base + slice + row + 1u], f.x);
+    return lerpScalar(lerpScalar(x00, x10, f.y), lerpScalar(x01, x11, f.y), f.z);
+}
+
+void main() {
+    const uvec2 pixel = gl_GlobalInvocationID.xy;
+    if (pixel.x >= frame.mode_table_size.z || pixel.y >= frame.mode_table_size.w) return;
+
+    const Ray ray = cameraRay(frame.camera, pixel);
+    float t_enter, t_exit;
+    if (!intersectBrick(ray, t_enter, t_exit)) return;
+
+    const ivec2 texel = ivec2(pixel);
+    const vec4 accumulation = imageLoad(accumulation_image, texel);
+    const float s_min = frame.window_and_step.x, inverse_width = frame.window_and_step.y;
+    const float exponent = frame.window_and_step.z, step = frame.window_and_step.w;
+    const float termination = frame.background_and_termination.w;
+    const uint entries = frame.mode_table_size.y;
+    const bool mip = frame.mode_table_size.x == MARCH_MODE_MAXIMUM_INTENSITY;
+
+    float transmittance = 1.0 - accumulation.a;
+    if (!mip && transmittance < termination) return;
+    vec3 color = accumulation.rgb;
+    float largest = accumulation.r;
+    uint samples = 0u;
+    for (float k = firstSampleIndex(t_enter, step), t = k * step; t < t_exit; k += 1.0, t = k * step) {
+        const vec3 p = ray.origin + t * ray.direction;
+        const float s = windowScalar(sampleBrick(p), s_min, inverse_width);
+        ++samples;
+        if (mip) {
+            largest = max(largest, s);
+            continue;
+        }
+        const vec4 c = lookupTransferTable(s, entries);
+        const float alpha = correctOpacity(c.a, exponent);
+        const float weight = transmittance * alpha;
+        color += weight * c.rgb;
+        transmittance *= 1.0 - alpha;
+        if (transmittance < termination) break;
+    }
+    if (samples == 0u) return;
+    imageStore(accumulation_image, texel,
+               mip ? vec4(largest, 0.0, 0.0, 1.0) : vec4(color, 1.0 - transmittance));
+}
