@@ -1,0 +1,54 @@
+// What the command line and the viewer drive: a renderer built for one scene, rendering
+// frames into an RGBA image and reporting the time of every frame-graph pass.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "graph/frame_graph.h"
+#include "io/image_file.h"
+#include "scene/scene.h"
+
+namespace facetray::gpu {
+class Context;
+}
+
+namespace facetray::job {
+
+struct FrameReport {
+    double frameMs = 0.0;                    // host clock, submission to completion
+    std::vector<graph::PassTiming> passes;   // timestamp queries, in execution order
+    std::vector<graph::DumpedImage> dumps;   // with dumpImages: every image every pass wrote
+};
+
+struct MemoryReport {
+    VkDeviceSize budgetBytes = 0;    // 0: no budget set
+    VkDeviceSize residentBytes = 0;  // data resident on the device (bricks, tables)
+};
+
+class Renderer {
+public:
+    virtual ~Renderer() = default;
+    virtual FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) = 0;
+    virtual MemoryReport memory() const = 0;
+};
+
+// Command-line overrides of a scene (DESIGN.md: --data, --field, --time, --size).
+struct SceneOverrides {
+    std::optional<std::string> data;
+    std::optional<std::string> field;
+    std::optional<std::string> time;
+    std::optional<uint32_t> width, height;
+};
+
+void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides);
+
+// Loads the scene's data and builds the renderer that fits it. Fills in what the scene
+// left to the data (camera framing, transfer-function range, sample step).
+std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scene);
+
+}  // namespace facetray::job

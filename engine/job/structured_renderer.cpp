@@ -1,0 +1,62 @@
+#include "job/structured_renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include "gpu/context.h"
+
+namespace facetray::job {
+
+volume::MarchSettings marchSettings(const scene::Scene& scene, const volume::ScalarGrid& grid) {
+    volume::MarchSettings settings;
+    const float spacing = std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
+    settings.step = scene.render.step > 0.0f ? scene.render.step : 0.5f * spacing;
+    settings.mode = scene.render.mode == scene::CompositeMode::MaximumIntensity ? volume::MarchMode::MaximumIntensity
+                                                                                : volume::MarchMode::EmissionAbsorption;
+    settings.termination_transmittance = scene.render.termination_transparency;
+    settings.background = scene.render.background;
+    return settings;
+}
+
+StructuredRenderer::StructuredRenderer(gpu::Context& context, const scene::Scene& scene, const volume::ScalarGrid& grid)
+    : context_(context),
+      width_(scene.render.width),
+      height_(scene.render.height),
+      pipelines_(context),
+      frameResources_(context),
+      volume_(context, grid),
+      color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
+      pool_(context) {
+    const std::vector<glm::vec4> table = scene.transfer.sampleTable();
+    frame_ = volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, grid), table.size(), width_, height_);
+    frameResources_.update(frame_, table);
+    order_ = volume::frontToBack(volume_.bricks(), scene.camera);
+}
+
+FrameReport StructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
+    graph::FrameGraph graph;
+    auto accumulation = graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT});
+    auto color = graph.importImage("color", color_);
+    accumulation = volume::addClearAccumulation(graph, accumulation);
+    accumulation = volume::addStructuredMarch(graph, pipelines_, frameResources_, volume_, order_, accumulation, width_, height_);
+    volume::addFinishComposite(graph, pipelines_, frameResources_, accumulation, color, width_, height_);
+
+    FrameReport report;
+    const auto start = std::chrono::steady_clock::now();
+    graph::ExecuteResult result = graph.execute(context_, pool_, {.timestamps = true, .dumpImages = dumpImages});
+    report.frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    report.passes = std::move(result.passes);
+    report.dumps = std::move(result.dumps);
+
+    auto texels = color_.download();
+    image.width = width_;
+    image.height = height_;
+    image.pixels.resize(size_t(width_) * height_ * 4);
+    std::memcpy(image.pixels.data(), texels.data(), texels.size());
+    return report;
+}
+
+MemoryReport StructuredRenderer::memory() const { return {0, volume_.residentBytes() + frameResources_.tableBuffer().size()}; }
+
+}  // namespace facetray::job

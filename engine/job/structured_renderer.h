@@ -1,0 +1,35 @@
+// A regular volume rendered by the structured-brick marcher (thesis §2.3.1.5).
+#pragma once
+
+#include <memory>
+
+#include "job/renderer.h"
+#include "volume/reference_marcher.h"
+#include "volume/structured_march_pass.h"
+
+namespace facetray::job {
+
+class StructuredRenderer : public Renderer {
+public:
+    StructuredRenderer(gpu::Context& context, const scene::Scene& scene, const volume::ScalarGrid& grid);
+    FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
+    MemoryReport memory() const override;
+
+    const volume::MarchFrame& frame() const { return frame_; }
+
+private:
+    gpu::Context& context_;
+    uint32_t width_, height_;
+    volume::VolumePipelines pipelines_;
+    volume::VolumeFrameResources frameResources_;
+    volume::StructuredVolume volume_;
+    volume::MarchFrame frame_;
+    std::vector<uint32_t> order_;
+    gpu::Image color_;
+    graph::ResourcePool pool_;
+};
+
+// The settings a scene asks of the marcher; a zero step becomes half the voxel spacing.
+volume::MarchSettings marchSettings(const scene::Scene& scene, const volume::ScalarGrid& grid);
+
+}  // namespace facetray::job

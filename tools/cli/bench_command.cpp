@@ -1,0 +1,59 @@
+#include <iomanip>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "gpu/context.h"
+#include "job/timing_report.h"
+
+namespace facetray::cli {
+
+namespace {
+
+struct BenchOptions {
+    std::string scene;
+    std::string json;
+    uint32_t frames = 10;
+    uint32_t warmup = 2;
+    job::SceneOverrides overrides;
+};
+
+void runBench(const BenchOptions& options) {
+    scene::Scene scene = loadSceneWithOverrides(options.scene, options.overrides);
+    gpu::Context context;
+    auto renderer = job::makeRenderer(context, scene);
+    io::RgbaImage image;
+    // Pipelines compile on their first dispatch: those frames are not measured.
+    for (uint32_t i = 0; i < options.warmup; ++i) renderer->renderFrame(image, false);
+    std::vector<job::FrameReport> frames;
+    for (uint32_t i = 0; i < options.frames; ++i) {
+        frames.push_back(renderer->renderFrame(image, false));
+        std::cerr << "\rframe " << (i + 1) << "/" << options.frames << std::flush;
+    }
+    std::cerr << "\n";
+    nlohmann::json report = job::timingReport(context.deviceName(), image.width, image.height, frames, renderer->memory());
+    if (!options.json.empty()) writeJsonFile(options.json, report);
+    std::cout << "device " << context.deviceName() << ", " << image.width << "x" << image.height << ", "
+              << frames.size() << " frames\n";
+    std::cout << std::fixed << std::setprecision(2) << "frame ms  median " << report["frame_ms"]["median"].get<double>()
+              << "  min " << report["frame_ms"]["min"].get<double>() << "  max " << report["frame_ms"]["max"].get<double>()
+              << "\n";
+    for (const auto& pass : report["passes"])
+        std::cout << "  " << std::left << std::setw(24) << pass["name"].get<std::string>() << std::right
+                  << " median " << std::setw(9) << pass["gpu_ms"]["median"].get<double>() << " ms  x"
+                  << pass["invocations"].get<size_t>() << "\n";
+}
+
+}  // namespace
+
+Command addBenchCommand(CLI::App& app) {
+    auto options = std::make_shared<BenchOptions>();
+    CLI::App* bench = app.add_subcommand("bench", "Render a scene repeatedly and report frame and per-pass GPU times");
+    bench->add_option("scene", options->scene, "Scene file (JSON)")->required();
+    bench->add_option("--frames", options->frames, "Frames to measure")->capture_default_str()->check(CLI::Range(1, 100000));
+    bench->add_option("--warmup", options->warmup, "Frames rendered first and not measured")->capture_default_str();
+    bench->add_option("--json", options->json, "Write the timing report (JSON) here");
+    addSceneOverrideOptions(*bench, options->overrides);
+    return [options] { runBench(*options); };
+}
+
+}  // namespace facetray::cli

@@ -1,0 +1,94 @@
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "cli/commands.h"
+#include "gpu/context.h"
+#include "io/image_file.h"
+#include "job/timing_report.h"
+
+namespace facetray::cli {
+
+namespace {
+
+struct RenderOptions {
+    std::string scene;
+    std::string output;
+    std::string timing;
+    std::string dump;
+    job::SceneOverrides overrides;
+};
+
+// One dumped image as floats: RGBA images keep four channels, single-channel ones one.
+void writeDump(const std::filesystem::path& file, const graph::DumpedImage& dump) {
+    const size_t texels = size_t(dump.width) * dump.height;
+    std::vector<float> values;
+    uint32_t channels = 4;
+    switch (dump.format) {
+        case VK_FORMAT_R32G32B32A32_SFLOAT:
+            values.resize(texels * 4);
+            std::memcpy(values.data(), dump.texels.data(), values.size() * sizeof(float));
+            break;
+        case VK_FORMAT_R32_SFLOAT:
+            channels = 1;
+            values.resize(texels);
+            std::memcpy(values.data(), dump.texels.data(), values.size() * sizeof(float));
+            break;
+        case VK_FORMAT_R32_UINT: {
+            channels = 1;
+            const auto* words = reinterpret_cast<const uint32_t*>(dump.texels.data());
+            values.assign(words, words + texels);  // face IDs stay exact up to 2^24
+            break;
+        }
+        case VK_FORMAT_R32G32B32A32_UINT: {
+            const auto* words = reinterpret_cast<const uint32_t*>(dump.texels.data());
+            values.assign(words, words + texels * 4);
+            break;
+        }
+        default: throw std::runtime_error("cannot dump image '" + dump.resource + "': unsupported format");
+    }
+    io::writeExrChannels(file, dump.width, dump.height, channels, values.data());
+}
+
+void writeDumps(const std::filesystem::path& directory, const std::vector<graph::DumpedImage>& dumps) {
+    std::filesystem::create_directories(directory);
+    std::map<std::string, int> seen;  // a pass that runs per brick gets -1, -2, ... after its first run
+    for (const auto& dump : dumps) {
+        std::string stem = dump.pass + "." + dump.resource;
+        int n = seen[stem]++;
+        std::string name = n == 0 ? stem : dump.pass + "-" + std::to_string(n) + "." + dump.resource;
+        writeDump(directory / (name + ".exr"), dump);
+    }
+}
+
+void runRender(const RenderOptions& options) {
+    io::formatForPath(options.output);  // refuse a bad extension before any work
+    scene::Scene scene = loadSceneWithOverrides(options.scene, options.overrides);
+    gpu::Context context;
+    auto renderer = job::makeRenderer(context, scene);
+    io::RgbaImage image;
+    job::FrameReport frame = renderer->renderFrame(image, !options.dump.empty());
+    io::writeImage(options.output, image);
+    if (!options.timing.empty())
+        writeJsonFile(options.timing, job::timingReport(context.deviceName(), image.width, image.height, {frame},
+                                                        renderer->memory()));
+    if (!options.dump.empty()) writeDumps(options.dump, frame.dumps);
+    std::cout << "wrote " << std::filesystem::absolute(options.output).string() << " (" << image.width << "x"
+              << image.height << ", " << frame.frameMs << " ms on " << context.deviceName() << ")\n";
+}
+
+}  // namespace
+
+Command addRenderCommand(CLI::App& app) {
+    auto options = std::make_shared<RenderOptions>();
+    CLI::App* render = app.add_subcommand("render", "Render a scene to an image (.png: 8-bit, .exr: float)");
+    render->add_option("scene", options->scene, "Scene file (JSON, see docs/scene-format.md)")->required();
+    render->add_option("-o,--output", options->output, "Output image: OUT.png or OUT.exr")->required();
+    render->add_option("--timing", options->timing, "Write the per-pass timing report (JSON) here");
+    render->add_option("--dump", options->dump, "Write every image of the frame graph as DIR/<pass>.<resource>.exr");
+    addSceneOverrideOptions(*render, options->overrides);
+    return [options] { runRender(*options); };
+}
+
+}  // namespace facetray::cli
