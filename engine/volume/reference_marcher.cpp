@@ -8,7 +8,10 @@
 namespace facetray::volume {
 namespace {
 
-constexpr float kFarAway = 3.0e38f;  // the same sentinel as march_structured.comp
+// The same constants as march_structured.comp.
+constexpr float kFarAway = 3.0e38f;
+constexpr float kMaxSamples = 1.0e9f;       // per ray and brick
+constexpr float kMaxSampleIndex = 4.0e9f;   // below 2^32
 
 // The smallest k with k * step >= t (k * step is monotonic in k, so the division only
 // guesses and the two corrections make the answer exact on every implementation).
@@ -70,7 +73,12 @@ RayMarchResult marchRay(const MarchFrame& frame, const MarchBrick& brick, std::s
     if (!mip && transmittance < frame.background_and_termination.w) return result;
     glm::vec3 color(accumulation);
     float largest = accumulation.r;
-    for (float k = firstSampleIndex(t_enter, step), t = k * step; t < t_exit; k += 1.0f, t = k * step) {
+    // The budget bounds the loop even where float t stops resolving single steps.
+    const uint32_t budget = uint32_t(std::min((t_exit - t_enter) / step, kMaxSamples)) + 2u;
+    uint32_t k = uint32_t(std::min(firstSampleIndex(t_enter, step), kMaxSampleIndex));
+    for (uint32_t n = 0; n < budget; ++n, ++k) {
+        const float t = float(k) * step;
+        if (!(t < t_exit)) break;
         const glm::vec3 p = ray.origin + t * ray.direction;
         const float s = scene::windowScalar(sampleBrick(brick, voxels, p), s_min, inverse_width);
         ++result.samples;

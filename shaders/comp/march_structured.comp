@@ -31,6 +31,8 @@ layout(std430, set = 0, binding = VOXEL_BINDING) readonly buffer Voxels {
 layout(set = 0, binding = ACCUMULATION_BINDING, rgba32f) uniform image2D accumulation_image;
 
 const float FAR_AWAY = 3.0e38;
+const float MAX_SAMPLES = 1.0e9;      // per ray and brick
+const float MAX_SAMPLE_INDEX = 4.0e9;  // below 2^32
 
 // The ray parameters [t_enter, t_exit) of the ray (t >= 0) inside the brick box.
 bool intersectBrick(Ray ray, out float t_enter, out float t_exit) {
@@ -97,7 +99,12 @@ void main() {
     vec3 color = accumulation.rgb;
     float largest = accumulation.r;
     uint samples = 0u;
-    for (float k = firstSampleIndex(t_enter, step), t = k * step; t < t_exit; k += 1.0, t = k * step) {
+    // The budget bounds the loop even where float t stops resolving single steps.
+    const uint budget = uint(min((t_exit - t_enter) / step, MAX_SAMPLES)) + 2u;
+    uint k = uint(min(firstSampleIndex(t_enter, step), MAX_SAMPLE_INDEX));
+    for (uint n = 0u; n < budget; ++n, ++k) {
+        const float t = float(k) * step;
+        if (!(t < t_exit)) break;
         const vec3 p = ray.origin + t * ray.direction;
         const float s = windowScalar(sampleBrick(p), s_min, inverse_width);
         ++samples;
