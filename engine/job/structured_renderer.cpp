@@ -19,13 +19,14 @@ volume::MarchSettings marchSettings(const scene::Scene& scene, const volume::Sca
     return settings;
 }
 
-StructuredRenderer::StructuredRenderer(gpu::Context& context, const scene::Scene& scene, const volume::ScalarGrid& grid)
+StructuredRenderer::StructuredRenderer(gpu::Context& context, const scene::Scene& scene, const volume::ScalarGrid& grid,
+                                       size_t maxBrickVoxels)
     : context_(context),
       width_(scene.render.width),
       height_(scene.render.height),
       pipelines_(context),
       frameResources_(context),
-      volume_(context, grid),
+      volume_(context, grid, maxBrickVoxels),
       color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
       pool_(context) {
     const std::vector<glm::vec4> table = scene.transfer.sampleTable();

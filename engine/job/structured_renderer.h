@@ -11,7 +11,8 @@ namespace facetray::job {
 
 class StructuredRenderer : public Renderer {
 public:
-    StructuredRenderer(gpu::Context& context, const scene::Scene& scene, const volume::ScalarGrid& grid);
+    StructuredRenderer(gpu::Context& context, const scene::Scene& scene, const volume::ScalarGrid& grid,
+                       size_t maxBrickVoxels = size_t(1) << 24);
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     MemoryReport memory() const override;
 

@@ -1,0 +1,124 @@
+// The command line as scripts see it: bad input gives one clear sentence on stderr
+// naming the file and what is wrong, exit status 1, and no output file.
+#include <array>
+#include <cstdio>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "support/image_compare.h"
+
+namespace {
+
+struct CommandResult {
+    int status;
+    std::string output;
+};
+
+CommandResult runFacetray(const std::string& arguments) {
+    std::string command = std::string(FACETRAY_BINARY) + " " + arguments + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string output;
+    std::array<char, 4096> buffer{};
+    while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+    int status = pclose(pipe);
+    return {WEXITSTATUS(status), output};
+}
+
+class CommandLineTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = facetray::testing::testOutputDir() / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        std::filesystem::remove_all(dir_);
+        std::filesystem::create_directories(dir_);
+    }
+    std::string writeScene(const std::string& json) {
+        auto path = dir_ / "scene.json";
+        std::ofstream(path) << json;
+        return path.string();
+    }
+    // Runs render on the scene; expects failure with every fragment in the message.
+    void expectRenderFails(const std::string& scene, std::initializer_list<std::string> fragments,
+                           const std::string& output = "out.png") {
+        auto out = dir_ / output;
+        CommandResult run = runFacetray("render " + scene + " -o " + out.string());
+        EXPECT_EQ(run.status, 1) << run.output;
+        for (const auto& f : fragments) EXPECT_NE(run.output.find(f), std::string::npos) << "missing '" << f << "' in: " << run.output;
+        EXPECT_FALSE(std::filesystem::exists(out)) << "a failed render left " << out;
+        for (const auto& entry : std::filesystem::directory_iterator(dir_))
+            EXPECT_EQ(entry.path().string().find(".partial-"), std::string::npos) << "left behind " << entry.path();
+    }
+    std::filesystem::path dir_;
+};
+
+const char* kGoodData = R"("data": {"path": "gen:marschner_lobb?size=8"})";
+
+TEST_F(CommandLineTest, RenderWritesTheImageAndReport) {
+    auto scene = writeScene(std::string("{") + kGoodData + R"(, "render": {"size": [16, 12]}})");
+    CommandResult run = runFacetray("render " + scene + " -o " + (dir_ / "out.exr").string() + " --timing " +
+                          (dir_ / "t.json").string() + " --dump " + (dir_ / "dump").string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("out.exr"), std::string::npos);
+    auto image = facetray::io::readImage(dir_ / "out.exr");
+    EXPECT_EQ(image.width, 16u);
+    EXPECT_EQ(image.height, 12u);
+    std::ifstream report(dir_ / "t.json");
+    std::string text((std::istreambuf_iterator<char>(report)), {});
+    EXPECT_NE(text.find("\"march_structured\""), std::string::npos) << text;
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "dump" / "march_structured.accumulation.exr"));
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "dump" / "finish_composite.color.exr"));
+}
+
+TEST_F(CommandLineTest, SizeOverrideIsApplied) {
+    auto scene = writeScene(std::string("{") + kGoodData + "}");
+    CommandResult run = runFacetray("render " + scene + " -o " + (dir_ / "o.png").string() + " --size 20x10");
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_EQ(facetray::io::readImage(dir_ / "o.png").width, 20u);
+}
+
+TEST_F(CommandLineTest, MissingSceneFile) { expectRenderFails((dir_ / "nope.json").string(), {"nope.json", "cannot open"}); }
+
+TEST_F(CommandLineTest, InvalidJson) { expectRenderFails(writeScene("{\"data\": "), {"scene.json", "not valid JSON"}); }
+
+TEST_F(CommandLineTest, UnknownKey) {
+    expectRenderFails(writeScene(std::string("{") + kGoodData + R"(, "camera": {"fov": 30}})"), {"scene.json", "camera.fov", "not a known"});
+}
+
+TEST_F(CommandLineTest, WrongType) {
+    expectRenderFails(writeScene(std::string("{") + kGoodData + R"(, "camera": {"fov_deg": "wide"}})"), {"camera.fov_deg", "number"});
+}
+
+TEST_F(CommandLineTest, MissingData) { expectRenderFails(writeScene(R"({"render": {}})"), {"scene.json", "data"}); }
+
+TEST_F(CommandLineTest, MissingDataFile) {
+    expectRenderFails(writeScene(R"({"data": {"path": "absent.nrrd"}})"), {"absent.nrrd"});
+}
+
+TEST_F(CommandLineTest, BadTransferFunction) {
+    expectRenderFails(writeScene(std::string("{") + kGoodData + R"(, "transfer_function": {"opacity": [[0.5, 0.1], [0.2, 0.3]]}})"),
+                      {"transfer_function"});
+}
+
+TEST_F(CommandLineTest, BadSize) {
+    expectRenderFails(writeScene(std::string("{") + kGoodData + R"(, "render": {"size": [0, 10]}})"), {"render.size"});
+}
+
+TEST_F(CommandLineTest, BadOutputExtension) {
+    expectRenderFails(writeScene(std::string("{") + kGoodData + "}"), {"out.jpg", ".png or .exr"}, "out.jpg");
+}
+
+TEST_F(CommandLineTest, BadGeneratorParameter) {
+    expectRenderFails(writeScene(R"({"data": {"path": "gen:marschner_lobb?size=1"}})"), {"size"});
+    expectRenderFails(writeScene(R"({"data": {"path": "gen:marschner_lobb?sise=8"}})"), {"sise"});
+}
+
+TEST_F(CommandLineTest, HelpTellsEveryVerb) {
+    CommandResult run = runFacetray("--help");
+    EXPECT_EQ(run.status, 0);
+    for (const char* verb : {"render", "bench"}) EXPECT_NE(run.output.find(verb), std::string::npos) << run.output;
+    CommandResult render = runFacetray("render --help");
+    for (const char* option : {"--output", "--timing", "--dump", "--data", "--field", "--time", "--size"})
+        EXPECT_NE(render.output.find(option), std::string::npos) << option;
+}
+
+}  // namespace
