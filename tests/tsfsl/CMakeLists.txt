@@ -5,3 +5,8 @@ target_link_libraries(facetray_tsfsl_test_support PUBLIC facetray_tsfsl GTest::g
 facetray_add_test(tsfsl_test SOURCES tsfsl_test.cpp LIBS facetray_tsfsl_test_support)
 facetray_add_test(bricks_test SOURCES bricks_test.cpp LIBS facetray_tsfsl_test_support)
 facetray_add_test(statistics_test SOURCES statistics_test.cpp LIBS facetray_tsfsl_test_support)
+facetray_add_test(real_meshes_test SOURCES real_meshes_test.cpp LIBS facetray_tsfsl_test_support)
+if(TARGET facetray_io_gltf)
+  find_package(TinyGLTF REQUIRED)  # the test reads the file back
+  facetray_add_test(gltf_export_test SOURCES gltf_export_test.cpp LIBS facetray_io_gltf facetray_tsfsl_test_support TinyGLTF::TinyGLTF)
+endif()
