@@ -54,8 +54,12 @@ TEST(GltfExport, HexBlockWithPointValuesHasTwoTrianglesPerBoundaryQuad) {
     const float* xyz = floats(model, position);
     const float* rgb = floats(model, colour);
     for (size_t i = 0; i < model.accessors[position].count; ++i) {
-        if (xyz[3 * i] == 0.0f) EXPECT_GT(rgb[3 * i + 2], rgb[3 * i]) << "vertex " << i;
-        if (xyz[3 * i] == 3.0f) EXPECT_GT(rgb[3 * i], rgb[3 * i + 2]) << "vertex " << i;
+        if (xyz[3 * i] == 0.0f) {
+            EXPECT_GT(rgb[3 * i + 2], rgb[3 * i]) << "vertex " << i;
+        }
+        if (xyz[3 * i] == 3.0f) {
+            EXPECT_GT(rgb[3 * i], rgb[3 * i + 2]) << "vertex " << i;
+        }
     }
 }
 

@@ -10,17 +10,9 @@ Submesh extractSubmesh(const Mesh& mesh, const CellFaces& cellFaces, std::span<c
     sub.mesh.cellCount = static_cast<uint32_t>(cells.size());
     sub.globalCells.assign(cells.begin(), cells.end());
 
-    // Sparse global -> local maps: sorted (global, local) pairs keep memory per brick small.
-    std::vector<std::pair<uint32_t, uint32_t>> localCell;
-    localCell.reserve(cells.size());
-    for (uint32_t i = 0; i < cells.size(); ++i) localCell.emplace_back(cells[i], i);
-    std::sort(localCell.begin(), localCell.end());
-    auto findCell = [&](int32_t global) -> int32_t {
-        if (global == kNoCell) return kNoCell;
-        auto it = std::lower_bound(localCell.begin(), localCell.end(), std::pair<uint32_t, uint32_t>(global, 0));
-        return it != localCell.end() && it->first == static_cast<uint32_t>(global) ? static_cast<int32_t>(it->second)
-                                                                                    : kNoCell;
-    };
+    std::vector<int32_t> localCell(mesh.cellCount, kNoCell);
+    for (uint32_t i = 0; i < cells.size(); ++i) localCell[cells[i]] = static_cast<int32_t>(i);
+    auto findCell = [&](int32_t global) { return global == kNoCell ? kNoCell : localCell[global]; };
 
     // Each face once: a face shared by two chosen cells is met twice; keep it at its owner.
     std::vector<uint32_t> vertices;
@@ -45,14 +37,16 @@ Submesh extractSubmesh(const Mesh& mesh, const CellFaces& cellFaces, std::span<c
     }
 
     // Points in increasing mesh order; the face vertices are rewritten to local indices.
-    std::vector<uint32_t> used(sub.mesh.faceVertices);
-    std::sort(used.begin(), used.end());
-    used.erase(std::unique(used.begin(), used.end()), used.end());
-    sub.globalPoints = used;
-    for (uint32_t& v : sub.mesh.faceVertices)
-        v = static_cast<uint32_t>(std::lower_bound(used.begin(), used.end(), v) - used.begin());
-    sub.mesh.points.reserve(used.size());
-    for (uint32_t p : used) sub.mesh.points.push_back(mesh.points[p]);
+    std::vector<uint32_t> localPoint(mesh.points.size(), 0);
+    for (uint32_t v : sub.mesh.faceVertices) localPoint[v] = 1;
+    for (uint32_t p = 0; p < mesh.points.size(); ++p)
+        if (localPoint[p]) {
+            localPoint[p] = static_cast<uint32_t>(sub.globalPoints.size());
+            sub.globalPoints.push_back(p);
+        }
+    for (uint32_t& v : sub.mesh.faceVertices) v = localPoint[v];
+    sub.mesh.points.reserve(sub.globalPoints.size());
+    for (uint32_t p : sub.globalPoints) sub.mesh.points.push_back(mesh.points[p]);
     return sub;
 }
 
