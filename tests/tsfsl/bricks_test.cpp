@@ -64,7 +64,12 @@ TEST_F(BricksTest, EveryBrickHoldsAtMostTheLimitAndExactlyTheCellsOverlappingIt)
         for (uint32_t c = 0; c < m.cellCount; ++c)
             if (boxesOverlap(boxes[c], b.box)) expected.push_back(c);
         EXPECT_EQ(b.globalCells, expected);
-        for (uint32_t c : b.globalCells) ++covered[c];
+        double diameter = 0.0;
+        for (uint32_t c : b.globalCells) {
+            ++covered[c];
+            diameter = std::max(diameter, glm::length(boxes[c].extent()));
+        }
+        EXPECT_DOUBLE_EQ(b.maxCellDiameter, diameter);
     }
     for (uint32_t c = 0; c < m.cellCount; ++c) EXPECT_GE(covered[c], 1u) << "cell " << c << " is in no brick";
     EXPECT_NEAR(tiled, volume(meshBounds(m)), 1e-9) << "leaf boxes must tile the mesh box";

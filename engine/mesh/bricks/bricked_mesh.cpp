@@ -1,5 +1,6 @@
 #include "mesh/bricks/bricked_mesh.h"
 
+#include <algorithm>
 #include <string>
 
 #include "mesh/bricks/submesh.h"
@@ -8,12 +9,13 @@
 namespace facetray::mesh::bricks {
 namespace {
 
-Brick makeBrick(const Mesh& mesh, const CellFaces& cellFaces, const Bounds& box, const std::vector<uint32_t>& cells,
-                uint32_t brickIndex) {
+Brick makeBrick(const Mesh& mesh, const CellFaces& cellFaces, const std::vector<Bounds>& cellBoxes, const Bounds& box,
+                const std::vector<uint32_t>& cells, uint32_t brickIndex) {
     Submesh sub = extractSubmesh(mesh, cellFaces, cells);
     sub.mesh.sourceName = mesh.sourceName + " (brick " + std::to_string(brickIndex) + ")";
     Brick brick;
     brick.box = box;
+    for (uint32_t c : cells) brick.maxCellDiameter = std::max(brick.maxCellDiameter, glm::length(cellBoxes[c].extent()));
     brick.tsfsl = tsfsl::buildTsfsl(sub.mesh);
     for (uint32_t f = 0; f < sub.mesh.faceCount(); ++f) {
         if (!sub.mesh.isBoundaryFace(f)) continue;
@@ -44,11 +46,12 @@ uint64_t BrickedMesh::cellsStored() const {
 
 BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick) {
     BrickedMesh result;
-    KdPartition partition = buildKdTree(mesh, cellBounds(mesh), maxCellsPerBrick);
+    const std::vector<Bounds> cellBoxes = cellBounds(mesh);
+    KdPartition partition = buildKdTree(mesh, cellBoxes, maxCellsPerBrick);
     const CellFaces cellFaces = CellFaces::build(mesh);
     result.tree = std::move(partition.tree);
     for (uint32_t leaf = 0; leaf < result.tree.leafCount(); ++leaf) {
-        result.bricks.push_back(makeBrick(mesh, cellFaces, result.tree.leafBox(leaf), partition.leafCells[leaf], leaf));
+        result.bricks.push_back(makeBrick(mesh, cellFaces, cellBoxes, result.tree.leafBox(leaf), partition.leafCells[leaf], leaf));
         partition.leafCells[leaf] = {};
     }
     return result;
