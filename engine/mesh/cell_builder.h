@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <optional>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "mesh/mesh.h"
+#include "mesh/mesh_error.h"
 
 namespace facetray::mesh {
 
@@ -34,9 +34,9 @@ std::string_view vtkCellTypeName(VtkCellType type);
 uint32_t vtkCellPointCount(VtkCellType type);
 
 // Bad cells: wrong point count, too-short faces, shared faces that do not match, open cells.
-class CellBuildError : public std::runtime_error {
+class CellBuildError : public MeshError {
 public:
-    using std::runtime_error::runtime_error;
+    using MeshError::MeshError;
 };
 
 class CellBuilder {
