@@ -1,0 +1,62 @@
+// Watertight ray-triangle intersection: the same operations in the same order as
+// engine/volume/ray_face_intersection.h (read the rules there). `precise` keeps the
+// compiler from fusing or reordering them, so a shared edge evaluates identically in
+// both triangles and Kahan's difference of products keeps its exact sign.
+#ifndef FACETRAY_RAY_FACE_INTERSECTION_GLSL
+#define FACETRAY_RAY_FACE_INTERSECTION_GLSL
+
+struct ShearedRay {
+    vec3 origin;
+    int kx, ky, kz;
+    float sx, sy, sz;
+};
+
+ShearedRay shearRay(vec3 origin, vec3 direction) {
+    const vec3 a = abs(direction);
+    const int kz = a.x >= a.y ? (a.x >= a.z ? 0 : 2) : (a.y >= a.z ? 1 : 2);
+    int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+    if (direction[kz] < 0.0) {  // keeps the winding of the 2D frame
+        const int swapped = kx;
+        kx = ky;
+        ky = swapped;
+    }
+    precise float sx = direction[kx] / direction[kz];
+    precise float sy = direction[ky] / direction[kz];
+    precise float sz = 1.0 / direction[kz];
+    return ShearedRay(origin, kx, ky, kz, sx, sy, sz);
+}
+
+// a * b - c * d with a correctly signed result (Kahan; relative error below 2 ulp).
+float differenceOfProducts(float a, float b, float c, float d) {
+    precise float w = c * d;
+    precise float e = fma(-c, d, w);
+    precise float f = fma(a, b, -w);
+    precise float r = f + e;
+    return r;
+}
+
+// t of the hit where the ray moves along cross(p1 - p0, p2 - p0); false otherwise.
+bool intersectAlongNormal(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2, out float t) {
+    t = 0.0;
+    precise vec3 a = p0 - ray.origin;
+    precise vec3 b = p1 - ray.origin;
+    precise vec3 c = p2 - ray.origin;
+    precise float ax = a[ray.kx] - ray.sx * a[ray.kz];
+    precise float ay = a[ray.ky] - ray.sy * a[ray.kz];
+    precise float bx = b[ray.kx] - ray.sx * b[ray.kz];
+    precise float by = b[ray.ky] - ray.sy * b[ray.kz];
+    precise float cx = c[ray.kx] - ray.sx * c[ray.kz];
+    precise float cy = c[ray.ky] - ray.sy * c[ray.kz];
+    const float u = differenceOfProducts(cx, by, cy, bx);
+    const float v = differenceOfProducts(ax, cy, ay, cx);
+    const float w = differenceOfProducts(bx, ay, by, ax);
+    // In the sheared frame dot(n, d) > 0 makes all three edge functions non-positive.
+    if (u > 0.0 || v > 0.0 || w > 0.0) return false;
+    precise float det = u + v + w;
+    if (det == 0.0) return false;
+    precise float tScaled = u * (ray.sz * a[ray.kz]) + v * (ray.sz * b[ray.kz]) + w * (ray.sz * c[ray.kz]);
+    t = tScaled / det;
+    return true;
+}
+
+#endif
