@@ -317,14 +317,25 @@ Mesh CellBuilder::finish(std::vector<glm::dvec3> points) {
             run = runEnd;
         }
     }
+    setHash = {};
+    bucketed = {};
+    bucketBegin = {};
 
     Mesh mesh;
     mesh.sourceName = sourceName_;
     mesh.cellCount = cells;
-    const uint32_t faceEstimate = instances - (instances - std::count(mate.begin(), mate.end(), -1)) / 2;
-    mesh.owner.reserve(faceEstimate);
-    mesh.neighbour.reserve(faceEstimate);
-    mesh.faceOffsets.reserve(faceEstimate + 1);
+    // Each face is stored by its first instance: size the arrays exactly.
+    uint32_t faceCount = 0;
+    size_t faceVertexCount = 0;
+    for (uint32_t i = 0; i < instances; ++i)
+        if (mate[i] < 0 || static_cast<uint32_t>(mate[i]) > i) {
+            ++faceCount;
+            faceVertexCount += vertexBegin_[i + 1] - vertexBegin_[i];
+        }
+    mesh.owner.reserve(faceCount);
+    mesh.neighbour.reserve(faceCount);
+    mesh.faceOffsets.reserve(faceCount + 1);
+    mesh.faceVertices.reserve(faceVertexCount);
     for (uint32_t i = 0; i < instances; ++i) {
         const uint32_t* v = vertices_.data() + vertexBegin_[i];
         const uint32_t n = vertexBegin_[i + 1] - vertexBegin_[i];

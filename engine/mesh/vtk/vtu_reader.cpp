@@ -215,6 +215,7 @@ void VtuFile::readPiece(const XMLElement* piece, vtk::VtkGrid& grid, bool firstP
     const XMLElement* pointArray = child(child(piece, "Points"), "DataArray");
     if (components(pointArray) != 3) fail(pointArray, "the Points array does not have 3 components");
     const std::vector<double> xyz = readArray<double>(pointArray, pointCount * 3);
+    grid.points.reserve(grid.points.size() + pointCount);
     for (size_t p = 0; p < pointCount; ++p) grid.points.emplace_back(xyz[3 * p], xyz[3 * p + 1], xyz[3 * p + 2]);
 
     const XMLElement* cells = child(piece, "Cells");
@@ -228,7 +229,7 @@ void VtuFile::readPiece(const XMLElement* piece, vtk::VtkGrid& grid, bool firstP
     const std::vector<int64_t> offsets = readArray<int64_t>(cellArray("offsets"), cellCount);
     const std::vector<int64_t> types = readArray<int64_t>(cellArray("types"), cellCount);
     const XMLElement* connectivityArray = cellArray("connectivity");
-    const std::vector<int64_t> connectivity = readArray<int64_t>(connectivityArray, std::nullopt);
+    std::vector<int64_t> connectivity = readArray<int64_t>(connectivityArray, std::nullopt);
     const int64_t connectivityBase = static_cast<int64_t>(grid.connectivity.size());
     int64_t previous = 0;
     for (size_t c = 0; c < cellCount; ++c) {
@@ -239,7 +240,12 @@ void VtuFile::readPiece(const XMLElement* piece, vtk::VtkGrid& grid, bool firstP
         previous = offsets[c];
         grid.cellOffsets.push_back(connectivityBase + offsets[c]);
     }
-    for (int64_t id : connectivity) grid.connectivity.push_back(id + pointBase);
+    if (grid.connectivity.empty() && pointBase == 0) {
+        grid.connectivity = std::move(connectivity);
+    } else {
+        grid.connectivity.reserve(grid.connectivity.size() + connectivity.size());
+        for (int64_t id : connectivity) grid.connectivity.push_back(id + pointBase);
+    }
     grid.cellTypes.insert(grid.cellTypes.end(), types.begin(), types.end());
 
     // Polyhedra: faceoffsets[c] is where cell c's face stream in `faces` ends, -1 for others.
