@@ -2,23 +2,24 @@
 
 #include <filesystem>
 
-#include "job/generator_spec.h"
+#include "mesh/generators/generate.h"
+#include "mesh/generators/generator_spec.h"
 #include "volume/nrrd_reader.h"
 #include "volume/procedural_fields.h"
 
 namespace facetray::job {
 
 bool isVolumeSource(const std::string& path) {
-    if (GeneratorSpec::isGenerator(path)) {
-        const std::string name = GeneratorSpec::parse(path).name();
+    if (mesh::isGeneratorSpec(path)) {
+        const std::string name = mesh::generators::GeneratorSpec(path).name();
         return name == "marschner_lobb" || name == "blobs";
     }
     return std::filesystem::path(path).extension() == ".nrrd" || std::filesystem::path(path).extension() == ".nhdr";
 }
 
 volume::ScalarGrid loadVolume(const std::string& path) {
-    if (!GeneratorSpec::isGenerator(path)) return volume::readNrrd(path);
-    GeneratorSpec spec = GeneratorSpec::parse(path);
+    if (!mesh::isGeneratorSpec(path)) return volume::readNrrd(path);
+    mesh::generators::GeneratorSpec spec(path);
     const uint32_t size = uint32_t(spec.integer("size", 64, 2, 1024));
     volume::ScalarGrid grid;
     if (spec.name() == "marschner_lobb") {
