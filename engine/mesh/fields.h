@@ -1,11 +1,20 @@
 // Named cell and point fields over time steps, loaded on demand from their source.
+//
+// Names: a stored field keeps the name its source gives it ("T", "U", "temperature").
+// Every stored vector field "V" also offers four derived scalars, computed when loaded:
+//   "V_mag"  its Euclidean length,   "V_x", "V_y", "V_z"  its components.
+// A stored field of that exact name takes precedence over a derived one.
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace facetray::mesh {
+
+struct Mesh;
 
 enum class FieldLocation { Cell, Point };
 
@@ -26,17 +35,28 @@ struct FieldData {
 // reads one (field, time) pair when asked, so a 20-step case is never read whole.
 class FieldCatalog {
 public:
-    using Loader = std::function<FieldData(const FieldInfo& field, const std::string& time)>;
+    // Called with the mesh the catalog belongs to (generators compute from its geometry),
+    // a stored field and one of timeSteps.
+    using Loader = std::function<FieldData(const Mesh& mesh, const FieldInfo& field, const std::string& time)>;
 
     std::vector<std::string> timeSteps;  // in increasing time order
-    std::vector<FieldInfo> fields;
+    std::vector<FieldInfo> fields;       // stored fields, as the source has them
     Loader loader;
 
-    const FieldInfo* find(const std::string& name) const {
-        for (const FieldInfo& f : fields)
-            if (f.name == name) return &f;
-        return nullptr;
-    }
+    // A stored field by exact name, or nullptr.
+    const FieldInfo* find(const std::string& name) const;
+    // A stored or derived field (see the naming above), or nothing.
+    std::optional<FieldInfo> resolve(std::string_view name) const;
+    // Every scalar a renderer can show: stored scalars, then the derived ones of each vector.
+    std::vector<FieldInfo> scalarFields() const;
+    // The time step equal to `time` as text or as a number ("500" finds "500" and "5e+02"),
+    // or nullptr.
+    const std::string* findTime(std::string_view time) const;
+
+    // Loads one stored or derived field at one time step, checks it has one finite tuple per
+    // cell or point of `mesh`, and throws MeshError naming the source, field, time and index
+    // otherwise (also for unknown names and times).
+    FieldData load(const Mesh& mesh, std::string_view name, std::string_view time) const;
 };
 
 }  // namespace facetray::mesh

@@ -19,6 +19,14 @@ namespace facetray::mesh {
 
 inline constexpr int32_t kNoCell = -1;
 
+// A named group of consecutive boundary faces (OpenFOAM's patches: faces start .. start + size).
+struct BoundaryPatch {
+    std::string name;
+    std::string type;  // "wall", "patch", "empty", ... as the source says
+    uint32_t start = 0;
+    uint32_t size = 0;
+};
+
 struct Mesh {
     std::vector<glm::dvec3> points;
 
@@ -30,6 +38,9 @@ struct Mesh {
     std::vector<int32_t> neighbour;  // per face: the cell the normal points into, or kNoCell
 
     uint32_t cellCount = 0;
+
+    // Boundary patches where the source names them (OpenFOAM); empty otherwise.
+    std::vector<BoundaryPatch> patches;
 
     // Where the mesh came from, for error messages ("case/constant/polyMesh/faces").
     std::string sourceName;

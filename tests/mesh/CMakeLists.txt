@@ -1,0 +1,4 @@
+file(GLOB MESH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(MESH_TEST_SOURCES)
+  facetray_add_test(mesh_tests SOURCES ${MESH_TEST_SOURCES} LIBS facetray_mesh)
+endif()
