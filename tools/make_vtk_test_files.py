@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Write VTK unstructured-grid test files with VTK itself, plus what VTK says about them.
 
-Usage: make_vtk_test_files.py OUTPUT_DIR
+Usage: make_vtk_test_files.py OUTPUT_DIR [OPENFOAM_CASE_DIR]
 
 One small mesh with every 3D cell type facetray reads (hexahedron, voxel, wedge, pyramid,
 tetrahedron and two polyhedra) whose neighbouring cells share faces, with point and cell
@@ -10,6 +10,12 @@ inline binary (UInt32 and UInt64 headers, Int32 and Int64 ids, big-endian), appe
 base64, zlib-compressed in several blocks, several pieces; legacy .vtk ASCII and BINARY in the
 5.1 (OFFSETS/CONNECTIVITY) and 4.2 layouts. expected.json records the counts, cell types,
 per-cell volumes, face counts and array values as VTK computes them, for the tests to compare.
+
+Given an OpenFOAM case, its internal mesh at the last time step is also converted by VTK's
+OpenFOAM reader (polyhedra kept whole) into NAME.vtu (ParaView's default: appended raw,
+zlib) and NAME.vtk (legacy binary), so that a real general-polyhedral mesh with non-planar
+faces is read through both formats. Its domain must be a box (as hotRoomDual's room is):
+its total volume is what the tests check the cell volumes against.
 """
 import json
 import os
@@ -124,17 +130,27 @@ def face_counts(grid):
     return per_cell, len(users), interior
 
 
-def expected(grid):
+def expected(grid, box_domain):
+    """What VTK says about a grid. VTK's cell volumes are exact for the standard cells and the
+    small convex polyhedra; for a real polyhedral mesh with concave cells (whose volumes VTK
+    takes from a convex triangulation) only the total is recorded: the box's volume."""
     per_cell, faces, interior = face_counts(grid)
-    arrays = {}
+    arrays = []
     for location, data in (("point", grid.GetPointData()), ("cell", grid.GetCellData())):
         for i in range(data.GetNumberOfArrays()):
             a = data.GetArray(i)
-            arrays[a.GetName()] = {
+            values = vtk_to_numpy(a).reshape(-1).astype(float)
+            arrays.append({
+                "name": a.GetName(),
                 "location": location,
                 "components": a.GetNumberOfComponents(),
-                "values": [float(v) for v in vtk_to_numpy(a).reshape(-1)],
-            }
+                "count": int(values.size),
+                "min": float(values.min()),
+                "max": float(values.max()),
+                "sum": float(values.sum()),
+                "head": values[:200].tolist(),
+            })
+    x0, x1, y0, y1, z0, z1 = grid.GetBounds()
     return {
         "points": grid.GetNumberOfPoints(),
         "cells": grid.GetNumberOfCells(),
@@ -142,13 +158,14 @@ def expected(grid):
         "faces_per_cell": per_cell,
         "faces": faces,
         "interior_faces": interior,
-        "volumes": cell_volumes(grid),
+        "volumes": None if box_domain else cell_volumes(grid),
+        "total_volume": (x1 - x0) * (y1 - y0) * (z1 - z0) if box_domain else sum(cell_volumes(grid)),
         "arrays": arrays,
     }
 
 
 def write_xml(grid, path, mode, header="UInt32", ids="Int64", compress=False, big_endian=False,
-              encode_appended=True, pieces=1):
+              encode_appended=True, pieces=1, block_size=96):
     w = vtk.vtkXMLUnstructuredGridWriter()
     w.SetFileName(path)
     w.SetInputData(grid)
@@ -158,7 +175,8 @@ def write_xml(grid, path, mode, header="UInt32", ids="Int64", compress=False, bi
     w.SetIdTypeToInt64() if ids == "Int64" else w.SetIdTypeToInt32()
     if compress:
         w.SetCompressorTypeToZLib()
-        w.SetBlockSize(96)  # small blocks so that every array spans several
+        if block_size:
+            w.SetBlockSize(block_size)  # small blocks make every small array span several
     else:
         w.SetCompressorTypeToNone()
     w.SetByteOrderToBigEndian() if big_endian else w.SetByteOrderToLittleEndian()
@@ -185,9 +203,23 @@ def read_back(path):
     return reader.GetOutput()
 
 
+def read_openfoam(case):
+    """The internal mesh of an OpenFOAM case at its last time, with polyhedra kept whole."""
+    name = os.path.basename(os.path.normpath(case))
+    reader = vtk.vtkOpenFOAMReader()
+    reader.SetFileName(os.path.join(case, "system", "controlDict"))
+    reader.DecomposePolyhedraOff()
+    reader.UpdateInformation()
+    reader.DisableAllPatchArrays()
+    reader.SetPatchArrayStatus("internalMesh", 1)
+    times = reader.GetTimeValues()
+    reader.UpdateTimeStep(times.GetValue(times.GetNumberOfTuples() - 1))
+    return name, reader.GetOutput().GetBlock(0)
+
+
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: make_vtk_test_files.py OUTPUT_DIR")
+    if len(sys.argv) not in (2, 3):
+        sys.exit("usage: make_vtk_test_files.py OUTPUT_DIR [OPENFOAM_CASE_DIR]")
     out = sys.argv[1]
     os.makedirs(out, exist_ok=True)
     files = {}
@@ -213,11 +245,19 @@ def main():
                 name = "legacy_%s_%d%s.vtk" % ("binary" if binary else "ascii", version, suffix)
                 files[name] = lambda p, g=grid, b=binary, v=version: write_legacy(g, p, b, v)
 
+    openfoam_names = set()
+    if len(sys.argv) == 3:
+        name, grid = read_openfoam(sys.argv[2])
+        openfoam_names.add(name)
+        files[name + ".vtu"] = lambda p, g=grid: write_xml(g, p, mode="appended", encode_appended=False, compress=True,
+                                                                  block_size=None)
+        files[name + ".vtk"] = lambda p, g=grid: write_legacy(g, p, True, 51)
+
     record = {}
     for name, write in sorted(files.items()):
         path = os.path.join(out, name)
         write(path)
-        record[name] = expected(read_back(path))
+        record[name] = expected(read_back(path), box_domain=name.split(".")[0] in openfoam_names)
     with open(os.path.join(out, "expected.json"), "w") as f:
         json.dump(record, f, indent=1)
 

@@ -10,8 +10,13 @@ execute_process(COMMAND /usr/bin/python3 -c "import vtk" RESULT_VARIABLE FACETRA
 if(FACETRAY_PYTHON_VTK_MISSING)
   message(STATUS "/usr/bin/python3 cannot import vtk: the VTK file reader tests will skip")
 else()
+  # hotRoomDual, converted by VTK's OpenFOAM reader, is the real polyhedral mesh among them.
+  set(hot_room ${PROJECT_SOURCE_DIR}/../shared/data/hotRoomDual)
+  if(NOT EXISTS ${hot_room}/system/controlDict)
+    set(hot_room "")
+  endif()
   add_test(NAME make_vtk_test_files
-    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/make_vtk_test_files.py ${FACETRAY_VTK_TEST_FILES})
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/make_vtk_test_files.py ${FACETRAY_VTK_TEST_FILES} ${hot_room})
   set_tests_properties(make_vtk_test_files PROPERTIES FIXTURES_SETUP facetray_vtk_files)
   # gtest_discover_tests lists the discovered names in vtk_reader_test_TESTS in its CTest
   # include file; this one, included after it, makes each of them need the files.

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -70,27 +72,41 @@ TEST(VtkFiles, EveryEncodingReadsAsVtkDescribesIt) {
         const std::vector<double> volumes = cellVolumes(mesh);
         for (uint32_t c = 0; c < mesh.cellCount; ++c) {
             EXPECT_EQ(cellFaces.count(c), expected["faces_per_cell"][c].get<uint32_t>()) << "cell " << c;
-            EXPECT_NEAR(volumes[c], expected["volumes"][c].get<double>(), 1e-6) << "cell " << c;
+            EXPECT_GT(volumes[c], 0.0) << "cell " << c;
+            if (!expected["volumes"].is_null()) {
+                EXPECT_NEAR(volumes[c], expected["volumes"][c].get<double>(), 1e-6) << "cell " << c;
+            }
             if (auto type = standardType(expected["cell_types"][c].get<int>())) {
                 EXPECT_EQ(classifyCell(mesh, cellFaces, c), *type) << "cell " << c;
             }
         }
+        const double total = std::accumulate(volumes.begin(), volumes.end(), 0.0);
+        EXPECT_NEAR(total, expected["total_volume"].get<double>(), 1e-6 * total);
 
         EXPECT_EQ(mesh.fields.timeSteps, std::vector<std::string>{"0"});
         EXPECT_EQ(mesh.fields.fields.size(), expected["arrays"].size());
-        for (const auto& [name, array] : expected["arrays"].items()) {
+        std::set<std::string> pointNames;
+        for (const auto& array : expected["arrays"]) {
+            const bool point = array["location"] == "point";
+            std::string name = array["name"];
+            // A cell array named like a point array is offered as NAME_cell.
+            if (point) pointNames.insert(name);
+            else if (pointNames.count(name)) name += "_cell";
             SCOPED_TRACE(name);
             const FieldInfo* info = mesh.fields.find(name);
             ASSERT_NE(info, nullptr);
-            EXPECT_EQ(info->location, array["location"] == "point" ? FieldLocation::Point : FieldLocation::Cell);
+            EXPECT_EQ(info->location, point ? FieldLocation::Point : FieldLocation::Cell);
             EXPECT_EQ(info->components, array["components"].get<int>());
             const FieldData data = mesh.fields.load(mesh, name, "0");
-            const auto& values = array["values"];
-            ASSERT_EQ(data.values.size(), values.size());
-            for (size_t i = 0; i < values.size(); ++i) {
-                const double want = values[i].get<double>();
-                EXPECT_NEAR(data.values[i], want, 1e-6 * std::max(1.0, std::abs(want))) << "value " << i;
-            }
+            ASSERT_EQ(data.values.size(), array["count"].get<size_t>());
+            const double scale = std::max({1.0, std::abs(array["min"].get<double>()), std::abs(array["max"].get<double>())});
+            EXPECT_NEAR(*std::min_element(data.values.begin(), data.values.end()), array["min"].get<double>(), 1e-6 * scale);
+            EXPECT_NEAR(*std::max_element(data.values.begin(), data.values.end()), array["max"].get<double>(), 1e-6 * scale);
+            EXPECT_NEAR(std::accumulate(data.values.begin(), data.values.end(), 0.0), array["sum"].get<double>(),
+                        1e-6 * scale * double(data.values.size()));
+            const auto& head = array["head"];
+            for (size_t i = 0; i < head.size(); ++i)
+                EXPECT_NEAR(data.values[i], head[i].get<double>(), 1e-6 * scale) << "value " << i;
         }
     }
 }
@@ -105,6 +121,7 @@ TEST(VtkFiles, TruncatedAndDamagedFilesFailCleanly) {
     for (const auto& [file, expected] : all.items()) {
         std::ifstream in(kVtkFiles / file, std::ios::binary);
         const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        if (bytes.size() > (1u << 20)) continue;  // the small files cover every layout; keeps this quick
         for (double cut : {0.05, 0.5, 0.9, 0.995}) {
             const fs::path damaged = dir / ("cut_" + std::to_string(int(cut * 1000)) + "_" + file);
             std::ofstream(damaged, std::ios::binary) << bytes.substr(0, size_t(bytes.size() * cut));
