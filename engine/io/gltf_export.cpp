@@ -120,9 +120,13 @@ BoundaryExportSummary exportBoundaryGlb(const mesh::Mesh& m, const std::vector<f
     std::vector<glm::vec3> colours;
     colours.reserve(s.values.size());
     for (float v : s.values) {
-        if (!values) colours.emplace_back(0.8f);
-        else if (!std::isfinite(v)) colours.emplace_back(0.5f);  // missing data: mid grey
-        else colours.push_back(coolToWarm(hi > lo ? (v - lo) / (hi - lo) : 0.5f));
+        if (!values) {
+            colours.emplace_back(0.8f);
+        } else if (!std::isfinite(v)) {
+            colours.emplace_back(0.5f);  // missing data: mid grey
+        } else {
+            colours.push_back(coolToWarm(hi > lo ? (v - lo) / (hi - lo) : 0.5f));
+        }
     }
 
     tinygltf::Model model;
@@ -133,16 +137,16 @@ BoundaryExportSummary exportBoundaryGlb(const mesh::Mesh& m, const std::vector<f
     const uint32_t colourView = appendView(model, colours, TINYGLTF_TARGET_ARRAY_BUFFER);
     const uint32_t indexView = appendView(model, s.indices, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
 
-    const int position = appendAccessor(model, positionView, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                                        s.positions.size());
+    const int position =
+        appendAccessor(model, positionView, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, s.positions.size());
     glm::vec3 boxLo(std::numeric_limits<float>::max()), boxHi(-std::numeric_limits<float>::max());
     for (const glm::vec3& p : s.positions) boxLo = glm::min(boxLo, p), boxHi = glm::max(boxHi, p);
     model.accessors[position].minValues = {boxLo.x, boxLo.y, boxLo.z};
     model.accessors[position].maxValues = {boxHi.x, boxHi.y, boxHi.z};
     const int colour =
         appendAccessor(model, colourView, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, colours.size());
-    const int index = appendAccessor(model, indexView, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR,
-                                     s.indices.size());
+    const int index =
+        appendAccessor(model, indexView, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, s.indices.size());
 
     tinygltf::Primitive primitive;
     primitive.attributes["POSITION"] = position;

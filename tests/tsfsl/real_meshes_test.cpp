@@ -33,9 +33,7 @@ const Mesh& hotRoomDual() {
     return mesh;
 }
 
-TEST(RealMeshes, HotRoomDualTraversalMatchesTheMeshModel) {
-    expectConsistentWholeAndBricked(hotRoomDual(), 4000);
-}
+TEST(RealMeshes, HotRoomDualTraversalMatchesTheMeshModel) { expectConsistentWholeAndBricked(hotRoomDual(), 4000); }
 
 TEST(RealMeshes, HotRoomDualStatisticsAgreeWithCheckMeshAndMeetTheMemoryTarget) {
     const Mesh& m = hotRoomDual();

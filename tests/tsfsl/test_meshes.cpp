@@ -53,11 +53,17 @@ Mesh hexBlock(uint32_t nx, uint32_t ny, uint32_t nz, double jitter, uint32_t see
                     std::array<uint32_t, 4> v;
                 };
                 const Candidate candidates[3] = {
-                    {j < ny && k < nz, cell(i - 1, j, k), cell(i, j, k),
+                    {j < ny && k < nz,
+                     cell(i - 1, j, k),
+                     cell(i, j, k),
                      {point(i, j, k), point(i, j + 1, k), point(i, j + 1, k + 1), point(i, j, k + 1)}},
-                    {i < nx && k < nz, cell(i, j - 1, k), cell(i, j, k),
+                    {i < nx && k < nz,
+                     cell(i, j - 1, k),
+                     cell(i, j, k),
                      {point(i, j, k), point(i, j, k + 1), point(i + 1, j, k + 1), point(i + 1, j, k)}},
-                    {i < nx && j < ny, cell(i, j, k - 1), cell(i, j, k),
+                    {i < nx && j < ny,
+                     cell(i, j, k - 1),
+                     cell(i, j, k),
                      {point(i, j, k), point(i + 1, j, k), point(i + 1, j + 1, k), point(i, j + 1, k)}},
                 };
                 for (Candidate c : candidates) {
@@ -172,7 +178,8 @@ void flipFaces(Mesh& mesh, const std::function<bool(uint32_t face)>& flip) {
     for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
         if (mesh.isBoundaryFace(f) || !flip(f)) continue;
         std::swap(mesh.owner[f], mesh.neighbour[f]);
-        std::reverse(mesh.faceVertices.begin() + mesh.faceOffsets[f], mesh.faceVertices.begin() + mesh.faceOffsets[f + 1]);
+        std::reverse(mesh.faceVertices.begin() + mesh.faceOffsets[f],
+                     mesh.faceVertices.begin() + mesh.faceOffsets[f + 1]);
     }
 }
 

@@ -84,7 +84,8 @@ void expectFaceGeometry(const Mesh& mesh, const FaceSequences& s, const PackedTs
         if (!g.fan) continue;
         ASSERT_GE(g.centroid, p.pointCount);
         ASSERT_LT(g.centroid, p.vertexCount());
-        const glm::dvec3 centroid(p.vertices[3 * g.centroid], p.vertices[3 * g.centroid + 1], p.vertices[3 * g.centroid + 2]);
+        const glm::dvec3 centroid(p.vertices[3 * g.centroid], p.vertices[3 * g.centroid + 1],
+                                  p.vertices[3 * g.centroid + 2]);
         EXPECT_NEAR(glm::distance(centroid, faceCentroid(mesh, f)), 0.0, 1e-5) << "face " << f;
         for (uint32_t v : g.ring) {
             const glm::dvec3 q(p.vertices[3 * v], p.vertices[3 * v + 1], p.vertices[3 * v + 2]);

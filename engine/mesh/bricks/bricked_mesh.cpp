@@ -15,7 +15,8 @@ Brick makeBrick(const Mesh& mesh, const CellFaces& cellFaces, const std::vector<
     sub.mesh.sourceName = mesh.sourceName + " (brick " + std::to_string(brickIndex) + ")";
     Brick brick;
     brick.box = box;
-    for (uint32_t c : cells) brick.maxCellDiameter = std::max(brick.maxCellDiameter, glm::length(cellBoxes[c].extent()));
+    for (uint32_t c : cells)
+        brick.maxCellDiameter = std::max(brick.maxCellDiameter, glm::length(cellBoxes[c].extent()));
     brick.tsfsl = tsfsl::buildTsfsl(sub.mesh);
     for (uint32_t f = 0; f < sub.mesh.faceCount(); ++f) {
         if (!sub.mesh.isBoundaryFace(f)) continue;
@@ -51,7 +52,8 @@ BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick) {
     const CellFaces cellFaces = CellFaces::build(mesh);
     result.tree = std::move(partition.tree);
     for (uint32_t leaf = 0; leaf < result.tree.leafCount(); ++leaf) {
-        result.bricks.push_back(makeBrick(mesh, cellFaces, cellBoxes, result.tree.leafBox(leaf), partition.leafCells[leaf], leaf));
+        result.bricks.push_back(
+            makeBrick(mesh, cellFaces, cellBoxes, result.tree.leafBox(leaf), partition.leafCells[leaf], leaf));
         partition.leafCells[leaf] = {};
     }
     return result;

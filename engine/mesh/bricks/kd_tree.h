@@ -18,11 +18,11 @@ struct KdNode {
     int axis = -1;       // -1 for a leaf
     double split = 0.0;  // children[0] holds coordinates below split on axis
     uint32_t children[2] = {0, 0};
-    uint32_t leaf = 0;   // leaf index (brick) when axis == -1
+    uint32_t leaf = 0;  // leaf index (brick) when axis == -1
 };
 
 struct KdTree {
-    std::vector<KdNode> nodes;       // nodes[0] is the root
+    std::vector<KdNode> nodes;        // nodes[0] is the root
     std::vector<uint32_t> leafNodes;  // leaf index -> node index
 
     uint32_t leafCount() const { return static_cast<uint32_t>(leafNodes.size()); }

@@ -44,7 +44,7 @@ void fillEmptySequence(const Mesh& mesh, const CellFaces& cellFaces, uint32_t em
         }
         if (bestFace < 0)
             throw MeshError(mesh.sourceName + ": cell " + std::to_string(current) +
-                                     " has no face it can take into its face sequence (is the cell closed?).");
+                            " has no face it can take into its face sequence (is the cell closed?).");
         const uint32_t f = static_cast<uint32_t>(bestFace);
         const int32_t neighbour = s.frontCell[f];
         s.frontCell[f] = static_cast<int32_t>(current);

@@ -43,18 +43,17 @@ void layOutAddresses(const Mesh& mesh, const FaceSequences& s, PackedTsfsl& p) {
         for (uint32_t k = s.offsets[c]; k < s.offsets[c + 1]; ++k) {
             const uint32_t f = s.faces[k];
             const uint32_t n = mesh.faceSize(f);
-            if (n > kMaxPlainVertices && n > kMaxFanRing)
+            if (n > kMaxFanRing)
                 throw MeshError(mesh.sourceName + ": face " + std::to_string(f) + " has " + std::to_string(n) +
-                                         " vertices; the packed TSFSL layout holds at most " +
-                                         std::to_string(kMaxFanRing) + ".");
+                                " vertices; the packed TSFSL layout holds at most " + std::to_string(kMaxFanRing) +
+                                ".");
             p.faceAddress[f] = static_cast<uint32_t>(cursor);
             cursor += 1 + dataSize(n);
         }
         cursor += 2;  // terminator and cell index
         if (cursor > kMaxAddress)
-            throw MeshError(mesh.sourceName + ": the TSFSL array needs more than " +
-                                     std::to_string(kMaxAddress) +
-                                     " words, beyond the 24-bit link range; use smaller bricks.");
+            throw MeshError(mesh.sourceName + ": the TSFSL array needs more than " + std::to_string(kMaxAddress) +
+                            " words, beyond the 24-bit link range; use smaller bricks.");
     }
     p.words.assign(cursor, 0);
 }
