@@ -14,8 +14,11 @@
 //              2 prisms per hex for z < 1/2, 6 tetrahedra per hex above. Faces stay conforming.
 //   nx, ny, nz, perturbation, seed, sx, sy, sz   as for hexbox (default 12, 12, 12, 0.2, 1)
 // gen:poly     general polyhedra: agglomerates of neighbouring cells of a fine perturbed hex
-//              grid (non-convex, many faces); the fine faces between two agglomerates are
-//              merged into one non-planar polygon where they form a single disk.
+//              grid (non-convex, ~18 faces per cell at fine=8); the fine faces between two
+//              agglomerates are merged into non-planar polygons: each polygon is a disk of fine
+//              faces grown as far as it stays nearly flat (at most one right-angled fold) and
+//              its fan around the centroid does not fold over. Topology passes checkMesh; the
+//              cells are far from convex (checkMesh's geometric quality checks fail, on purpose).
 //   cells           target cell count (default 20000; the result is within a few percent)
 //   fine            fine hex cells per polyhedron (default 8, 2..64)
 //   max_face_vertices  largest merged face (default 32, 4..60); larger patches stay split

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <queue>
 
 #include "mesh/generators/box_grid.h"
 #include "mesh/mesh_error.h"
@@ -37,18 +36,15 @@ std::array<uint32_t, 6> fineNeighbours(const BoxGrid& g, uint32_t c) {
 }
 
 // Grows `target` regions from random seeds at once, by shortest paths over randomly
-// weighted fine faces, so regions are connected, of similar size and irregular in shape.
+// weighted fine faces (integer weights 3..16, so a ring of buckets replaces a heap), so
+// regions are connected, of similar size and irregular in shape.
 Agglomeration grow(const BoxGrid& g, uint32_t target, uint64_t seed) {
+    constexpr uint32_t kMinWeight = 3, kWeightSpan = 14, kBuckets = kMinWeight + kWeightSpan;
     const uint32_t n = uint32_t(g.cellCount());
     Agglomeration a;
     a.label.assign(n, kUnset);
-    std::vector<float> best(n, INFINITY);
-    struct Item {
-        float distance;
-        uint32_t cell, label;
-        bool operator>(const Item& o) const { return distance > o.distance || (distance == o.distance && cell > o.cell); }
-    };
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> frontier;
+    std::vector<uint32_t> best(n, UINT32_MAX);
+    std::array<std::vector<std::pair<uint32_t, uint32_t>>, kBuckets> buckets;  // (cell, region) by distance mod kBuckets
     {
         // The first `target` entries of a partial Fisher-Yates shuffle are the seeds.
         std::vector<uint32_t> order(n);
@@ -56,26 +52,32 @@ Agglomeration grow(const BoxGrid& g, uint32_t target, uint64_t seed) {
         for (uint32_t s = 0; s < target; ++s) {
             const uint32_t pick = s + uint32_t(unitRandom(seed, s) * double(n - s));
             std::swap(order[s], order[std::min(pick, n - 1)]);
-            best[order[s]] = 0.0f;
-            frontier.push({0.0f, order[s], s});
+            best[order[s]] = 0;
+            buckets[0].push_back({order[s], s});
         }
     }
-    while (!frontier.empty()) {
-        const Item item = frontier.top();
-        frontier.pop();
-        if (a.label[item.cell] != kUnset) continue;
-        a.label[item.cell] = item.label;
-        const auto nbs = fineNeighbours(g, item.cell);
-        for (uint32_t d = 0; d < 6; ++d) {
-            const uint32_t nb = nbs[d];
-            if (nb == kUnset || a.label[nb] != kUnset) continue;
-            const uint64_t faceKey = uint64_t(std::min(item.cell, nb)) * 3 + d / 2;
-            const float distance = item.distance + float(0.3 + 1.4 * unitRandom(seed ^ 0xA5A5A5A5ull, faceKey));
-            if (distance < best[nb]) {
-                best[nb] = distance;
-                frontier.push({distance, nb, item.label});
+    size_t pending = target;
+    for (uint32_t distance = 0; pending; ++distance) {
+        auto& bucket = buckets[distance % kBuckets];
+        for (size_t b = 0; b < bucket.size(); ++b) {
+            const auto [cell, region] = bucket[b];
+            --pending;
+            if (a.label[cell] != kUnset || best[cell] != distance) continue;
+            a.label[cell] = region;
+            const auto nbs = fineNeighbours(g, cell);
+            for (uint32_t d = 0; d < 6; ++d) {
+                const uint32_t nb = nbs[d];
+                if (nb == kUnset || a.label[nb] != kUnset) continue;
+                const uint64_t faceKey = uint64_t(std::min(cell, nb)) * 3 + d / 2;
+                const uint32_t next = distance + kMinWeight + uint32_t(kWeightSpan * unitRandom(seed ^ 0xA5A5A5A5ull, faceKey));
+                if (next < best[nb]) {
+                    best[nb] = next;
+                    buckets[next % kBuckets].push_back({nb, region});
+                    ++pending;
+                }
             }
         }
+        bucket.clear();
     }
     a.count = target;
     return a;

@@ -178,6 +178,16 @@ void writeOpenFoamMesh(const Mesh& input, const fs::path& caseDir, const FoamWri
                       "writeCompression off;\ntimeFormat general;\ntimePrecision 6;\nrunTimeModifiable false;\n";
         out.save(caseDir / "system" / "controlDict", false);
     }
+    {  // what OpenFOAM's utilities (checkMesh, foamFormatConvert) insist on finding
+        FoamOutput schemes(FoamWriteOptions{FoamFormat::Ascii, false}, "dictionary", "system", "fvSchemes");
+        schemes.text() << "ddtSchemes { default Euler; }\ngradSchemes { default Gauss linear; }\ndivSchemes { default none; }\n"
+                          "laplacianSchemes { default Gauss linear corrected; }\ninterpolationSchemes { default linear; }\n"
+                          "snGradSchemes { default corrected; }\n";
+        schemes.save(caseDir / "system" / "fvSchemes", false);
+        FoamOutput solution(FoamWriteOptions{FoamFormat::Ascii, false}, "dictionary", "system", "fvSolution");
+        solution.text() << "solvers { }\n";
+        solution.save(caseDir / "system" / "fvSolution", false);
+    }
 }
 
 void writeOpenFoamField(const Mesh& input, const fs::path& caseDir, const FieldData& field, const FoamWriteOptions& options) {

@@ -22,8 +22,9 @@ struct FoamWriteOptions {
 // numbers, so cell fields stay valid. Fields are not carried over.
 Mesh toOpenFoamOrder(const Mesh& mesh);
 
-// Writes caseDir/constant/polyMesh/{points,faces,owner,neighbour,boundary} and an empty
-// caseDir/system/controlDict; the mesh is put into OpenFOAM order first.
+// Writes caseDir/constant/polyMesh/{points,faces,owner,neighbour,boundary} and the minimal
+// system/{controlDict,fvSchemes,fvSolution} OpenFOAM's utilities need; the mesh is put into
+// OpenFOAM order first.
 void writeOpenFoamMesh(const Mesh& mesh, const std::filesystem::path& caseDir, const FoamWriteOptions& options);
 
 // Writes a cell field as caseDir/<time>/<name> (volScalarField or volVectorField) with

@@ -1,0 +1,82 @@
+// Interoperability with OpenFOAM's own tools (Debian's openfoam package); skipped where the
+// tools are not installed.
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "mesh/generators/generate.h"
+#include "mesh/openfoam/openfoam_reader.h"
+#include "mesh/openfoam/openfoam_writer.h"
+#include "mesh_test_support.h"
+
+namespace facetray::mesh {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kOpenFoamEnvironment = "/usr/share/openfoam/etc/bashrc";
+
+// Runs an OpenFOAM utility in caseDir, its output in caseDir/log.<utility>; true on exit status 0.
+bool runUtility(const fs::path& caseDir, const std::string& utility) {
+    const std::string command = "bash -c 'source " + std::string(kOpenFoamEnvironment) + " >/dev/null 2>&1; cd \"" + caseDir.string() +
+                                "\" && " + utility + " > log." + utility.substr(0, utility.find(' ')) + " 2>&1'";
+    return std::system(command.c_str()) == 0;
+}
+
+class OpenFoamTools : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!fs::exists(kOpenFoamEnvironment)) GTEST_SKIP() << "OpenFOAM is not installed (Debian package openfoam)";
+    }
+};
+
+// foamFormatConvert rewrites the real case in binary (faceCompactList, binary fields); the
+// reader gets the same topology, the same fields bit for bit, and points within an ulp
+// (OpenFOAM's own ASCII parsing rounds a few of them differently).
+TEST_F(OpenFoamTools, ReadsWhatFoamFormatConvertWrites) {
+    const fs::path dir = testing::scratchFolder("foamFormatConvert");
+    testing::copyPolyMesh(testing::hotRoomDual(), dir);
+    fs::copy(testing::hotRoomDual() / "system", dir / "system");
+    fs::copy(testing::hotRoomDual() / "500", dir / "500");
+    for (const auto& entry : fs::recursive_directory_iterator(dir))
+        fs::permissions(entry.path(), fs::perms::owner_write, fs::perm_options::add);
+    std::string control = testing::readText(dir / "system/controlDict");
+    const size_t format = control.find("writeFormat");
+    ASSERT_NE(format, std::string::npos);
+    control.replace(format, control.find(';', format) - format, "writeFormat binary");
+    testing::writeText(dir / "system/controlDict", control);
+    ASSERT_TRUE(runUtility(dir, "foamFormatConvert")) << testing::readText(dir / "log.foamFormatConvert");
+    ASSERT_NE(testing::readText(dir / "constant/polyMesh/faces").find("faceCompactList"), std::string::npos);
+    ASSERT_NE(testing::readText(dir / "500/T").find("format      binary"), std::string::npos);
+
+    const Mesh original = readOpenFoamCase(testing::hotRoomDual());
+    const Mesh converted = readOpenFoamCase(dir);
+    testing::expectSameMesh(original, converted, 1e-15);
+    for (const char* field : {"T", "U", "p", "k"})
+        EXPECT_EQ(converted.fields.load(converted, field, "500").values, original.fields.load(original, field, "500").values) << field;
+}
+
+// checkMesh finds no topological problem in what the generators make, and counts the same
+// cell types.
+TEST_F(OpenFoamTools, CheckMeshAcceptsTheGeneratorsTopology) {
+    for (const char* spec : {"gen:hexbox?nx=5&ny=4&nz=3", "gen:mixed?nx=8&ny=3&nz=8", "gen:poly?cells=1500"}) {
+        const fs::path dir = testing::scratchFolder(std::string("checkMesh_") + (spec + 4));
+        writeOpenFoamMesh(generateMesh(spec), dir, {FoamFormat::Binary, false});
+        runUtility(dir, "checkMesh -allTopology");  // the exit status also counts geometric complaints
+        const std::string log = testing::readText(dir / "log.checkMesh");
+        const size_t topology = log.find("Checking topology...");
+        const size_t geometry = log.find("Checking geometry...");
+        ASSERT_NE(topology, std::string::npos) << log;
+        ASSERT_NE(geometry, std::string::npos) << log;
+        const std::string section = log.substr(topology, geometry - topology);
+        EXPECT_EQ(section.find("***"), std::string::npos) << spec << "\n" << section;
+        EXPECT_NE(section.find("Topological cell zip-up check OK."), std::string::npos) << spec << "\n" << section;
+        if (std::string(spec).starts_with("gen:mixed")) {
+            EXPECT_NE(log.find("hexahedra:     48"), std::string::npos) << log;
+            EXPECT_NE(log.find("tetrahedra:    312"), std::string::npos) << log;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace facetray::mesh
