@@ -45,6 +45,11 @@ void addPolyhedron(CellBuilder& builder, const VtkGrid& grid, size_t cell, const
     builder.addPolyhedron(faceOffsets, faceVertices);
 }
 
+// A .vtu or .vtk file holds one time step.
+const std::string kTime = "0";
+// A cell array named like a point array gets this suffix, so both stay reachable by name.
+const std::string kCellSuffix = "_cell";
+
 FieldCatalog makeCatalog(VtkGrid& grid, const std::string& sourceName) {
     auto stored = std::make_shared<std::vector<FieldData>>();
     FieldCatalog catalog;
@@ -52,23 +57,19 @@ FieldCatalog makeCatalog(VtkGrid& grid, const std::string& sourceName) {
         for (VtkArray& array : arrays) {
             // Only scalars and 3-vectors are fields; tensors and 2-component arrays are not shown.
             if (array.components != 1 && array.components != 3) continue;
-            FieldData data;
-            data.info = {array.name, location, array.components};
-            // A cell array named like a point array keeps both reachable by name.
-            if (catalog.find(data.info.name)) data.info.name += "_cell";
-            data.time = "0";
-            data.values.assign(array.values.begin(), array.values.end());
+            FieldInfo info{catalog.find(array.name) ? array.name + kCellSuffix : array.name, location, array.components};
+            std::vector<float> values(array.values.begin(), array.values.end());
             array.values = {};
-            catalog.fields.push_back(data.info);
-            stored->push_back(std::move(data));
+            catalog.fields.push_back(info);
+            stored->push_back(FieldData{std::move(info), kTime, std::move(values)});
         }
     };
     take(grid.pointArrays, FieldLocation::Point);
     take(grid.cellArrays, FieldLocation::Cell);
-    catalog.timeSteps = {"0"};
+    catalog.timeSteps = {kTime};
     catalog.loader = [stored, sourceName](const Mesh&, const FieldInfo& field, const std::string& time) {
         for (const FieldData& data : *stored)
-            if (data.info.name == field.name && time == "0") return data;
+            if (data.info.name == field.name && time == kTime) return data;
         throw MeshError(sourceName + ": has no field '" + field.name + "' at time '" + time + "'");
     };
     return catalog;
