@@ -16,6 +16,7 @@ using Command = std::function<void()>;
 Command addRenderCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
+Command addExportBoundaryCommand(CLI::App& app);
 
 // --data, --field, --time and --size, shared by render and bench.
 void addSceneOverrideOptions(CLI::App& command, job::SceneOverrides& overrides);

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     add(facetray::cli::addRenderCommand);
     add(facetray::cli::addBenchCommand);
     add(facetray::cli::addInfoCommand);
+    add(facetray::cli::addExportBoundaryCommand);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
