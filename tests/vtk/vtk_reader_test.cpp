@@ -271,6 +271,32 @@ TEST(LegacyVtkErrors, HandWrittenFileReads) {
     EXPECT_NEAR(cellVolumes(poly)[0], 1.0 / 6.0, 1e-12);
 }
 
+// The less common attribute sections: read (tensors and colour tables skipped), in order.
+TEST(LegacyVtkErrors, EveryAttributeSectionReads) {
+    const std::string tail =
+        "FIELD FieldData 1\nTIME 1 1 double\n2.5\n"  // data set field data: not a field
+        "POINT_DATA 4\n"
+        "SCALARS twoComponents float 2\n0 1 2 3 4 5 6 7\n"  // no LOOKUP_TABLE line
+        "NORMALS n float\n1 0 0 0 1 0 0 0 1 1 1 1\n"
+        "METADATA\nINFORMATION 0\n\n"
+        "TENSORS stress double\n"
+        "1 2 3 4 5 6 7 8 9\n1 2 3 4 5 6 7 8 9\n1 2 3 4 5 6 7 8 9\n1 2 3 4 5 6 7 8 9\n"
+        "GLOBAL_IDS ids vtktypeint64\n10 11 12 13\n"
+        "LOOKUP_TABLE colours 2\n0 0 0 1 1 1 1 1\n"
+        "CELL_DATA 1\n"
+        "COLOR_SCALARS rgb 3\n0.5 0.25 1\n"
+        "SCALARS ids int 1\nLOOKUP_TABLE default\n42\n";
+    const Mesh mesh = readLegacyVtk(writeFile("attributes.vtk", legacy("CELLS 1 5\n4 0 1 2 3\n", "CELL_TYPES 1\n10\n", tail)));
+    std::vector<std::string> names;
+    for (const FieldInfo& f : mesh.fields.fields) names.push_back(f.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"n", "ids", "rgb", "ids_cell"}));
+    EXPECT_EQ(mesh.fields.load(mesh, "n", "0").values[9], 1.0f);
+    EXPECT_EQ(mesh.fields.load(mesh, "ids", "0").values, (std::vector<float>{10, 11, 12, 13}));
+    EXPECT_EQ(mesh.fields.load(mesh, "rgb", "0").values, (std::vector<float>{0.5f, 0.25f, 1.0f}));
+    EXPECT_EQ(mesh.fields.load(mesh, "ids_cell", "0").values, std::vector<float>{42});
+    EXPECT_EQ(mesh.fields.find("ids_cell")->location, FieldLocation::Cell);
+}
+
 TEST(LegacyVtkErrors, EachProblemIsNamed) {
     expectError(writeFile("garbage.vtk", "\x7f\x45LF garbage"), "line 1: is not a legacy VTK file");
     expectError(writeFile("truncated.vtk", legacy("CELLS 1 5\n4 0 1\n", "")), "line 8: the file ends after 3 of the 5 values of CELLS");
