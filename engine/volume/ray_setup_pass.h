@@ -1,0 +1,72 @@
+// Brick ray setup on the GPU (thesis §2.4.2.2): per brick and depth layer, the frame-graph
+// passes that find where each pixel's ray enters the brick's submesh boundary. The result
+// equals referenceRaySetup (ray_setup_reference.h) pixel for pixel:
+//   entry_face   r32ui  face reference (address | flag bit 30), 0xFFFFFFFF: no entry
+//   entry_depth  r32ui  floatBitsToUint(t) of that entry, 0xFFFFFFFF: no entry
+// A layer after the first starts each pixel where the previous layer's traversal left the
+// submesh: its exit_depth image (floatBitsToUint(t), 0xFFFFFFFF: pixel done).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include <glm/glm.hpp>
+
+#include "gpu/compute_pipeline.h"
+#include "gpu/memory.h"
+#include "graph/frame_graph.h"
+#include "scene/camera.h"
+#include "volume/ray_setup_reference.h"
+
+namespace facetray::volume {
+
+// Push constants of ray_setup_depth.comp and ray_setup_face.comp (shaders/include/ray_setup.glsl).
+struct RaySetupPush {
+    scene::PackedCamera camera;
+    glm::uvec4 sizes;  // image width, image height, boundary face count, 0
+    glm::ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
+};
+static_assert(sizeof(RaySetupPush) == 112);
+
+class RaySetupPipelines {
+public:
+    explicit RaySetupPipelines(gpu::Context& context);
+    const gpu::ComputePipeline& clear() const { return clear_; }
+    const gpu::ComputePipeline& depth() const { return depth_; }
+    const gpu::ComputePipeline& face() const { return face_; }
+
+private:
+    gpu::ComputePipeline clear_;
+    gpu::ComputePipeline depth_;
+    gpu::ComputePipeline face_;
+};
+
+// A brick's device arrays (docs/tsfsl-layout.md), owned by the caller.
+struct RaySetupBrick {
+    const gpu::Buffer& words;
+    const gpu::Buffer& vertices;
+    const gpu::Buffer& boundaryFaces;
+    uint32_t boundaryFaceCount;
+};
+
+struct RaySetupView {
+    scene::PackedCamera camera;
+    uint32_t width, height;
+    // Only these pixels are set up, the rest stay "no entry" (projectedBoxRect limits a
+    // brick to its screen box); none: the whole image.
+    std::optional<PixelRect> rect;
+};
+
+struct RaySetupImages {
+    graph::ResourceHandle entryFace;
+    graph::ResourceHandle entryDepth;
+};
+
+// Adds "ray_setup_clear", "ray_setup_depth" and "ray_setup_face" for one brick and layer.
+// previousExitDepth: the exit_depth image of the previous layer's traversal; an invalid
+// handle for layer 0 (every pixel then starts at t = 0). Returns the two new images
+// (transients of the graph: mark them as outputs or read them in a later pass).
+RaySetupImages addRaySetup(graph::FrameGraph& graph, const RaySetupPipelines& pipelines, const RaySetupBrick& brick,
+                           const RaySetupView& view, graph::ResourceHandle previousExitDepth);
+
+}  // namespace facetray::volume

@@ -1,0 +1,146 @@
+#include "volume/ray_setup_reference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "mesh/tsfsl/layout.h"
+#include "mesh/tsfsl/traversal.h"
+#include "volume/ray_face_intersection.h"
+
+namespace facetray::volume {
+
+namespace {
+
+// Outward rounding slack in pixels, so projection rounding never drops a pixel centre.
+constexpr float kPixelMargin = 0.01f;
+// A point this close to the eye plane (relative to its distance) projects too far out to
+// bound; the triangle then gets the whole image.
+constexpr float kEyePlaneTolerance = 1e-6f;
+
+glm::vec3 vertexAt(const mesh::tsfsl::PackedTsfsl& tsfsl, uint32_t index, size_t entry) {
+    if (index >= tsfsl.vertexCount())
+        throw std::runtime_error("ray setup: boundary entry " + std::to_string(entry) + " names vertex " +
+                                 std::to_string(index) + " of a brick with " + std::to_string(tsfsl.vertexCount()) +
+                                 " vertices");
+    return {tsfsl.vertices[3 * size_t(index)], tsfsl.vertices[3 * size_t(index) + 1],
+            tsfsl.vertices[3 * size_t(index) + 2]};
+}
+
+}  // namespace
+
+std::vector<BoundaryTriangle> boundaryTriangles(const mesh::bricks::Brick& brick) {
+    const mesh::tsfsl::PackedTsfsl& tsfsl = brick.tsfsl;
+    std::vector<BoundaryTriangle> triangles;
+    for (size_t e = 0; e < brick.boundaryFaces.size(); ++e) {
+        const uint32_t entry = brick.boundaryFaces[e];
+        const uint32_t address = entry & kFaceReferenceAddressMask;
+        if (address >= tsfsl.words.size() ||
+            address + 1 + mesh::tsfsl::sizeOf(tsfsl.words[address]) > tsfsl.words.size())
+            throw std::runtime_error("ray setup: boundary entry " + std::to_string(e) + " names face address " +
+                                     std::to_string(address) + " outside the brick's " +
+                                     std::to_string(tsfsl.words.size()) + " words");
+        const uint32_t reference = entryFaceReference(entry);
+        const mesh::tsfsl::FaceGeometry face = mesh::tsfsl::faceGeometry(tsfsl.words, address);
+        const size_t n = face.ring.size();
+        if (face.fan) {
+            const glm::vec3 centroid = vertexAt(tsfsl, face.centroid, e);
+            for (size_t i = 0; i < n; ++i)
+                triangles.push_back({centroid, vertexAt(tsfsl, face.ring[i], e),
+                                     vertexAt(tsfsl, face.ring[(i + 1) % n], e), reference});
+        } else {
+            // Triangle, or quad as (v0, v1, v2) + (v0, v2, v3).
+            const glm::vec3 v0 = vertexAt(tsfsl, face.ring[0], e);
+            for (size_t i = 1; i + 1 < n; ++i)
+                triangles.push_back({v0, vertexAt(tsfsl, face.ring[i], e), vertexAt(tsfsl, face.ring[i + 1], e),
+                                     reference});
+        }
+    }
+    return triangles;
+}
+
+PixelRect projectedPixelRect(const scene::PackedCamera& camera, uint32_t width, uint32_t height,
+                             std::span<const glm::vec3> points) {
+    const PixelRect whole{0, 0, int32_t(width) - 1, int32_t(height) - 1};
+    const bool orthographic = camera.eye.w != 0.0f;
+    const glm::vec3 eye(camera.eye), forward(camera.forward), corner(camera.corner);
+    const glm::vec3 dx(camera.pixel_dx), dy(camera.pixel_dy);
+    const float dxx = glm::dot(dx, dx), dyy = glm::dot(dy, dy);
+    float uMin = std::numeric_limits<float>::max(), vMin = uMin, uMax = -uMin, vMax = -uMin;
+    bool anyInFront = false, anyNearEyePlane = false;
+    for (const glm::vec3& p : points) {
+        const glm::vec3 q = p - eye;
+        const float depth = glm::dot(q, forward);
+        anyInFront = anyInFront || depth > 0.0f;
+        glm::vec3 onPlane = q - corner;  // orthographic: the offset from the top-left corner
+        if (!orthographic) {
+            if (depth <= kEyePlaneTolerance * glm::length(q)) {
+                anyNearEyePlane = true;
+                continue;
+            }
+            onPlane = q / depth - corner;  // perspective: on the image plane at distance 1
+        }
+        const float u = glm::dot(onPlane, dx) / dxx, v = glm::dot(onPlane, dy) / dyy;
+        uMin = std::min(uMin, u), uMax = std::max(uMax, u);
+        vMin = std::min(vMin, v), vMax = std::max(vMax, v);
+    }
+    if (!anyInFront) return {0, 0, -1, -1};
+    if (anyNearEyePlane) return whole;
+    // Pixel x has its centre at u = x + 0.5; clamp before converting so nothing overflows.
+    auto low = [](float c, uint32_t size) {
+        return int32_t(std::floor(std::clamp(c - 0.5f - kPixelMargin, -1.0f, float(size))));
+    };
+    auto high = [](float c, uint32_t size) {
+        return int32_t(std::ceil(std::clamp(c - 0.5f + kPixelMargin, -1.0f, float(size))));
+    };
+    return {std::max(low(uMin, width), 0), std::max(low(vMin, height), 0), std::min(high(uMax, width), whole.x1),
+            std::min(high(vMax, height), whole.y1)};
+}
+
+PixelRect projectedBoxRect(const scene::PackedCamera& camera, uint32_t width, uint32_t height, const mesh::Bounds& box) {
+    glm::vec3 corners[8];
+    for (int i = 0; i < 8; ++i)
+        corners[i] = glm::vec3((i & 1) ? box.hi.x : box.lo.x, (i & 2) ? box.hi.y : box.lo.y,
+                               (i & 4) ? box.hi.z : box.lo.z);
+    return projectedPixelRect(camera, width, height, corners);
+}
+
+RaySetupLayer referenceRaySetup(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera, uint32_t width,
+                                uint32_t height, std::span<const float> tMin) {
+    const size_t pixels = size_t(width) * height;
+    if (tMin.size() != pixels)
+        throw std::invalid_argument("referenceRaySetup: tMin holds " + std::to_string(tMin.size()) +
+                                    " values for a " + std::to_string(width) + "x" + std::to_string(height) +
+                                    " image");
+    constexpr float kNone = std::numeric_limits<float>::infinity();
+    RaySetupLayer layer{width, height, std::vector<uint32_t>(pixels, kNoFaceReference),
+                        std::vector<float>(pixels, kNone)};
+    std::vector<ShearedRay> rays;
+    rays.reserve(pixels);
+    for (uint32_t y = 0; y < height; ++y)
+        for (uint32_t x = 0; x < width; ++x) {
+            const scene::Ray ray = scene::packedCameraRay(camera, x, y);
+            rays.push_back(shearRay(ray.origin, ray.direction));
+        }
+    // Rasterise: each boundary triangle visits the pixels its projection may cover.
+    for (const BoundaryTriangle& tri : boundaryTriangles(brick)) {
+        const glm::vec3 points[3] = {tri.p0, tri.p1, tri.p2};
+        const PixelRect rect = projectedPixelRect(camera, width, height, points);
+        for (int32_t y = rect.y0; y <= rect.y1; ++y)
+            for (int32_t x = rect.x0; x <= rect.x1; ++x) {
+                const size_t i = size_t(y) * width + size_t(x);
+                if (!(tMin[i] < kNone)) continue;
+                float t;
+                if (!intersectAlongNormal(rays[i], tri.p0, tri.p1, tri.p2, t) || !(t > tMin[i])) continue;
+                if (t < layer.entryT[i] || (t == layer.entryT[i] && tri.faceReference < layer.entryFace[i])) {
+                    layer.entryT[i] = t;
+                    layer.entryFace[i] = tri.faceReference;
+                }
+            }
+    }
+    return layer;
+}
+
+}  // namespace facetray::volume

@@ -1,0 +1,74 @@
+// Brick ray setup (thesis §2.4.2.2), plain C++: for every pixel, the submesh boundary face
+// where the pixel's ray enters one brick's submesh, per depth layer. The GPU passes in
+// ray_setup_pass.h compute the same images; this is their specification.
+//
+// A ray enters through a boundary entry face where it moves along the face's stored normal
+// (docs/tsfsl-layout.md: the normal of a boundary entry points into the submesh). Per pixel
+// the result is the nearest such hit with t > tMin(pixel): layer 0 uses tMin = 0, each later
+// layer the t where the previous layer's traversal left the submesh, so non-convex
+// submeshes are entered once per layer (depth peeling). Equal t: the smaller face
+// reference wins. Triangles are tested with ray_face_intersection.h (watertight), quads as
+// (v0,v1,v2) + (v0,v2,v3), fans as (centroid, v(i), v(i+1)).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/bricks/bricked_mesh.h"
+#include "scene/camera.h"
+
+namespace facetray::volume {
+
+// A face reference: header address (bits 0-23) and flag (bit 30, 1: the cell in front).
+inline constexpr uint32_t kNoFaceReference = 0xFFFFFFFFu;
+inline constexpr uint32_t kFaceReferenceAddressMask = 0x00FFFFFFu;
+inline constexpr uint32_t kFaceReferenceFlagBit = 1u << 30;
+
+// The face reference a ray entering through a boundaryFaces entry starts with (the
+// entry without its on-mesh-boundary bit).
+constexpr uint32_t entryFaceReference(uint32_t boundaryEntry) {
+    return boundaryEntry & (kFaceReferenceAddressMask | kFaceReferenceFlagBit);
+}
+
+struct RaySetupLayer {
+    uint32_t width, height;
+    std::vector<uint32_t> entryFace;  // per pixel, row-major from the top; kNoFaceReference: no entry
+    std::vector<float> entryT;        // t along the unit-direction camera ray; +infinity: no entry
+};
+
+// Per pixel, row-major from the top: tMin[i] is where this layer starts (+infinity: skip).
+// Throws std::invalid_argument when tMin does not hold width * height values, and
+// std::runtime_error when a boundary entry or face names a word or vertex outside the brick.
+RaySetupLayer referenceRaySetup(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera, uint32_t width,
+                                uint32_t height, std::span<const float> tMin);
+
+// One triangle of a boundary entry face, in the stored orientation (normal into the submesh).
+struct BoundaryTriangle {
+    glm::vec3 p0, p1, p2;
+    uint32_t faceReference;
+};
+
+// The triangulated submesh boundary of a brick, extracted from its TSFSL words, in
+// boundaryFaces order. Throws std::runtime_error as referenceRaySetup.
+std::vector<BoundaryTriangle> boundaryTriangles(const mesh::bricks::Brick& brick);
+
+// Inclusive pixel ranges x0..x1, y0..y1; empty when x0 > x1 or y0 > y1.
+struct PixelRect {
+    int32_t x0, y0, x1, y1;
+    bool empty() const { return x0 > x1 || y0 > y1; }
+};
+
+// The pixels whose centre rays can hit the convex hull of `points` with t > 0: the bounding
+// box of their projections, rounded outwards, clamped to the image. The whole image when a
+// point lies on or behind the eye plane while another lies in front; empty when all lie
+// behind. shaders/include/ray_setup.glsl (projectedTriangleRect) does the same for three points.
+PixelRect projectedPixelRect(const scene::PackedCamera& camera, uint32_t width, uint32_t height,
+                             std::span<const glm::vec3> points);
+
+// The pixels a brick box covers on screen (to limit a brick's passes to them).
+PixelRect projectedBoxRect(const scene::PackedCamera& camera, uint32_t width, uint32_t height, const mesh::Bounds& box);
+
+}  // namespace facetray::volume

@@ -1,0 +1,16 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Ray setup, second dispatch: the same hits again; among those at the pixel's nearest t
+// the smallest face reference wins, so ties (shared edges) resolve deterministically.
+// Bindings 0-3: see ray_setup.glsl.
+//   binding 4  storage image  r32ui entry depth, as ray_setup_depth.comp left it (read only)
+//   binding 5  storage image  r32ui entry face, cleared to 0xFFFFFFFF, atomically lowered
+
+#include "ray_setup.glsl"
+
+layout(set = 0, binding = 4, r32ui) uniform readonly uimage2D entryDepth;
+layout(set = 0, binding = 5, r32ui) uniform coherent uimage2D entryFace;
+
+void recordHit(ivec2 pixel, uint tBits, uint faceReference) {
+    if (imageLoad(entryDepth, pixel).r == tBits) imageAtomicMin(entryFace, pixel, faceReference);
+}

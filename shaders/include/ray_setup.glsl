@@ -1,0 +1,121 @@
+// Brick ray setup on the GPU: a compute "rasteriser" over the submesh boundary, as the
+// C++ reference engine/volume/ray_setup_reference.cpp (read the rules there). One
+// invocation per boundaryFaces entry fetches its face record from the TSFSL words,
+// splits it into triangles (quads as (v0,v1,v2)+(v0,v2,v3), fans around the centroid),
+// bounds each triangle's projection and tests the ray of every pixel centre inside.
+// The including shader defines recordHit(), which receives every entering hit with
+// t > the pixel's start depth.
+//
+// Descriptor set 0, shared by ray_setup_depth.comp and ray_setup_face.comp:
+//   binding 0  storage buffer  uint words[]          the brick's TSFSL array
+//   binding 1  storage buffer  float vertices[]      x, y, z per vertex, tightly packed
+//   binding 2  storage buffer  uint boundaryFaces[]  the brick's boundary entries
+//   binding 3  storage image   r32ui start depth     floatBitsToUint(tMin); 0xFFFFFFFF: skip
+//   push constants             RaySetupPush (engine/volume/ray_setup_pass.h, 112 bytes)
+// Local size 64; dispatch ceil(boundary faces / 64) groups.
+#ifndef FACETRAY_RAY_SETUP_GLSL
+#define FACETRAY_RAY_SETUP_GLSL
+
+#include "camera.glsl"
+#include "ray_face_intersection.glsl"
+
+layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
+
+layout(push_constant, std430) uniform RaySetupPush {
+    PackedCamera camera;
+    uvec4 sizes;  // image width, image height, boundary face count, 0
+    ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
+} setup;
+
+layout(std430, set = 0, binding = 0) readonly buffer Words { uint words[]; };
+layout(std430, set = 0, binding = 1) readonly buffer Vertices { float vertices[]; };
+layout(std430, set = 0, binding = 2) readonly buffer BoundaryFaces { uint boundaryFaces[]; };
+layout(set = 0, binding = 3, r32ui) uniform readonly uimage2D startDepth;
+
+const uint NO_FACE = 0xFFFFFFFFu;
+const uint ADDRESS_MASK = 0x00FFFFFFu;
+const uint FLAG_BIT = 0x40000000u;
+const uint MAX_PLAIN_VERTICES = 4u;
+const float PIXEL_MARGIN = 0.01;
+const float EYE_PLANE_TOLERANCE = 1e-6;
+
+void recordHit(ivec2 pixel, uint tBits, uint faceReference);
+
+vec3 vertexAt(uint index) {
+    return vec3(vertices[3u * index], vertices[3u * index + 1u], vertices[3u * index + 2u]);
+}
+
+// projectedPixelRect of ray_setup_reference.cpp for one triangle: x0, y0, x1, y1.
+ivec4 projectedTriangleRect(vec3 p[3]) {
+    const ivec4 whole = ivec4(0, 0, int(setup.sizes.x) - 1, int(setup.sizes.y) - 1);
+    const bool orthographic = setup.camera.eye.w != 0.0;
+    const vec3 dx = setup.camera.pixel_dx.xyz, dy = setup.camera.pixel_dy.xyz;
+    const float dxx = dot(dx, dx), dyy = dot(dy, dy);
+    vec2 lo = vec2(3.0e38), hi = vec2(-3.0e38);
+    bool anyInFront = false, anyNearEyePlane = false;
+    for (int k = 0; k < 3; ++k) {
+        const vec3 q = p[k] - setup.camera.eye.xyz;
+        const float depth = dot(q, setup.camera.forward.xyz);
+        anyInFront = anyInFront || depth > 0.0;
+        vec3 onPlane = q - setup.camera.corner.xyz;
+        if (!orthographic) {
+            if (depth <= EYE_PLANE_TOLERANCE * length(q)) {
+                anyNearEyePlane = true;
+                continue;
+            }
+            onPlane = q / depth - setup.camera.corner.xyz;
+        }
+        const vec2 uv = vec2(dot(onPlane, dx) / dxx, dot(onPlane, dy) / dyy);
+        lo = min(lo, uv);
+        hi = max(hi, uv);
+    }
+    if (!anyInFront) return ivec4(0, 0, -1, -1);
+    if (anyNearEyePlane) return whole;
+    const vec2 size = vec2(setup.sizes.xy);
+    const ivec2 first = ivec2(floor(clamp(lo - 0.5 - PIXEL_MARGIN, vec2(-1.0), size)));
+    const ivec2 last = ivec2(ceil(clamp(hi - 0.5 + PIXEL_MARGIN, vec2(-1.0), size)));
+    return ivec4(max(first, whole.xy), min(last, whole.zw));
+}
+
+void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference) {
+    const vec3 p[3] = vec3[3](p0, p1, p2);
+    const ivec4 tri = projectedTriangleRect(p);
+    const ivec4 r = ivec4(max(tri.xy, setup.rect.xy), min(tri.zw, setup.rect.zw));
+    for (int y = r.y; y <= r.w; ++y)
+        for (int x = r.x; x <= r.z; ++x) {
+            const ivec2 pixel = ivec2(x, y);
+            const uint start = imageLoad(startDepth, pixel).r;
+            if (start == NO_FACE) continue;
+            const Ray ray = cameraRay(setup.camera, uvec2(pixel));
+            float t;
+            if (!intersectAlongNormal(shearRay(ray.origin, ray.direction), p0, p1, p2, t)) continue;
+            if (!(t > uintBitsToFloat(start))) continue;
+            recordHit(pixel, floatBitsToUint(t), faceReference);
+        }
+}
+
+void rasteriseBoundaryFace(uint entryIndex) {
+    const uint entry = boundaryFaces[entryIndex];
+    const uint address = entry & ADDRESS_MASK;
+    const uint faceReference = entry & (ADDRESS_MASK | FLAG_BIT);
+    const uint size = (words[address] >> 24) & 0x3Fu;
+    if (size > MAX_PLAIN_VERTICES) {
+        // Fan: centroid, radius^2 (not needed here: the projected box culls), ring.
+        const vec3 middle = vertexAt(words[address + 1u]);
+        const uint ring = address + 3u, n = size - 2u;
+        for (uint i = 0u; i < n; ++i)
+            rasteriseTriangle(middle, vertexAt(words[ring + i]), vertexAt(words[ring + (i + 1u) % n]),
+                              faceReference);
+    } else {
+        const vec3 v0 = vertexAt(words[address + 1u]);
+        for (uint i = 1u; i + 1u < size; ++i)
+            rasteriseTriangle(v0, vertexAt(words[address + 1u + i]), vertexAt(words[address + 2u + i]),
+                              faceReference);
+    }
+}
+
+void main() {
+    if (gl_GlobalInvocationID.x < setup.sizes.z) rasteriseBoundaryFace(gl_GlobalInvocationID.x);
+}
+
+#endif

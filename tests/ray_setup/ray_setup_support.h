@@ -1,0 +1,53 @@
+// Meshes, cameras and brute-force answers for the ray setup tests.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/bricks/bricked_mesh.h"
+#include "mesh/mesh.h"
+#include "scene/camera.h"
+#include "volume/ray_setup_reference.h"
+
+namespace facetray::ray_setup_test {
+
+inline constexpr uint32_t kImageSize = 64;
+
+// Unit hexahedra on the cells (i, j, k) of a dims grid for which occupied() holds, faces
+// matched, boundary faces outward (so a non-convex block when cells are left out).
+mesh::Mesh voxelMesh(glm::uvec3 dims, const std::function<bool(glm::uvec3)>& occupied);
+
+// The whole mesh as one brick.
+mesh::bricks::Brick wholeMeshBrick(const mesh::Mesh& mesh);
+
+// A camera looking along `direction` at the box, framing it (frameBounds).
+scene::Camera viewOf(const mesh::Bounds& box, glm::vec3 direction, scene::Projection projection);
+
+// Every boundary triangle against every pixel, no projection bounds: what the rasterising
+// reference must equal.
+volume::RaySetupLayer bruteForceRaySetup(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera,
+                                         uint32_t width, uint32_t height, std::span<const float> tMin);
+
+// Per pixel, where the ray leaves the submesh after the layer's entry: the nearest boundary
+// face crossed against its normal beyond entryT; +infinity where the layer has no entry
+// (the next layer's tMin: those pixels are done).
+std::vector<float> submeshExit(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera,
+                               const volume::RaySetupLayer& layer);
+
+// tMin on every n-th pixel only (+infinity elsewhere), to keep brute force on big bricks short.
+std::vector<float> everyNthPixel(std::span<const float> tMin, uint32_t n);
+
+// The t at which the ray of pixel (x, y) crosses face `faceReference` of the brick along its
+// normal, beyond tMin (+infinity if it does not).
+float faceEntryT(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera, uint32_t x, uint32_t y,
+                 uint32_t faceReference, float tMin);
+
+// Ray parameters [near, far] where the ray of pixel (x, y) is inside the box shrunk
+// (margin < 0) or grown (margin > 0) by `margin`, in double precision; false if it misses.
+bool rayHitsBox(const scene::PackedCamera& camera, uint32_t x, uint32_t y, const mesh::Bounds& box, double margin);
+
+}  // namespace facetray::ray_setup_test
