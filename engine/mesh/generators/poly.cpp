@@ -389,7 +389,7 @@ Mesh generatePoly(GeneratorSpec& spec) {
     splitComponents(grid, agglomeration);
 
     const FineFaces fineFaces(grid);
-    const std::vector<Interface> interfaces = collectInterfaces(grid, fineFaces, agglomeration);
+    std::vector<Interface> interfaces = collectInterfaces(grid, fineFaces, agglomeration);
     std::vector<glm::dvec3> finePoints = grid.points();
 
     Mesh mesh;
@@ -409,6 +409,7 @@ Mesh generatePoly(GeneratorSpec& spec) {
         const int32_t neighbour = other >= kBoundaryCode ? kNoCell : int32_t(other);
         merger.merge(quads, [&](const uint32_t* v, uint32_t count) { target.addFace(v, count, owner, neighbour); });
     });
+    interfaces = {};
     for (int side = 0; side < 6; ++side) {
         mesh.patches.push_back({kBoxPatchNames[side], "patch", mesh.faceCount(), sides[side].faceCount()});
         for (uint32_t f = 0; f < sides[side].faceCount(); ++f)
@@ -422,9 +423,10 @@ Mesh generatePoly(GeneratorSpec& spec) {
     uint32_t used = 0;
     for (uint32_t& r : remap)
         if (r != kUnset) r = used++;
-    mesh.points.resize(used);
-    for (size_t p = 0; p < finePoints.size(); ++p)
-        if (remap[p] != kUnset) mesh.points[remap[p]] = finePoints[p];
+    for (size_t p = 0; p < finePoints.size(); ++p)  // in place: remap[p] <= p
+        if (remap[p] != kUnset) finePoints[remap[p]] = finePoints[p];
+    finePoints.resize(used);
+    mesh.points = std::move(finePoints);
     for (uint32_t& v : mesh.faceVertices) v = remap[v];
     return mesh;
 }
