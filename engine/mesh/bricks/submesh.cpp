@@ -15,6 +15,15 @@ Submesh extractSubmesh(const Mesh& mesh, const CellFaces& cellFaces, std::span<c
     auto findCell = [&](int32_t global) { return global == kNoCell ? kNoCell : localCell[global]; };
 
     // Each face once: a face shared by two chosen cells is met twice; keep it at its owner.
+    // Reserving for every face of every cell (an upper bound) avoids regrowing large arrays.
+    size_t faceBound = 0;
+    for (uint32_t c : cells) faceBound += cellFaces.count(c);
+    const double verticesPerFace = static_cast<double>(mesh.faceVertices.size()) / std::max(1u, mesh.faceCount());
+    sub.mesh.owner.reserve(faceBound);
+    sub.mesh.neighbour.reserve(faceBound);
+    sub.mesh.faceOffsets.reserve(faceBound + 1);
+    sub.mesh.faceVertices.reserve(static_cast<size_t>(verticesPerFace * static_cast<double>(faceBound)));
+    sub.globalFaces.reserve(faceBound);
     std::vector<uint32_t> vertices;
     for (uint32_t local = 0; local < cells.size(); ++local) {
         const uint32_t c = cells[local];
