@@ -187,9 +187,10 @@ TEST_F(RaySetupPass, RaysAlongSharedEdgesNeverFallThrough) {
             }
         }
     EXPECT_EQ(entries, 33u * 33u);
-    // Every ray here runs along an edge or through a vertex: both sides may tie.
-    const size_t ties = expectMatchesReference(brick, device, camera, {});
-    ::testing::Test::RecordProperty("tied_pixels", std::to_string(ties));
+    // Every ray here runs along an edge or through a vertex, so neighbouring faces tie at
+    // bit-identical t (the rays and depths are exact in binary): the smallest face reference
+    // must win on both sides, no disagreement allowed.
+    EXPECT_EQ(expectMatchesReference(brick, device, camera, {}), 0u);
 }
 
 TEST_F(RaySetupPass, ABrickLimitedToItsScreenRectangleKeepsItsEntriesThere) {
