@@ -161,10 +161,13 @@ void forEachRun(const std::vector<T>& items, Same&& same, Fn&& fn) {
         }
 }
 
+// One fine face between two regions (or a region and a box side); 12 bytes, as there are
+// about 20 per polyhedron.
 struct Interface {
-    uint64_t key;       // owner << 32 | neighbour (or kBoundaryCode + side)
+    uint32_t owner;
+    uint32_t other;     // neighbour region, or kBoundaryCode + box side
     uint32_t fineFace;  // index into the grid's faces; kFlipBit: normal against +axis
-    bool operator<(const Interface& o) const { return key < o.key || (key == o.key && fineFace < o.fineFace); }
+    bool operator<(const Interface& o) const { return std::tie(owner, other, fineFace) < std::tie(o.owner, o.other, o.fineFace); }
 };
 
 class FineFaces {
@@ -197,22 +200,29 @@ private:
 };
 
 std::vector<Interface> collectInterfaces(const BoxGrid& g, const FineFaces& faces, const Agglomeration& a) {
+    // Two passes, counting and then filling, so the list is allocated once at its size.
     std::vector<Interface> result;
-    result.reserve(size_t(a.count) * 16);
-    g.forEachFace([&](int axis, uint32_t i, uint32_t j, uint32_t k) {
-        const auto cells = g.faceCells(axis, i, j, k);
-        const uint32_t code = faces.index(axis, i, j, k);
-        if (cells[0] == kNoCell || cells[1] == kNoCell) {
-            const bool high = cells[1] == kNoCell;  // on the +axis side of the box
-            const uint32_t owner = a.label[high ? cells[0] : cells[1]];
-            result.push_back({uint64_t(owner) << 32 | (kBoundaryCode + 2 * axis + high), high ? code : code | kFlipBit});
-            return;
-        }
-        const uint32_t lo = a.label[cells[0]], hi = a.label[cells[1]];
-        if (lo == hi) return;
-        const uint32_t owner = std::min(lo, hi), neighbour = std::max(lo, hi);
-        result.push_back({uint64_t(owner) << 32 | neighbour, owner == lo ? code : code | kFlipBit});
-    });
+    size_t count = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 1) result.reserve(count);
+        g.forEachFace([&](int axis, uint32_t i, uint32_t j, uint32_t k) {
+            const auto cells = g.faceCells(axis, i, j, k);
+            const bool boundary = cells[0] == kNoCell || cells[1] == kNoCell;
+            if (!boundary && a.label[cells[0]] == a.label[cells[1]]) return;
+            if (pass == 0) {
+                ++count;
+                return;
+            }
+            const uint32_t code = faces.index(axis, i, j, k);
+            if (boundary) {
+                const bool high = cells[1] == kNoCell;  // on the +axis side of the box
+                result.push_back({a.label[high ? cells[0] : cells[1]], kBoundaryCode + 2 * axis + high, high ? code : code | kFlipBit});
+                return;
+            }
+            const uint32_t lo = a.label[cells[0]], hi = a.label[cells[1]];
+            result.push_back({std::min(lo, hi), std::max(lo, hi), lo < hi ? code : code | kFlipBit});
+        });
+    }
     std::sort(result.begin(), result.end());
     return result;
 }
@@ -399,12 +409,12 @@ Mesh generatePoly(GeneratorSpec& spec) {
     std::vector<Mesh> sides(6);  // boundary faces by box side, appended after the internal faces
     PatchMerger merger(finePoints, maxFaceVertices);
     std::vector<std::array<uint32_t, 4>> quads;
-    auto sameKey = [](const Interface& a, const Interface& b) { return a.key == b.key; };
+    auto sameKey = [](const Interface& a, const Interface& b) { return a.owner == b.owner && a.other == b.other; };
     forEachRun(interfaces, sameKey, [&](size_t begin, size_t end) {
         quads.clear();
         for (size_t k = begin; k < end; ++k) quads.push_back(fineFaces.quad(interfaces[k].fineFace));
-        const int32_t owner = int32_t(interfaces[begin].key >> 32);
-        const uint32_t other = uint32_t(interfaces[begin].key);
+        const int32_t owner = int32_t(interfaces[begin].owner);
+        const uint32_t other = interfaces[begin].other;
         Mesh& target = other >= kBoundaryCode ? sides[other - kBoundaryCode] : mesh;
         const int32_t neighbour = other >= kBoundaryCode ? kNoCell : int32_t(other);
         merger.merge(quads, [&](const uint32_t* v, uint32_t count) { target.addFace(v, count, owner, neighbour); });
