@@ -1,0 +1,41 @@
+#include "volume/unstructured_face_geometry.h"
+
+#include "mesh/tsfsl/layout.h"
+
+namespace facetray::volume {
+
+namespace tsfsl = mesh::tsfsl;
+
+uint32_t faceTriangleCount(uint32_t header) {
+    const uint32_t size = tsfsl::sizeOf(header);
+    return size > tsfsl::kMaxPlainVertices ? size - tsfsl::kFanExtraWords : size - 2u;
+}
+
+glm::uvec3 faceTriangle(std::span<const uint32_t> words, uint32_t address, uint32_t header, uint32_t i) {
+    const uint32_t size = tsfsl::sizeOf(header);
+    const uint32_t data = address + 1u;
+    if (size <= tsfsl::kMaxPlainVertices) return {words[data], words[data + i + 1u], words[data + i + 2u]};
+    const uint32_t ring = size - tsfsl::kFanExtraWords;
+    const uint32_t next = i + 1u == ring ? 0u : i + 1u;
+    return {words[data], words[data + 2u + i], words[data + 2u + next]};
+}
+
+bool raySphereMayHit(const scene::Ray& ray, const glm::vec3& centroid, float radiusSquared) {
+    const glm::vec3 offset = centroid - ray.origin;
+    const glm::vec3 across = glm::cross(offset, ray.direction);
+    return glm::dot(across, across) <= radiusSquared + 1.0e-6f * glm::dot(offset, offset);
+}
+
+glm::vec3 triangleWeights(const ShearedRay& ray, const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
+    const glm::vec3 a = p0 - ray.origin, b = p1 - ray.origin, c = p2 - ray.origin;
+    const float ax = a[ray.kx] - ray.sx * a[ray.kz], ay = a[ray.ky] - ray.sy * a[ray.kz];
+    const float bx = b[ray.kx] - ray.sx * b[ray.kz], by = b[ray.ky] - ray.sy * b[ray.kz];
+    const float cx = c[ray.kx] - ray.sx * c[ray.kz], cy = c[ray.ky] - ray.sy * c[ray.kz];
+    const float u = differenceOfProducts(cx, by, cy, bx);
+    const float v = differenceOfProducts(ax, cy, ay, cx);
+    const float w = differenceOfProducts(bx, ay, by, ax);
+    const float inverse = 1.0f / (u + v + w);
+    return {u * inverse, v * inverse, w * inverse};
+}
+
+}  // namespace facetray::volume

@@ -1,0 +1,35 @@
+// What the traversal needs of a TSFSL face besides the watertight triangle test of
+// ray_face_intersection.h: its triangles in the stored orientation, the bounding-sphere
+// early-out for fans (thesis §2.4.2.3) and barycentric weights of a hit.
+// shaders/include/unstructured_face_geometry.glsl performs the same operations.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "scene/camera.h"
+#include "volume/ray_face_intersection.h"
+
+namespace facetray::volume {
+
+// The triangles of the face record at `address` (docs/tsfsl-layout.md), in the stored
+// orientation: 1 for a triangle, 2 for a quad ((v0, v1, v2), (v0, v2, v3)), n for a fan of
+// ring n ((centroid, ring[i], ring[i + 1 mod n])).
+uint32_t faceTriangleCount(uint32_t header);
+glm::uvec3 faceTriangle(std::span<const uint32_t> words, uint32_t address, uint32_t header, uint32_t i);
+
+inline glm::vec3 vertexPosition(std::span<const float> vertices, uint32_t v) {
+    return {vertices[3 * size_t(v)], vertices[3 * size_t(v) + 1], vertices[3 * size_t(v) + 2]};
+}
+
+// False when the ray line certainly misses the sphere (centroid, r2); conservative by a
+// margin relative to the squared distance of the centroid from the ray origin.
+bool raySphereMayHit(const scene::Ray& ray, const glm::vec3& centroid, float radiusSquared);
+
+// Barycentric weights (of p0, p1, p2) of the point where the ray crosses the triangle's
+// plane, from the same sheared-frame edge functions as intersectAlongNormal (either winding).
+glm::vec3 triangleWeights(const ShearedRay& ray, const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2);
+
+}  // namespace facetray::volume

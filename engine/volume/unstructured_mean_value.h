@@ -1,0 +1,33 @@
+// Mean value interpolation in a polyhedral cell (Ju, Schaefer and Warren, "Mean value
+// coordinates for closed triangular meshes", 2005; thesis §2.3.1.4 eq. 2.10-2.12), one
+// boundary triangle at a time: each triangle adds its vertices' weighted values and
+// weights to two running sums (eq. 2.12), so no cell's face data is held at once. The
+// robust cases follow Ju et al.: a point at a vertex takes the vertex value, a point on a
+// triangle its barycentric value, and a triangle whose plane holds the point outside it
+// adds nothing. shaders/include/unstructured_mean_value.glsl performs the same operations.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace facetray::volume {
+
+struct MeanValueSums {
+    float weightedValues = 0.0f;
+    float weights = 0.0f;
+    bool exact = false;  // the point lies at a vertex or on a triangle: exactValue is the answer
+    float exactValue = 0.0f;
+};
+
+// Angle tolerance of the on-triangle and in-plane tests (radians).
+inline constexpr float kMeanValueAngleEpsilon = 1.0e-3f;
+
+// Adds triangle (p0, p1, p2) with vertex values (f0, f1, f2). `orientation` (+1 or -1)
+// turns the triangle so that all triangles of the cell wind the same way. A point closer
+// than vertexEpsilon to a vertex takes that vertex's value.
+void addMeanValueTriangle(MeanValueSums& sums, const glm::vec3& x, const glm::vec3& p0, const glm::vec3& p1,
+                          const glm::vec3& p2, float f0, float f1, float f2, float orientation, float vertexEpsilon);
+
+// The interpolated value, or `fallback` where the weights cancel (a degenerate cell).
+float meanValueResult(const MeanValueSums& sums, float fallback);
+
+}  // namespace facetray::volume

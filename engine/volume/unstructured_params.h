@@ -1,0 +1,72 @@
+// Parameters of the unstructured-brick traversal pass (TSFSL ray casting, thesis §2.4.2.3),
+// shared bit for bit by the C++ reference (unstructured_traversal.h) and
+// shaders/comp/unstructured_traverse.comp; the GLSL twin is shaders/include/unstructured_params.glsl.
+//
+// Shader interface (descriptor set 0):
+//   binding 0  uniform buffer  MarchFrame (std140)            the frame, as the structured marcher
+//   binding 1  storage buffer  uint words[]                   the brick's TSFSL array
+//   binding 2  storage buffer  float vertices[]               x, y, z per vertex (12 bytes each)
+//   binding 3  storage buffer  float values[]                 cell values (constant mode) or point values
+//   binding 4  storage buffer  vec4 transfer_table[]
+//   binding 5  storage image   r32ui entry_face               face reference per pixel (ray setup)
+//   binding 6  storage image   r32ui entry_depth              floatBitsToUint(t) of the entry
+//   binding 7  storage image   rgba32f accumulation           read and written
+//   binding 8  storage image   r32ui exit_depth               written for every pixel
+//   push constants             UnstructuredBrickParams (std430, 48 bytes)
+// Local size 8x8; dispatch ceil(width / 8) x ceil(height / 8).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "mesh/bricks/bricked_mesh.h"
+
+namespace facetray::volume {
+
+// How a cell's segment is sampled (thesis §2.4.2.3, "Sampling and interpolation").
+enum class SamplingMode : uint32_t {
+    Constant = 0,   // cell data: the cell's value along the whole segment
+    Linear = 1,     // point data: barycentric values at the entry and exit faces, linear between
+    MeanValue = 2,  // point data: one mean value sample at the segment midpoint, linear to both ends
+    Adaptive = 3,   // MeanValue where the cell's segment is longer than the threshold, else Linear
+};
+
+// Face references in the ray-setup and traversal images: bits 0-23 the face header address,
+// bit 30 set when the cell meant lies in front of the face (the layout's link format).
+inline constexpr uint32_t kNoFace = 0xFFFFFFFFu;
+// exit_depth values besides floatBitsToUint(t) of the exit from the submesh:
+inline constexpr uint32_t kNoFurtherLayer = 0xFFFFFFFFu;  // no entry, terminated or past the box
+inline constexpr uint32_t kStepLimitExceeded = 0xFFFFFFFEu;  // more steps than the array allows: corrupt
+inline constexpr uint32_t kExitNotFound = 0xFFFFFFFDu;  // a cell the ray is in has no exit face along it
+constexpr bool isTraversalFailure(uint32_t exitDepth) {
+    return exitDepth == kStepLimitExceeded || exitDepth == kExitNotFound;
+}
+
+// Once per brick dispatch (push constants, std430, 48 bytes).
+struct UnstructuredBrickParams {
+    glm::vec4 box_min;  // xyz: the brick box; w: adaptive threshold (segment length)
+    glm::vec4 box_max;  // xyz: the brick box; w: t tolerance per unit of |t| + box diagonal
+    // x: SamplingMode, y: pointCount (vertices past it are fan centroids),
+    // z: cells stepped through at most (outer loop), w: faces per cell at most (inner loop)
+    glm::uvec4 mode_counts;
+};
+static_assert(sizeof(UnstructuredBrickParams) == 48);
+
+// Relative tolerance of ray parameters: neighbouring triangles' hits at one shared edge
+// differ by rounding, so exits up to tolerance * (|t| + box diagonal) before the current t
+// still count (otherwise a ray through an edge would find no exit from the next cell).
+inline constexpr float kDefaultTTolerance = 1.0e-5f;
+
+struct UnstructuredSampling {
+    SamplingMode mode = SamplingMode::Linear;
+    float adaptiveThreshold = 0.0f;  // Adaptive: segments longer than this get a mean value sample
+};
+
+// The step bound is 4 x cells + 64 (a ray crosses a non-convex cell a few times at most);
+// the face bound is the largest face count of a cell in the brick. Throws
+// std::invalid_argument for a negative adaptive threshold.
+UnstructuredBrickParams makeUnstructuredBrickParams(const mesh::bricks::Brick& brick, const UnstructuredSampling& sampling);
+
+}  // namespace facetray::volume

@@ -1,0 +1,100 @@
+#include "volume/unstructured_reference.h"
+
+#include <bit>
+#include <limits>
+#include <string>
+
+#include "volume/ray_setup_reference.h"
+#include "volume/unstructured_traversal.h"
+
+namespace facetray::volume {
+
+std::vector<float> gatherBrickValues(const mesh::bricks::Brick& brick, std::span<const float> field,
+                                     mesh::FieldLocation location) {
+    const bool cells = location == mesh::FieldLocation::Cell;
+    const std::vector<uint32_t>& global = cells ? brick.globalCells : brick.globalPoints;
+    const size_t count = cells ? global.size() : brick.tsfsl.pointCount;
+    std::vector<float> values(count);
+    for (size_t i = 0; i < count; ++i) {
+        if (global[i] >= field.size())
+            throw std::invalid_argument(std::string(cells ? "cell" : "point") + " field of " +
+                                        std::to_string(field.size()) + " values has no value for mesh index " +
+                                        std::to_string(global[i]));
+        values[i] = field[global[i]];
+    }
+    return values;
+}
+
+std::vector<std::vector<float>> gatherBrickValues(const mesh::bricks::BrickedMesh& bricked, std::span<const float> field,
+                                                  mesh::FieldLocation location) {
+    std::vector<std::vector<float>> values;
+    for (const mesh::bricks::Brick& brick : bricked.bricks) values.push_back(gatherBrickValues(brick, field, location));
+    return values;
+}
+
+std::vector<uint32_t> brickOrder(const mesh::bricks::KdTree& tree, const scene::PackedCamera& camera) {
+    if (camera.eye.w != 0.0f) return tree.frontToBack(glm::dvec3(glm::vec3(camera.forward)));
+    return tree.frontToBackFromEye(glm::dvec3(glm::vec3(camera.eye)));
+}
+
+void checkExitDepths(std::span<const uint32_t> exitDepth, uint32_t width, uint32_t brick, uint32_t layer) {
+    for (size_t i = 0; i < exitDepth.size(); ++i) {
+        if (!isTraversalFailure(exitDepth[i])) continue;
+        throw TraversalError("brick " + std::to_string(brick) + ", depth layer " + std::to_string(layer) + ", pixel (" +
+                             std::to_string(i % width) + ", " + std::to_string(i / width) + "): " +
+                             (exitDepth[i] == kStepLimitExceeded
+                                  ? "the traversal exceeded its step limit (a corrupt TSFSL array)"
+                                  : "the ray found no exit face from a cell it is in"));
+    }
+}
+
+UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::BrickedMesh& bricked,
+                                                        const std::vector<std::vector<float>>& brickValues,
+                                                        const MarchFrame& frame, std::span<const glm::vec4> table,
+                                                        const UnstructuredSampling& sampling, uint32_t maxLayers,
+                                                        unsigned threads) {
+    if (brickValues.size() != bricked.bricks.size())
+        throw std::invalid_argument("renderUnstructuredReference needs one value array per brick (" +
+                                    std::to_string(bricked.bricks.size()) + "), got " +
+                                    std::to_string(brickValues.size()));
+    const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
+    const size_t pixels = size_t(width) * height;
+    const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
+    UnstructuredReferenceResult result{AccumulationImage(width, height), {}, 0};
+    std::vector<float> tMin(pixels);
+    std::vector<uint32_t> entryDepth(pixels), exitDepth;
+    for (uint32_t b : brickOrder(bricked.tree, frame.camera)) {
+        const mesh::bricks::Brick& brick = bricked.bricks[b];
+        const bool constant = sampling.mode == SamplingMode::Constant;
+        const size_t expected = constant ? brick.globalCells.size() : brick.tsfsl.pointCount;
+        if (brickValues[b].size() != expected)
+            throw std::invalid_argument("brick " + std::to_string(b) + " has " + std::to_string(brickValues[b].size()) +
+                                        " values, its " + (constant ? "cells" : "points") + " need " +
+                                        std::to_string(expected));
+        const UnstructuredBrickView view{brick.tsfsl.words, brick.tsfsl.vertices, brickValues[b],
+                                         makeUnstructuredBrickParams(brick, sampling)};
+        // Layer 0 starts at t = 0; terminated rays skip the brick.
+        for (size_t i = 0; i < pixels; ++i)
+            tMin[i] = !mip && 1.0f - result.accumulation.pixels[i].a < frame.background_and_termination.w
+                          ? std::numeric_limits<float>::infinity()
+                          : 0.0f;
+        for (uint32_t layer = 0; layer < maxLayers; ++layer) {
+            const RaySetupLayer setup = referenceRaySetup(brick, frame.camera, width, height, tMin);
+            for (size_t i = 0; i < pixels; ++i) entryDepth[i] = std::bit_cast<uint32_t>(setup.entryT[i]);
+            traverseLayer(frame, table, view, setup.entryFace, entryDepth, result.accumulation, exitDepth, threads);
+            ++result.layers;
+            checkExitDepths(exitDepth, width, b, layer);
+            bool more = false;
+            for (size_t i = 0; i < pixels; ++i) {
+                const bool next = exitDepth[i] != kNoFurtherLayer;
+                tMin[i] = next ? std::bit_cast<float>(exitDepth[i]) : std::numeric_limits<float>::infinity();
+                more = more || next;
+            }
+            if (!more) break;
+        }
+    }
+    result.image = finishImage(frame, table, result.accumulation);
+    return result;
+}
+
+}  // namespace facetray::volume

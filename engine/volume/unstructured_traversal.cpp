@@ -1,0 +1,303 @@
+#include "volume/unstructured_traversal.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "mesh/tsfsl/layout.h"
+#include "mesh/tsfsl/traversal.h"
+#include "volume/ray_face_intersection.h"
+#include "volume/unstructured_face_geometry.h"
+#include "volume/unstructured_mean_value.h"
+
+namespace facetray::volume {
+
+namespace tsfsl = mesh::tsfsl;
+
+namespace {
+
+// The same constants as unstructured_traverse.comp.
+constexpr float kFarAway = 3.0e38f;
+constexpr float kMaxSubSteps = 1048576.0f;  // per segment
+constexpr float kMeanValueVertexEpsilon = 1.0e-4f;  // relative to the segment length
+
+struct Compositing {
+    glm::vec3 color;
+    float transmittance;
+    float largest;
+    bool sampled;
+};
+
+struct Segment {
+    float t0, t1, s0, s1;
+    float tMid, sMid;
+    bool meanValue;  // sMid at tMid is a mean value sample
+};
+
+// The face after `face` in its cell's cycle; reads the cell index at the terminator.
+tsfsl::FaceRef nextFace(std::span<const uint32_t> words, tsfsl::FaceRef face, uint32_t& cellIndex) {
+    const uint32_t header = words[face.address];
+    if (!face.cellInFront) return {tsfsl::linkOf(header), tsfsl::flagOf(header)};
+    const uint32_t after = tsfsl::afterFace(face.address, header);
+    if (!tsfsl::isLast(header)) return {after, true};
+    const uint32_t terminator = words[after];
+    cellIndex = words[after + 1u];
+    return {tsfsl::linkOf(terminator), tsfsl::flagOf(terminator)};
+}
+
+// A vertex's value: its point value, or for a fan centroid the mean of the fan's ring.
+float vertexValue(const UnstructuredBrickView& brick, uint32_t address, uint32_t header, uint32_t v) {
+    if (v < brick.params.mode_counts.y) return brick.values[v];
+    const uint32_t ring = tsfsl::sizeOf(header) - tsfsl::kFanExtraWords;
+    float sum = 0.0f;
+    for (uint32_t i = 0; i < ring; ++i) sum += brick.values[brick.words[address + 3u + i]];
+    return sum / float(ring);
+}
+
+// The barycentric value on the hit triangle.
+float hitValue(const UnstructuredBrickView& brick, const ShearedRay& ray, const FaceHit& hit) {
+    const uint32_t header = brick.words[hit.address];
+    const glm::uvec3 tri = faceTriangle(brick.words, hit.address, header, hit.triangle);
+    const glm::vec3 weights = triangleWeights(ray, vertexPosition(brick.vertices, tri.x),
+                                              vertexPosition(brick.vertices, tri.y),
+                                              vertexPosition(brick.vertices, tri.z));
+    return weights.x * vertexValue(brick, hit.address, header, tri.x) +
+           weights.y * vertexValue(brick, hit.address, header, tri.y) +
+           weights.z * vertexValue(brick, hit.address, header, tri.z);
+}
+
+// Mean value interpolation at x over every triangle of the cell `start` refers to.
+float meanValueAt(const UnstructuredBrickView& brick, tsfsl::FaceRef start, const glm::vec3& x, float vertexEpsilon,
+                  float fallback) {
+    MeanValueSums sums;
+    uint32_t unusedCell = 0;
+    tsfsl::FaceRef face = start;
+    uint32_t faces = 0;
+    do {
+        const uint32_t header = brick.words[face.address];
+        const float orientation = face.cellInFront ? 1.0f : -1.0f;
+        const uint32_t triangles = faceTriangleCount(header);
+        const float centroidValue = triangles > 2u ? vertexValue(brick, face.address, header, brick.params.mode_counts.y)
+                                                    : 0.0f;
+        for (uint32_t i = 0; i < triangles; ++i) {
+            const glm::uvec3 tri = faceTriangle(brick.words, face.address, header, i);
+            const float f0 = triangles > 2u ? centroidValue : brick.values[tri.x];
+            addMeanValueTriangle(sums, x, vertexPosition(brick.vertices, tri.x), vertexPosition(brick.vertices, tri.y),
+                                 vertexPosition(brick.vertices, tri.z), f0, brick.values[tri.y], brick.values[tri.z],
+                                 orientation, vertexEpsilon);
+        }
+        face = nextFace(brick.words, face, unusedCell);
+    } while (face.address != start.address && !sums.exact && ++faces < brick.params.mode_counts.w);
+    return meanValueResult(sums, fallback);
+}
+
+float lerpScalar(float a, float b, float f) { return a + (b - a) * f; }
+
+float segmentValue(const Segment& s, float t) {
+    if (s.meanValue) {
+        if (t < s.tMid) return lerpScalar(s.s0, s.sMid, std::clamp((t - s.t0) / (s.tMid - s.t0), 0.0f, 1.0f));
+        return lerpScalar(s.sMid, s.s1, std::clamp((t - s.tMid) / (s.t1 - s.tMid), 0.0f, 1.0f));
+    }
+    if (!(s.t1 > s.t0)) return s.s0;
+    return lerpScalar(s.s0, s.s1, std::clamp((t - s.t0) / (s.t1 - s.t0), 0.0f, 1.0f));
+}
+
+// Samples [a, b) of the segment; returns true when the ray terminated early.
+bool compositeSegment(Compositing& state, const MarchFrame& frame, std::span<const glm::vec4> table, const Segment& s,
+                      float a, float b, float inverseUnitDistance) {
+    if (!(b > a)) return false;
+    const float step = frame.window_and_step.w;
+    const float len = b - a;
+    const float n = std::min(std::max(1.0f, std::ceil(len / step)), kMaxSubSteps);
+    const float h = len / n;
+    const float exponent = h * inverseUnitDistance;
+    const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
+    for (float j = 0.0f; j < n; j += 1.0f) {
+        const float t = a + (j + 0.5f) * h;
+        const float value = scene::windowScalar(segmentValue(s, t), frame.window_and_step.x, frame.window_and_step.y);
+        state.sampled = true;
+        if (mip) {
+            state.largest = std::max(state.largest, value);
+            continue;
+        }
+        const glm::vec4 c = scene::lookupTransferTable(table, value);
+        const float alpha = scene::correctOpacity(c.a, exponent);
+        state.color += state.transmittance * alpha * glm::vec3(c);
+        state.transmittance *= 1.0f - alpha;
+        if (state.transmittance < frame.background_and_termination.w) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+bool RecentFaces::contains(uint32_t a) const {
+    for (uint32_t i = 0; i < kRecentFaces; ++i)
+        if (address[i] == a) return true;
+    return false;
+}
+
+CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray, const ShearedRay& sheared,
+                       mesh::tsfsl::FaceRef cell, float tCur, float tolerance, const RecentFaces& recent,
+                       bool findEntry) {
+    CellCrossing crossing;
+    crossing.exit.t = kFarAway;
+    crossing.entry.t = -kFarAway;
+    FaceHit behind;
+    behind.t = -kFarAway;
+    uint32_t faces = 0;
+    tsfsl::FaceRef face = cell;
+    do {
+        const uint32_t header = brick.words[face.address];
+        const uint32_t triangles = faceTriangleCount(header);
+        bool test = true;
+        if (triangles > 2u) {
+            const uint32_t centroid = brick.words[face.address + 1u];
+            test = raySphereMayHit(ray, vertexPosition(brick.vertices, centroid),
+                                   std::bit_cast<float>(brick.words[face.address + 2u]));
+        }
+        for (uint32_t i = 0; test && i < triangles; ++i) {
+            const glm::uvec3 tri = faceTriangle(brick.words, face.address, header, i);
+            const glm::vec3 p0 = vertexPosition(brick.vertices, tri.x);
+            const glm::vec3 p1 = vertexPosition(brick.vertices, tri.y);
+            const glm::vec3 p2 = vertexPosition(brick.vertices, tri.z);
+            // (p0, q1, q2) winds with its normal out of the current cell: the cell in front
+            // of a face lies along the stored normal.
+            const glm::vec3& q1 = face.cellInFront ? p2 : p1;
+            const glm::vec3& q2 = face.cellInFront ? p1 : p2;
+            float t;
+            if (intersectAlongNormal(sheared, p0, q1, q2, t)) {
+                const bool recentFace = recent.contains(face.address);
+                const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
+                if (ahead && t < crossing.exit.t) crossing.exit = {true, t, face.address, face.cellInFront, i};
+                if (!ahead && !recentFace && t > behind.t) behind = {true, t, face.address, face.cellInFront, i};
+            } else if (findEntry && intersectAlongNormal(sheared, p0, q2, q1, t)) {
+                if (t <= tCur + tolerance && t > crossing.entry.t)
+                    crossing.entry = {true, t, face.address, face.cellInFront, i};
+            }
+        }
+        face = nextFace(brick.words, face, crossing.cell);
+    } while (face.address != cell.address && ++faces < brick.params.mode_counts.w);
+    crossing.closed = face.address == cell.address;
+    // Fans of neighbouring non-planar faces can cut through each other, so a ray can leave a
+    // cell's boundary before it last entered it: then the nearest exit behind it is the way on.
+    if (!crossing.exit.found) crossing.exit = behind;
+    return crossing;
+}
+
+LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
+                           const scene::Ray& ray, uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation,
+                           std::vector<CellSegment>* segments) {
+    LayerRayResult result{accumulation, kNoFurtherLayer};
+    if (entryFace == kNoFace) return result;
+    const float tEntry = std::bit_cast<float>(entryDepth);
+    if (!std::isfinite(tEntry)) return result;
+    const UnstructuredBrickParams& p = brick.params;
+    MarchBrick box{};
+    box.bounds_min = p.box_min;
+    box.bounds_max = p.box_max;
+    float tb0, tb1;
+    if (!intersectBrick(ray, box, tb0, tb1) || tEntry >= tb1) return result;
+
+    const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
+    Compositing state{glm::vec3(accumulation), 1.0f - accumulation.a, accumulation.r, false};
+    if (!mip && state.transmittance < frame.background_and_termination.w) return result;
+
+    const SamplingMode mode = SamplingMode(p.mode_counts.x);
+    const float inverseUnitDistance = frame.window_and_step.z / frame.window_and_step.w;
+    const float diagonal = glm::length(glm::vec3(p.box_max) - glm::vec3(p.box_min));
+    const ShearedRay sheared = shearRay(ray.origin, ray.direction);
+
+    tsfsl::FaceRef cell{entryFace & tsfsl::kLinkMask, (entryFace & tsfsl::kFlagBit) != 0u};
+    float tCur = tEntry;
+    RecentFaces recent;
+    std::fill(std::begin(recent.address), std::end(recent.address), kNoFace);
+    recent.add(cell.address);
+    float s0 = 0.0f;
+    bool first = true;
+    for (uint32_t steps = 0;; ++steps) {
+        if (steps >= p.mode_counts.z) {
+            result.exitDepth = kStepLimitExceeded;
+            break;
+        }
+        const CellCrossing crossing = crossCell(brick, ray, sheared, cell, tCur,
+                                                p.box_max.w * (std::abs(tCur) + diagonal), recent, first);
+        if (!crossing.closed) {
+            result.exitDepth = kStepLimitExceeded;
+            break;
+        }
+        const FaceHit& exitHit = crossing.exit;
+        const FaceHit& entryHit = crossing.entry;
+        const uint32_t cellIndex = crossing.cell;
+        if (!exitHit.found) {
+            result.exitDepth = kExitNotFound;
+            break;
+        }
+
+        Segment s{};
+        s.t1 = std::max(exitHit.t, tCur);
+        s.t0 = tCur;
+        if (mode == SamplingMode::Constant) {
+            s.s0 = s.s1 = brick.values[cellIndex];
+        } else {
+            s.s1 = hitValue(brick, sheared, exitHit);
+            if (first) {
+                s.t0 = entryHit.found ? std::min(entryHit.t, tCur) : tCur;
+                s0 = entryHit.found ? hitValue(brick, sheared, entryHit) : s.s1;
+            }
+            s.s0 = s0;
+            s.meanValue = mode == SamplingMode::MeanValue || (mode == SamplingMode::Adaptive && s.t1 - s.t0 > p.box_min.w);
+            if (s.meanValue) {
+                s.tMid = 0.5f * (s.t0 + s.t1);
+                s.sMid = meanValueAt(brick, cell, ray.origin + s.tMid * ray.direction,
+                                     kMeanValueVertexEpsilon * (s.t1 - s.t0), 0.5f * (s.s0 + s.s1));
+            }
+        }
+        if (segments) segments->push_back({cellIndex, s.t0, s.t1, s.s0, s.s1});
+
+        if (compositeSegment(state, frame, table, s, std::max(tCur, tb0), std::min(s.t1, tb1), inverseUnitDistance) ||
+            s.t1 >= tb1)
+            break;
+        if (exitHit.cellInFront && tsfsl::linkOf(brick.words[exitHit.address]) == tsfsl::kNoLink) {
+            result.exitDepth = std::bit_cast<uint32_t>(s.t1);
+            break;
+        }
+        cell = {exitHit.address, !exitHit.cellInFront};
+        recent.add(cell.address);
+        tCur = s.t1;
+        s0 = s.s1;
+        first = false;
+    }
+    if (state.sampled)
+        result.accumulation = mip ? glm::vec4(state.largest, 0.0f, 0.0f, 1.0f) : glm::vec4(state.color, 1.0f - state.transmittance);
+    return result;
+}
+
+void traverseLayer(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
+                   std::span<const uint32_t> entryFace, std::span<const uint32_t> entryDepth, AccumulationImage& image,
+                   std::vector<uint32_t>& exitDepth, unsigned threads) {
+    const size_t pixels = size_t(image.width) * image.height;
+    if (image.width != frame.mode_table_size.z || image.height != frame.mode_table_size.w)
+        throw std::invalid_argument("accumulation image size differs from the march frame's");
+    if (entryFace.size() != pixels || entryDepth.size() != pixels)
+        throw std::invalid_argument("ray-setup images differ in size from the accumulation image");
+    exitDepth.assign(pixels, kNoFurtherLayer);
+    auto rows = [&](uint32_t firstRow, uint32_t stride) {
+        for (uint32_t y = firstRow; y < image.height; y += stride)
+            for (uint32_t x = 0; x < image.width; ++x) {
+                const size_t i = size_t(y) * image.width + x;
+                const scene::Ray ray = scene::packedCameraRay(frame.camera, x, y);
+                const LayerRayResult r = traverseRay(frame, table, brick, ray, entryFace[i], entryDepth[i], image.at(x, y));
+                image.at(x, y) = r.accumulation;
+                exitDepth[i] = r.exitDepth;
+            }
+    };
+    threads = std::max(1u, threads);
+    std::vector<std::jthread> workers;
+    for (unsigned i = 1; i < threads; ++i) workers.emplace_back(rows, i, threads);
+    rows(0, threads);
+}
+
+}  // namespace facetray::volume

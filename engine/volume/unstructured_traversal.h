@@ -1,0 +1,119 @@
+// The plain C++ reference of the unstructured-brick traversal pass: the specification that
+// shaders/comp/unstructured_traverse.comp implements operation for operation.
+//
+// Traversal (thesis Figure 2.19): a ray starts in the cell that the ray-setup face
+// reference names, at the entry depth t_entry. The inner loop visits every face of the
+// current cell (docs/tsfsl-layout.md) and keeps the nearest exit: a triangle hit on the
+// exit side (ray_face_intersection.h, watertight) with t > t_current, or with t up to the
+// tolerance before t_current on a face not among the last kRecentFaces faces crossed (hits
+// of neighbouring triangles at a shared edge differ by rounding, so a ray through an edge
+// may see the next exit slightly behind; the recent faces keep it from circling round the
+// edge, and the face it came in through is the most recent). Without such an exit, the
+// exit hit nearest behind t_current on a face not crossed recently counts (fans of
+// non-planar faces can cut through each other: the ray then leaves a cell before it last
+// entered it). The outer loop samples the
+// segment and steps across the exit face (negated flag) until the ray leaves the submesh
+// (no cell behind), passes the far side of the brick box, or terminates early. A non-convex
+// cell is simply entered again later; every step counts against 4 x cells + 64.
+//
+// exit_depth per pixel: floatBitsToUint(t) where the ray left the submesh inside the box
+// (the next depth layer starts beyond it), kNoFurtherLayer, or a failure marker
+// (kStepLimitExceeded, kExitNotFound; the accumulation keeps what was composited).
+//
+// Sampling: each cell segment [t0, t1) is clipped to the brick box's [tb0, tb1) (and the
+// first one starts at t_entry); the clipped length len is cut into n = max(1, ceil(len /
+// step)) equal sub-steps sampled at their midpoints, with opacity corrected for the
+// sub-step: alpha = 1 - (1 - a)^(h / unit_distance), h = len / n, where 1 / unit_distance =
+// (step / unit_distance) / step from the MarchFrame. Values per mode (SamplingMode):
+//   Constant   values[local cell index]
+//   Linear     s0 at t0 and s1 at t1 (barycentric on the hit triangle; a fan centroid takes
+//              the mean of its ring's values), linear between, values[local vertex index]
+//   MeanValue  also a mean value sample at the segment midpoint (thesis §2.4.2.3: "one mean
+//              value sample at the center of each ray segment"), piecewise linear
+//              t0 -> midpoint -> t1; computed in a second enumeration of the cell's faces
+//   Adaptive   MeanValue where t1 - t0 exceeds the threshold, Linear elsewhere
+// In the first cell t0 and s0 come from the cell's entry-side hit nearest before t_entry
+// (the ray-setup face itself for a boundary entry); without one the segment is constant s1.
+// Compositing is the structured marcher's: emission-absorption front to back (I += T alpha
+// c, T *= 1 - alpha, stop once T < termination) or maximum intensity of windowed samples.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "mesh/tsfsl/traversal.h"
+#include "volume/march_params.h"
+#include "volume/ray_face_intersection.h"
+#include "volume/reference_marcher.h"
+#include "volume/unstructured_params.h"
+
+namespace facetray::volume {
+
+// What the traversal reads of one brick.
+struct UnstructuredBrickView {
+    std::span<const uint32_t> words;
+    std::span<const float> vertices;
+    std::span<const float> values;  // per local cell (Constant) or per local point (other modes)
+    UnstructuredBrickParams params;
+};
+
+// One cell's segment along a ray, for tests and diagnostics.
+struct CellSegment {
+    uint32_t cell;
+    float t0, t1;  // unclipped: where the ray enters and leaves the cell
+    float s0, s1;  // values there (point data), or the cell value twice (Constant)
+};
+
+struct LayerRayResult {
+    glm::vec4 accumulation;
+    uint32_t exitDepth = kNoFurtherLayer;
+};
+
+// The inner loop of Figure 2.19: every face of `cell`, keeping the nearest exit hit (see
+// above; tolerance is the absolute t tolerance, `recent` the faces crossed last, the cell's
+// entry face among them) and, with findEntry, the entry-side hit
+// with the largest t up to tCurrent + tolerance. closed is false when the face cycle did
+// not return to its start within the brick's face bound (a corrupt array).
+struct FaceHit {
+    bool found = false;
+    float t = 0.0f;
+    uint32_t address = 0;
+    bool cellInFront = true;
+    uint32_t triangle = 0;  // faceTriangle index
+};
+inline constexpr uint32_t kRecentFaces = 8;
+struct RecentFaces {
+    uint32_t address[kRecentFaces];
+    uint32_t next = 0;  // slot the next crossing overwrites
+    void add(uint32_t a) { address[next] = a; next = (next + 1) % kRecentFaces; }
+    bool contains(uint32_t a) const;
+};
+struct CellCrossing {
+    FaceHit exit, entry;
+    uint32_t cell = 0;  // the local cell index
+    bool closed = false;
+};
+CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray, const ShearedRay& sheared,
+                       mesh::tsfsl::FaceRef cell, float tCurrent, float tolerance, const RecentFaces& recent,
+                       bool findEntry);
+
+inline uint32_t faceReference(uint32_t address, bool cellInFront) {
+    return address | (cellInFront ? (1u << 30) : 0u);
+}
+
+// One ray through one depth layer of one brick, continuing from `accumulation`. entryDepth
+// is floatBitsToUint(t_entry). When `segments` is given, every cell segment is appended.
+LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
+                           const scene::Ray& ray, uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation,
+                           std::vector<CellSegment>* segments = nullptr);
+
+// Every pixel of one depth layer: entry images in, accumulation updated, exit depths out
+// (row-major like the images). Rows are split over `threads`; the result does not depend on it.
+void traverseLayer(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
+                   std::span<const uint32_t> entryFace, std::span<const uint32_t> entryDepth, AccumulationImage& image,
+                   std::vector<uint32_t>& exitDepth, unsigned threads = 1);
+
+}  // namespace facetray::volume

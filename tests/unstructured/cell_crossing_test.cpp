@@ -1,0 +1,185 @@
+// Ray-face intersection as the traversal uses it (exit side only, entry face rejected,
+// edge-on faces, non-planar quads, fans behind their bounding sphere) and single rays
+// through hand-built meshes, including rays exactly through shared edges and vertices.
+#include <bit>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "ray_setup/ray_setup_support.h"
+#include "tsfsl/test_meshes.h"
+#include "unstructured/unstructured_support.h"
+#include "mesh/tsfsl/layout.h"
+#include "volume/unstructured_face_geometry.h"
+
+namespace facetray::unstructured_test {
+namespace {
+
+using volume::CellCrossing;
+using volume::SamplingMode;
+
+struct Traced {
+    volume::LayerRayResult result;
+    std::vector<volume::CellSegment> segments;
+};
+
+// One ray through the whole-mesh brick from its brute-force entry, constant mode, no opacity.
+Traced trace(const mesh::bricks::Brick& brick, const scene::Ray& ray,
+             const volume::UnstructuredBrickParams& params) {
+    static const scene::Camera camera;
+    const FrameSetup setup = makeFrame(camera, rampTransfer(0.0f, 1.0f), 0.05f, volume::MarchMode::EmissionAbsorption, 4);
+    const std::vector<float> values(brick.globalCells.size(), 0.5f);
+    const Entry entry = bruteForceEntry(brick, ray);
+    Traced traced;
+    traced.result = volume::traverseRay(setup.frame, setup.table,
+                                        {brick.tsfsl.words, brick.tsfsl.vertices, values, params}, ray, entry.face,
+                                        entry.depth, glm::vec4(0.0f), &traced.segments);
+    return traced;
+}
+
+Traced trace(const mesh::bricks::Brick& brick, const scene::Ray& ray) {
+    return trace(brick, ray, volume::makeUnstructuredBrickParams(brick, {SamplingMode::Constant, 0.0f}));
+}
+
+CellCrossing crossFromEntry(const mesh::bricks::Brick& brick, const scene::Ray& ray, const std::vector<float>& values) {
+    const Entry entry = bruteForceEntry(brick, ray);
+    EXPECT_NE(entry.face, volume::kNoFace);
+    const volume::UnstructuredBrickView view = viewOf(brick, values, {SamplingMode::Constant, 0.0f});
+    volume::RecentFaces recent;
+    std::fill(std::begin(recent.address), std::end(recent.address), volume::kNoFace);
+    recent.add(entry.face & 0xFFFFFFu);
+    return volume::crossCell(view, ray, volume::shearRay(ray.origin, ray.direction),
+                             {entry.face & 0xFFFFFFu, ((entry.face >> 30) & 1u) != 0u}, std::bit_cast<float>(entry.depth),
+                             1e-5f, recent, true);
+}
+
+TEST(CellCrossing, TetrahedronExitsThroughTheFarFaceNotTheEntryFace) {
+    const mesh::Mesh tet = tsfsl_test::meshFromTets({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{{0, 1, 2, 3}}});
+    const mesh::bricks::Brick brick = ray_setup_test::wholeMeshBrick(tet);
+    const scene::Ray ray{{0.2f, 0.2f, -1.0f}, {0.0f, 0.0f, 1.0f}};
+    const CellCrossing c = crossFromEntry(brick, ray, {0.5f});
+    ASSERT_TRUE(c.closed);
+    ASSERT_TRUE(c.exit.found);
+    ASSERT_TRUE(c.entry.found);
+    EXPECT_NEAR(c.entry.t, 1.0f, 1e-6f);  // z = 0
+    EXPECT_NEAR(c.exit.t, 1.6f, 1e-6f);   // x + y + z = 1
+    EXPECT_NE(c.exit.address, c.entry.address);
+    EXPECT_EQ(c.entry.address, bruteForceEntry(brick, ray).face & 0xFFFFFFu);
+}
+
+TEST(CellCrossing, RaysThroughSharedEdgesAndVerticesNeverFallThrough) {
+    // Axis-aligned rays exactly along grid lines run through vertices, edges and edge-on
+    // faces of many cells at once.
+    const mesh::bricks::Brick brick = ray_setup_test::wholeMeshBrick(tsfsl_test::hexBlock(3, 3, 3));
+    for (float x : {0.0f, 1.0f, 2.0f, 3.0f, 1.5f})
+        for (float y : {0.0f, 1.0f, 2.0f, 0.5f}) {
+            const scene::Ray ray{{x, y, -2.0f}, {0.0f, 0.0f, 1.0f}};
+            const Traced traced = trace(brick, ray);
+            ASSERT_FALSE(traced.segments.empty()) << x << ", " << y;
+            EXPECT_FALSE(volume::isTraversalFailure(traced.result.exitDepth)) << x << ", " << y;
+            EXPECT_NEAR(clippedLength(traced.segments, 0.0, 1e30), 3.0, 1e-5) << x << ", " << y;
+            // It leaves at the far side of the brick box: no further layer.
+            EXPECT_EQ(traced.result.exitDepth, volume::kNoFurtherLayer) << x << ", " << y;
+        }
+    // Diagonal rays through the interior vertices and edges of the tetrahedral split.
+    const mesh::bricks::Brick tets = ray_setup_test::wholeMeshBrick(tsfsl_test::tetBlock(2, 2, 2));
+    const glm::vec3 d = glm::normalize(glm::vec3(1.0f, 1.0f, 1.0f));
+    for (float s : {0.0f, 0.5f, 1.0f}) {
+        const scene::Ray ray{glm::vec3(s, 0.0f, 0.0f) - 3.0f * d, d};
+        const Traced traced = trace(tets, ray);
+        EXPECT_FALSE(volume::isTraversalFailure(traced.result.exitDepth)) << s;
+        const auto chord = boxInterval(mesh::Bounds{{0, 0, 0}, {2, 2, 2}}, ray);
+        ASSERT_TRUE(chord);
+        EXPECT_NEAR(clippedLength(traced.segments, 0.0, 1e30), chord->y - chord->x, 1e-5) << s;
+    }
+}
+
+TEST(CellCrossing, FacesSeenEdgeOnAreNotExits) {
+    // The ray runs inside the plane of the interior face x = 1 of two cubes and along
+    // the boundary faces y = 0.
+    const mesh::bricks::Brick brick = ray_setup_test::wholeMeshBrick(tsfsl_test::hexBlock(2, 1, 1));
+    for (const scene::Ray& ray : {scene::Ray{{1.0f, 0.5f, -1.0f}, {0, 0, 1}}, scene::Ray{{-1.0f, 0.0f, 0.5f}, {1, 0, 0}}}) {
+        const Traced traced = trace(brick, ray);
+        EXPECT_FALSE(volume::isTraversalFailure(traced.result.exitDepth));
+        ASSERT_FALSE(traced.segments.empty());
+        const double expected = ray.direction.z != 0.0f ? 1.0 : 2.0;
+        EXPECT_NEAR(clippedLength(traced.segments, 0.0, 1e30), expected, 1e-6);
+    }
+}
+
+TEST(CellCrossing, NonPlanarQuadIsTwoTrianglesOnEitherDiagonal) {
+    // One hexahedron with the corner (1, 1, 1) lifted: its top face is non-planar.
+    mesh::Mesh hex = tsfsl_test::hexBlock(1, 1, 1);
+    for (glm::dvec3& p : hex.points)
+        if (p == glm::dvec3(1, 1, 1)) p.z = 1.6;
+    const mesh::bricks::Brick brick = ray_setup_test::wholeMeshBrick(hex);
+    // The top face's two stored triangles, as planes z = f(x, y).
+    for (float x = 0.05f; x < 1.0f; x += 0.1f)
+        for (float y = 0.05f; y < 1.0f; y += 0.1f) {
+            const scene::Ray ray{{x, y, -1.0f}, {0, 0, 1}};
+            const CellCrossing c = crossFromEntry(brick, ray, {0.5f});
+            ASSERT_TRUE(c.exit.found) << x << ", " << y;
+            const uint32_t header = brick.tsfsl.words[c.exit.address];
+            ASSERT_EQ(volume::faceTriangleCount(header), 2u);
+            const glm::uvec3 tri = volume::faceTriangle(brick.tsfsl.words, c.exit.address, header, c.exit.triangle);
+            const glm::dvec3 a(volume::vertexPosition(brick.tsfsl.vertices, tri.x));
+            const glm::dvec3 b(volume::vertexPosition(brick.tsfsl.vertices, tri.y));
+            const glm::dvec3 e(volume::vertexPosition(brick.tsfsl.vertices, tri.z));
+            const glm::dvec3 n = glm::cross(b - a, e - a);
+            const double zOnPlane = a.z - (n.x * (x - a.x) + n.y * (y - a.y)) / n.z;
+            EXPECT_NEAR(c.exit.t, zOnPlane + 1.0, 1e-5) << x << ", " << y;
+            EXPECT_GT(c.exit.t, 1.99f);
+            EXPECT_LT(c.exit.t, 2.61f);
+        }
+}
+
+TEST(CellCrossing, FanBoundingSphereRejectsFarRaysAndKeepsNearOnes) {
+    const glm::vec3 centroid(0.0f, 0.0f, 0.0f);
+    EXPECT_FALSE(volume::raySphereMayHit({{0.0f, 1.2f, -5.0f}, {0, 0, 1}}, centroid, 1.0f));
+    EXPECT_TRUE(volume::raySphereMayHit({{0.0f, 0.99f, -5.0f}, {0, 0, 1}}, centroid, 1.0f));
+    EXPECT_TRUE(volume::raySphereMayHit({{0.0f, 1.0f, -5.0f}, {0, 0, 1}}, centroid, 1.0f));
+    // Prisms of a 7-gon: the 7-gon faces are fans; rays beside them skip the fan test yet
+    // every ray through the stack still leaves it.
+    const mesh::bricks::Brick brick = ray_setup_test::wholeMeshBrick(tsfsl_test::prismStack(7, 3));
+    ASSERT_GT(brick.tsfsl.centroidCount, 0u);
+    const mesh::Bounds box = mesh::meshBounds(tsfsl_test::prismStack(7, 3));
+    int entered = 0;
+    for (int i = 0; i < 64; ++i) {
+        const glm::vec3 o = glm::vec3(box.center()) + glm::vec3(std::cos(0.7f * i), std::sin(1.3f * i), 0.0f) *
+                                                          (0.8f * float(glm::length(box.extent())) / 2.0f * (i % 8) / 8.0f);
+        const glm::vec3 d = glm::normalize(glm::vec3(0.3f * std::sin(float(i)), 0.2f * std::cos(float(i)), 1.0f));
+        const scene::Ray ray{o - 10.0f * d, d};
+        const Traced traced = trace(brick, ray);
+        if (traced.segments.empty()) continue;
+        ++entered;
+        EXPECT_FALSE(volume::isTraversalFailure(traced.result.exitDepth)) << i;
+    }
+    EXPECT_GT(entered, 16);
+}
+
+TEST(CellCrossing, CorruptFaceCyclesEndWithAFailureMarker) {
+    mesh::bricks::Brick brick = ray_setup_test::wholeMeshBrick(tsfsl_test::hexBlock(2, 2, 1));
+    std::vector<scene::Ray> rays;
+    for (float x : {0.3f, 0.7f, 1.3f, 1.7f})
+        for (float y : {0.3f, 1.6f}) rays.push_back({{x, y, -1.0f}, {0, 0, 1}});
+    for (const scene::Ray& ray : rays) ASSERT_FALSE(volume::isTraversalFailure(trace(brick, ray).result.exitDepth));
+    const volume::UnstructuredBrickParams params = volume::makeUnstructuredBrickParams(brick, {SamplingMode::Constant, 0.0f});
+    // Every terminator now links to its own sequence's last face: a cycle started at any
+    // other face never returns to its start (step limit), one started there sees a single face.
+    std::vector<uint32_t>& words = brick.tsfsl.words;
+    for (uint32_t cellStart : brick.tsfsl.cellAddress) {
+        uint32_t a = cellStart;
+        while (!mesh::tsfsl::isLast(words[a])) a = mesh::tsfsl::afterFace(a, words[a]);
+        words[mesh::tsfsl::afterFace(a, words[a])] = mesh::tsfsl::encodeTerminator(a, true);
+    }
+    int stepLimit = 0;
+    for (const scene::Ray& ray : rays) {
+        const uint32_t exit = trace(brick, ray, params).result.exitDepth;
+        EXPECT_TRUE(volume::isTraversalFailure(exit));
+        stepLimit += exit == volume::kStepLimitExceeded;
+    }
+    EXPECT_GT(stepLimit, 0);
+}
+
+}  // namespace
+}  // namespace facetray::unstructured_test
