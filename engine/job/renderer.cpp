@@ -61,7 +61,7 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
         volume::ScalarGrid grid = loadVolume(scene.data.path);
         grid.validate(scene.data.path);
         fitSceneToData(scene, grid.boundsMin(), grid.boundsMax(), grid.valueRange());
-        return std::make_unique<StructuredRenderer>(context, scene, grid);
+        return std::make_unique<StructuredRenderer>(context, scene, std::move(grid));
     }
     throw std::runtime_error(scene.data.path + ": not a volume this renderer reads (.nrrd, gen:marschner_lobb, gen:blobs)");
 }

@@ -34,6 +34,8 @@ class Renderer {
 public:
     virtual ~Renderer() = default;
     virtual FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) = 0;
+    // The same image from the plain C++ reference of every pass (the specification).
+    virtual void renderReference(io::RgbaImage& image, unsigned threads) const = 0;
     virtual MemoryReport memory() const = 0;
 };
 

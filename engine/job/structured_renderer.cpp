@@ -19,19 +19,20 @@ volume::MarchSettings marchSettings(const scene::Scene& scene, const volume::Sca
     return settings;
 }
 
-StructuredRenderer::StructuredRenderer(gpu::Context& context, const scene::Scene& scene, const volume::ScalarGrid& grid,
+StructuredRenderer::StructuredRenderer(gpu::Context& context, const scene::Scene& scene, volume::ScalarGrid grid,
                                        size_t maxBrickVoxels)
     : context_(context),
       width_(scene.render.width),
       height_(scene.render.height),
+      grid_(std::move(grid)),
       pipelines_(context),
       frameResources_(context),
-      volume_(context, grid, maxBrickVoxels),
+      volume_(context, grid_, maxBrickVoxels),
+      table_(scene.transfer.sampleTable()),
       color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
       pool_(context) {
-    const std::vector<glm::vec4> table = scene.transfer.sampleTable();
-    frame_ = volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, grid), table.size(), width_, height_);
-    frameResources_.update(frame_, table);
+    frame_ = volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, grid_), table_.size(), width_, height_);
+    frameResources_.update(frame_, table_);
     order_ = volume::frontToBack(volume_.bricks(), scene.camera);
 }
 
@@ -56,6 +57,19 @@ FrameReport StructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImage
     image.pixels.resize(size_t(width_) * height_ * 4);
     std::memcpy(image.pixels.data(), texels.data(), texels.size());
     return report;
+}
+
+void StructuredRenderer::renderReference(io::RgbaImage& image, unsigned threads) const {
+    volume::AccumulationImage accumulation(width_, height_);
+    for (uint32_t b : order_) {
+        const volume::GridBrick& brick = volume_.bricks()[b];
+        volume::marchBrick(frame_, brick.params, volume::brickVoxels(grid_, brick), table_, accumulation, threads);
+    }
+    const std::vector<glm::vec4> pixels = volume::finishImage(frame_, table_, accumulation);
+    image.width = width_;
+    image.height = height_;
+    image.pixels.resize(pixels.size() * 4);
+    std::memcpy(image.pixels.data(), pixels.data(), image.pixels.size() * sizeof(float));
 }
 
 MemoryReport StructuredRenderer::memory() const { return {0, volume_.residentBytes() + frameResources_.tableBuffer().size()}; }

@@ -11,9 +11,10 @@ namespace facetray::job {
 
 class StructuredRenderer : public Renderer {
 public:
-    StructuredRenderer(gpu::Context& context, const scene::Scene& scene, const volume::ScalarGrid& grid,
+    StructuredRenderer(gpu::Context& context, const scene::Scene& scene, volume::ScalarGrid grid,
                        size_t maxBrickVoxels = size_t(1) << 24);
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
+    void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
 
     const volume::MarchFrame& frame() const { return frame_; }
@@ -21,9 +22,11 @@ public:
 private:
     gpu::Context& context_;
     uint32_t width_, height_;
+    volume::ScalarGrid grid_;  // kept for the reference render
     volume::VolumePipelines pipelines_;
     volume::VolumeFrameResources frameResources_;
     volume::StructuredVolume volume_;
+    std::vector<glm::vec4> table_;
     volume::MarchFrame frame_;
     std::vector<uint32_t> order_;
     gpu::Image color_;
