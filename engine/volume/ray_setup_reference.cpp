@@ -99,6 +99,14 @@ PixelRect projectedPixelRect(const scene::PackedCamera& camera, uint32_t width, 
             std::min(high(vMax, height), whole.y1)};
 }
 
+bool facesAwayFromCamera(const scene::PackedCamera& camera, const glm::vec3& p0, const glm::vec3& p1,
+                         const glm::vec3& p2) {
+    const glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
+    // Perspective: every ray from the eye meets the plane with the sign of dot(n, p0 - eye).
+    const glm::vec3 view = camera.eye.w != 0.0f ? glm::vec3(camera.forward) : p0 - glm::vec3(camera.eye);
+    return glm::dot(n, view) < -kBackFacingCosine * glm::length(n) * glm::length(view);
+}
+
 PixelRect projectedBoxRect(const scene::PackedCamera& camera, uint32_t width, uint32_t height, const mesh::Bounds& box) {
     glm::vec3 corners[8];
     for (int i = 0; i < 8; ++i)
@@ -126,6 +134,7 @@ RaySetupLayer referenceRaySetup(const mesh::bricks::Brick& brick, const scene::P
         }
     // Rasterise: each boundary triangle visits the pixels its projection may cover.
     for (const BoundaryTriangle& tri : boundaryTriangles(brick)) {
+        if (facesAwayFromCamera(camera, tri.p0, tri.p1, tri.p2)) continue;
         const glm::vec3 points[3] = {tri.p0, tri.p1, tri.p2};
         const PixelRect rect = projectedPixelRect(camera, width, height, points);
         for (int32_t y = rect.y0; y <= rect.y1; ++y)

@@ -68,6 +68,14 @@ struct PixelRect {
 PixelRect projectedPixelRect(const scene::PackedCamera& camera, uint32_t width, uint32_t height,
                              std::span<const glm::vec3> points);
 
+// Whether no camera ray can cross the triangle along its normal: the triangle faces away
+// from the eye (perspective) or the view direction (orthographic) by clearly more than
+// rounding could turn around (cosine below -kBackFacingCosine). Such triangles are skipped
+// before rasterising; nearly edge-on ones are left to the exact test.
+inline constexpr float kBackFacingCosine = 1e-3f;
+bool facesAwayFromCamera(const scene::PackedCamera& camera, const glm::vec3& p0, const glm::vec3& p1,
+                         const glm::vec3& p2);
+
 // The pixels a brick box covers on screen (to limit a brick's passes to them).
 PixelRect projectedBoxRect(const scene::PackedCamera& camera, uint32_t width, uint32_t height, const mesh::Bounds& box);
 

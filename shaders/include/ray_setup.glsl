@@ -38,6 +38,7 @@ const uint FLAG_BIT = 0x40000000u;
 const uint MAX_PLAIN_VERTICES = 4u;
 const float PIXEL_MARGIN = 0.01;
 const float EYE_PLANE_TOLERANCE = 1e-6;
+const float BACK_FACING_COSINE = 1e-3;
 
 void recordHit(ivec2 pixel, uint tBits, uint faceReference);
 
@@ -77,7 +78,15 @@ ivec4 projectedTriangleRect(vec3 p[3]) {
     return ivec4(max(first, whole.xy), min(last, whole.zw));
 }
 
+// facesAwayFromCamera of ray_setup_reference.cpp.
+bool facesAwayFromCamera(vec3 p0, vec3 p1, vec3 p2) {
+    const vec3 n = cross(p1 - p0, p2 - p0);
+    const vec3 view = setup.camera.eye.w != 0.0 ? setup.camera.forward.xyz : p0 - setup.camera.eye.xyz;
+    return dot(n, view) < -BACK_FACING_COSINE * length(n) * length(view);
+}
+
 void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference) {
+    if (facesAwayFromCamera(p0, p1, p2)) return;
     const vec3 p[3] = vec3[3](p0, p1, p2);
     const ivec4 tri = projectedTriangleRect(p);
     const ivec4 r = ivec4(max(tri.xy, setup.rect.xy), min(tri.zw, setup.rect.zw));
