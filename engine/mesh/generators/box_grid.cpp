@@ -13,12 +13,12 @@ double unitRandom(uint64_t seed, uint64_t index) {
     return double(z >> 11) * (1.0 / 9007199254740992.0);
 }
 
-BoxGrid BoxGrid::fromSpec(GeneratorSpec& spec, int64_t defaultCells, double defaultPerturbation) {
+BoxGrid BoxGrid::fromSpec(GeneratorSpec& spec, int64_t defaultCells, double defaultPerturbation, double maxPerturbation) {
     BoxGrid grid;
     grid.n[0] = uint32_t(spec.integer("nx", defaultCells, 1, 2048));
     grid.n[1] = uint32_t(spec.integer("ny", defaultCells, 1, 2048));
     grid.n[2] = uint32_t(spec.integer("nz", defaultCells, 1, 2048));
-    grid.perturbation = spec.real("perturbation", defaultPerturbation, 0.0, 0.4);
+    grid.perturbation = spec.real("perturbation", defaultPerturbation, 0.0, maxPerturbation);
     grid.seed = uint64_t(spec.integer("seed", 1, 0, INT64_MAX));
     grid.size = {spec.real("sx", 1.0, 1e-9, 1e9), spec.real("sy", 1.0, 1e-9, 1e9), spec.real("sz", 1.0, 1e-9, 1e9)};
     return grid;

@@ -27,8 +27,8 @@ struct BoxGrid {
     double perturbation = 0.0;
     uint64_t seed = 1;
 
-    // nx, ny, nz (or dims computed elsewhere), perturbation, seed, sx, sy, sz from the spec.
-    static BoxGrid fromSpec(GeneratorSpec& spec, int64_t defaultCells, double defaultPerturbation);
+    // nx, ny, nz, perturbation (0 .. maxPerturbation), seed, sx, sy, sz from the spec.
+    static BoxGrid fromSpec(GeneratorSpec& spec, int64_t defaultCells, double defaultPerturbation, double maxPerturbation);
 
     uint64_t cellCount() const { return uint64_t(n[0]) * n[1] * n[2]; }
     uint64_t pointCount() const { return uint64_t(n[0] + 1) * (n[1] + 1) * (n[2] + 1); }

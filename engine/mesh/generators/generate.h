@@ -12,7 +12,7 @@
 //              x < 1/4: hexahedra; 1/4..1/2: each hex split into 6 pyramids around its centre
 //              (a pyramid whose base touches triangles is split into 2 tetrahedra); x > 1/2:
 //              2 prisms per hex for z < 1/2, 6 tetrahedra per hex above. Faces stay conforming.
-//   nx, ny, nz, perturbation, seed, sx, sy, sz   as for hexbox (default 12, 12, 12, 0.2, 1)
+//   nx, ny, nz, perturbation (at most 0.2), seed, sx, sy, sz   as for hexbox (default 12, 12, 12, 0.2, 1)
 // gen:poly     general polyhedra: agglomerates of neighbouring cells of a fine perturbed hex
 //              grid (non-convex, ~18 faces per cell at fine=8); the fine faces between two
 //              agglomerates are merged into non-planar polygons: each polygon is a disk of fine

@@ -6,7 +6,7 @@
 namespace facetray::mesh::generators {
 
 Mesh generateHexBox(GeneratorSpec& spec) {
-    const BoxGrid grid = BoxGrid::fromSpec(spec, 16, 0.2);
+    const BoxGrid grid = BoxGrid::fromSpec(spec, 16, 0.2, 0.4);
     spec.rejectUnknownKeys();
     if (grid.cellCount() > uint64_t(INT32_MAX)) throw MeshError(spec.text() + ": asks for more than 2^31 cells.");
 

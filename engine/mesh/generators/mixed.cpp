@@ -26,7 +26,8 @@ bool splitsFace(Split split, int axis) { return split == Split::Tets || (split =
 }  // namespace
 
 Mesh generateMixed(GeneratorSpec& spec) {
-    const BoxGrid grid = BoxGrid::fromSpec(spec, 12, 0.2);
+    // Beyond 0.2 spacings of jitter some tetrahedra of the split hexes turn inside out.
+    const BoxGrid grid = BoxGrid::fromSpec(spec, 12, 0.2, 0.2);
     spec.rejectUnknownKeys();
     if (grid.cellCount() * 12 > uint64_t(INT32_MAX)) throw MeshError(spec.text() + ": asks for more than 2^31 cells.");
 

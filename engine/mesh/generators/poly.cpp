@@ -415,9 +415,9 @@ Mesh generatePoly(GeneratorSpec& spec) {
         for (size_t k = begin; k < end; ++k) quads.push_back(fineFaces.quad(interfaces[k].fineFace));
         const int32_t owner = int32_t(interfaces[begin].owner);
         const uint32_t other = interfaces[begin].other;
-        Mesh& target = other >= kBoundaryCode ? sides[other - kBoundaryCode] : mesh;
+        Mesh& destination = other >= kBoundaryCode ? sides[other - kBoundaryCode] : mesh;
         const int32_t neighbour = other >= kBoundaryCode ? kNoCell : int32_t(other);
-        merger.merge(quads, [&](const uint32_t* v, uint32_t count) { target.addFace(v, count, owner, neighbour); });
+        merger.merge(quads, [&](const uint32_t* v, uint32_t count) { destination.addFace(v, count, owner, neighbour); });
     });
     interfaces = {};
     for (int side = 0; side < 6; ++side) {

@@ -12,7 +12,7 @@
 namespace facetray::mesh::openfoam {
 namespace {
 
-constexpr size_t kHeaderPeekBytes = 64 * 1024;
+constexpr size_t kHeaderPeekBytes = 16 * 1024;  // banners and headers take about 1 KB
 
 bool isGzipName(const std::filesystem::path& path) { return path.extension() == ".gz"; }
 
