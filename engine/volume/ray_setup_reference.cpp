@@ -7,8 +7,8 @@
 #include <string>
 
 #include "mesh/tsfsl/layout.h"
-#include "mesh/tsfsl/traversal.h"
 #include "volume/ray_face_intersection.h"
+#include "volume/unstructured_face_geometry.h"
 
 namespace facetray::volume {
 
@@ -43,19 +43,13 @@ std::vector<BoundaryTriangle> boundaryTriangles(const mesh::bricks::Brick& brick
                                      std::to_string(address) + " outside the brick's " +
                                      std::to_string(tsfsl.words.size()) + " words");
         const uint32_t reference = entryFaceReference(entry);
-        const mesh::tsfsl::FaceGeometry face = mesh::tsfsl::faceGeometry(tsfsl.words, address);
-        const size_t n = face.ring.size();
-        if (face.fan) {
-            const glm::vec3 centroid = vertexAt(tsfsl, face.centroid, e);
-            for (size_t i = 0; i < n; ++i)
-                triangles.push_back({centroid, vertexAt(tsfsl, face.ring[i], e),
-                                     vertexAt(tsfsl, face.ring[(i + 1) % n], e), reference});
-        } else {
-            // Triangle, or quad as (v0, v1, v2) + (v0, v2, v3).
-            const glm::vec3 v0 = vertexAt(tsfsl, face.ring[0], e);
-            for (size_t i = 1; i + 1 < n; ++i)
-                triangles.push_back({v0, vertexAt(tsfsl, face.ring[i], e), vertexAt(tsfsl, face.ring[i + 1], e),
-                                     reference});
+        const uint32_t header = tsfsl.words[address];
+        if (mesh::tsfsl::sizeOf(header) < 3)
+            throw std::runtime_error("ray setup: boundary entry " + std::to_string(e) + " names face address " +
+                                     std::to_string(address) + " whose header holds fewer than 3 vertex words");
+        for (uint32_t i = 0; i < faceTriangleCount(header); ++i) {
+            const glm::uvec3 v = faceTriangle(tsfsl.words, address, header, i);
+            triangles.push_back({vertexAt(tsfsl, v[0], e), vertexAt(tsfsl, v[1], e), vertexAt(tsfsl, v[2], e), reference});
         }
     }
     return triangles;
