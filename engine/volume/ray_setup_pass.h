@@ -4,7 +4,8 @@
 //   entry_face   r32ui  face reference (address | flag bit 30), 0xFFFFFFFF: no entry
 //   entry_depth  r32ui  floatBitsToUint(t) of that entry, 0xFFFFFFFF: no entry
 // A layer after the first starts each pixel where the previous layer's traversal left the
-// submesh: its exit_depth image (floatBitsToUint(t), 0xFFFFFFFF: pixel done).
+// submesh: its exit_depth image (floatBitsToUint(t); 0xFFFFFFFF or any other non-finite
+// pattern, such as the traversal's failure markers: pixel done).
 #pragma once
 
 #include <cstdint>

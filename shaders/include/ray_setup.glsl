@@ -10,7 +10,7 @@
 //   binding 0  storage buffer  uint words[]          the brick's TSFSL array
 //   binding 1  storage buffer  float vertices[]      x, y, z per vertex, tightly packed
 //   binding 2  storage buffer  uint boundaryFaces[]  the brick's boundary entries
-//   binding 3  storage image   r32ui start depth     floatBitsToUint(tMin); 0xFFFFFFFF: skip
+//   binding 3  storage image   r32ui start depth     floatBitsToUint(tMin); not finite (0xFFFFFFFF): skip
 //   push constants             RaySetupPush (engine/volume/ray_setup_pass.h, 112 bytes)
 // Local size 64; dispatch ceil(boundary faces / 64) groups.
 #ifndef FACETRAY_RAY_SETUP_GLSL
@@ -32,7 +32,7 @@ layout(std430, set = 0, binding = 1) readonly buffer Vertices { float vertices[]
 layout(std430, set = 0, binding = 2) readonly buffer BoundaryFaces { uint boundaryFaces[]; };
 layout(set = 0, binding = 3, r32ui) uniform readonly uimage2D startDepth;
 
-const uint NO_FACE = 0xFFFFFFFFu;
+const uint FIRST_NON_FINITE_BITS = 0x7F800000u;  // floatBitsToUint(+infinity)
 const uint ADDRESS_MASK = 0x00FFFFFFu;
 const uint FLAG_BIT = 0x40000000u;
 const uint MAX_PLAIN_VERTICES = 4u;
@@ -93,8 +93,10 @@ void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference) {
     for (int y = r.y; y <= r.w; ++y)
         for (int x = r.x; x <= r.z; ++x) {
             const ivec2 pixel = ivec2(x, y);
+            // Only a finite t >= 0 starts a layer; 0xFFFFFFFF (done) and the traversal's other
+            // markers are NaN patterns, skipped without relying on NaN comparisons.
             const uint start = imageLoad(startDepth, pixel).r;
-            if (start == NO_FACE) continue;
+            if (start >= FIRST_NON_FINITE_BITS) continue;
             const Ray ray = cameraRay(setup.camera, uvec2(pixel));
             float t;
             if (!intersectAlongNormal(shearRay(ray.origin, ray.direction), p0, p1, p2, t)) continue;

@@ -164,6 +164,27 @@ TEST_F(RaySetupPass, TheLIsEnteredASecondTimeBehindItsNotch) {
     EXPECT_EQ(expectMatchesReference(brick, device, camera, exits), 0u);
 }
 
+TEST_F(RaySetupPass, NonFiniteExitDepthsEndThePixel) {
+    const Mesh l = voxelMesh({4, 4, 1}, [](glm::uvec3 c) { return c.x < 2 || c.y < 2; });
+    const Brick brick = wholeMeshBrick(l);
+    const DeviceBrick device(context(), brick);
+    const scene::PackedCamera camera = viewOf(mesh::meshBounds(l), {1, -1, 0}, Projection::Orthographic).packed(N, N);
+    // The traversal's failure markers (0xFFFFFFFE, 0xFFFFFFFD) and any NaN: no further layer.
+    std::vector<float> tMin(N * N, 0.0f);
+    const uint32_t markers[] = {0xFFFFFFFEu, 0xFFFFFFFDu, 0x7FC00000u};
+    for (size_t i = 0; i < tMin.size(); i += 2) tMin[i] = std::bit_cast<float>(markers[(i / 2) % 3]);
+    const RaySetupLayer layer = run(device, camera, tMin);
+    size_t entries = 0;
+    for (size_t i = 0; i < tMin.size(); ++i) {
+        if (i % 2 == 0) {
+            EXPECT_EQ(layer.entryFace[i], kNoFaceReference);
+        }
+        entries += layer.entryFace[i] != kNoFaceReference;
+    }
+    EXPECT_GT(entries, 200u);  // the other half of the L's pixels
+    EXPECT_EQ(expectMatchesReference(brick, device, camera, tMin), 0u);
+}
+
 TEST_F(RaySetupPass, RaysAlongSharedEdgesNeverFallThrough) {
     const Mesh block = tsfsl_test::hexBlock(4, 4, 4);
     const Brick brick = wholeMeshBrick(block);
