@@ -8,6 +8,10 @@
 
 layout(set = 0, binding = 4, r32ui) uniform coherent uimage2D entryDepth;
 
+bool pixelMayTake(ivec2 pixel, uint tLowerBits) {
+    return imageLoad(entryDepth, pixel).r >= tLowerBits;  // t >= 0: bits order as values
+}
+
 void recordHit(ivec2 pixel, uint tBits, uint faceReference) {
     imageAtomicMin(entryDepth, pixel, tBits);
 }

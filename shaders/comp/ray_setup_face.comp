@@ -11,6 +11,11 @@
 layout(set = 0, binding = 4, r32ui) uniform readonly uimage2D entryDepth;
 layout(set = 0, binding = 5, r32ui) uniform coherent uimage2D entryFace;
 
+bool pixelMayTake(ivec2 pixel, uint tLowerBits) {
+    const uint nearest = imageLoad(entryDepth, pixel).r;
+    return nearest != 0xFFFFFFFFu && nearest >= tLowerBits;
+}
+
 void recordHit(ivec2 pixel, uint tBits, uint faceReference) {
     if (imageLoad(entryDepth, pixel).r == tBits) imageAtomicMin(entryFace, pixel, faceReference);
 }

@@ -4,7 +4,8 @@
 // splits it into triangles (quads as (v0,v1,v2)+(v0,v2,v3), fans around the centroid),
 // bounds each triangle's projection and tests the ray of every pixel centre inside.
 // The including shader defines recordHit(), which receives every entering hit with
-// t > the pixel's start depth.
+// t > the pixel's start depth, and pixelMayTake(), which lets it skip a triangle at a pixel
+// where it cannot win: that only saves work, so the reference has no counterpart.
 //
 // Descriptor set 0, shared by ray_setup_depth.comp and ray_setup_face.comp:
 //   binding 0  storage buffer  uint words[]          the brick's TSFSL array
@@ -39,8 +40,12 @@ const uint MAX_PLAIN_VERTICES = 4u;
 const float PIXEL_MARGIN = 0.01;
 const float EYE_PLANE_TOLERANCE = 1e-6;
 const float BACK_FACING_COSINE = 1e-3;
+const float NEAREST_T_MARGIN = 1e-3;
 
 void recordHit(ivec2 pixel, uint tBits, uint faceReference);
+// Whether a hit with t bits >= tLowerBits could still change the pixel (an early-z test
+// on what the including shader has found so far; it must never drop a possible winner).
+bool pixelMayTake(ivec2 pixel, uint tLowerBits);
 
 vec3 vertexAt(uint index) {
     return vec3(vertices[3u * index], vertices[3u * index + 1u], vertices[3u * index + 2u]);
@@ -85,9 +90,24 @@ bool facesAwayFromCamera(vec3 p0, vec3 p1, vec3 p2) {
     return dot(n, view) < -BACK_FACING_COSINE * length(n) * length(view);
 }
 
+// Bits of a t no hit on the triangle can lie below: every point's t is at least its depth
+// along the view direction, less a margin a thousand times the rounding of t. 0: no bound.
+uint triangleNearestTBits(vec3 p[3]) {
+    float nearest = 3.0e38, farthest = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const float depth = dot(p[k] - setup.camera.eye.xyz, setup.camera.forward.xyz);
+        nearest = min(nearest, depth);
+        farthest = max(farthest, abs(depth));
+    }
+    const float perimeter = distance(p[0], p[1]) + distance(p[1], p[2]) + distance(p[2], p[0]);
+    const float lower = nearest - NEAREST_T_MARGIN * (farthest + perimeter);
+    return lower > 0.0 ? floatBitsToUint(lower) : 0u;
+}
+
 void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference) {
     if (facesAwayFromCamera(p0, p1, p2)) return;
     const vec3 p[3] = vec3[3](p0, p1, p2);
+    const uint tLowerBits = triangleNearestTBits(p);
     const ivec4 tri = projectedTriangleRect(p);
     const ivec4 r = ivec4(max(tri.xy, setup.rect.xy), min(tri.zw, setup.rect.zw));
     for (int y = r.y; y <= r.w; ++y)
@@ -96,7 +116,7 @@ void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference) {
             // Only a finite t >= 0 starts a layer; 0xFFFFFFFF (done) and the traversal's other
             // markers are NaN patterns, skipped without relying on NaN comparisons.
             const uint start = imageLoad(startDepth, pixel).r;
-            if (start >= FIRST_NON_FINITE_BITS) continue;
+            if (start >= FIRST_NON_FINITE_BITS || !pixelMayTake(pixel, tLowerBits)) continue;
             const Ray ray = cameraRay(setup.camera, uvec2(pixel));
             float t;
             if (!intersectAlongNormal(shearRay(ray.origin, ray.direction), p0, p1, p2, t)) continue;
