@@ -74,14 +74,14 @@ bool checkFaces(const Mesh& mesh, ProblemList& problems) {
     const size_t before = problems.size();
     std::vector<uint32_t> sorted;
     for (uint32_t f = 0; f < mesh.faceCount() && !problems.full(); ++f) {
-        const std::string face = "face " + std::to_string(f);
+        const auto face = [f] { return "face " + std::to_string(f); };
         const uint32_t n = mesh.faceSize(f);
-        if (n < 3) problems.add(face + " has " + std::to_string(n) + " vertices (a face needs at least 3).");
+        if (n < 3) problems.add(face() + " has " + std::to_string(n) + " vertices (a face needs at least 3).");
         const uint32_t* v = mesh.faceBegin(f);
         bool inRange = true;
         for (uint32_t i = 0; i < n; ++i)
             if (v[i] >= mesh.points.size()) {
-                problems.add(face + " uses vertex " + std::to_string(v[i]) + " but there are only " +
+                problems.add(face() + " uses vertex " + std::to_string(v[i]) + " but there are only " +
                              std::to_string(mesh.points.size()) + " points.");
                 inRange = false;
                 break;
@@ -91,31 +91,42 @@ bool checkFaces(const Mesh& mesh, ProblemList& problems) {
         if (inRange) {
             auto repeated = std::adjacent_find(sorted.begin(), sorted.end());
             if (repeated != sorted.end())
-                problems.add(face + " uses vertex " + std::to_string(*repeated) + " more than once.");
+                problems.add(face() + " uses vertex " + std::to_string(*repeated) + " more than once.");
         }
         const int32_t o = mesh.owner[f], nb = mesh.neighbour[f];
         if (o < 0 || uint32_t(o) >= mesh.cellCount)
-            problems.add(face + " has owner cell " + std::to_string(o) + " outside 0.." + std::to_string(mesh.cellCount - 1) + ".");
+            problems.add(face() + " has owner cell " + std::to_string(o) + " outside 0.." + std::to_string(mesh.cellCount - 1) + ".");
         if (nb != kNoCell && (nb < 0 || uint32_t(nb) >= mesh.cellCount))
-            problems.add(face + " has neighbour cell " + std::to_string(nb) + " outside 0.." + std::to_string(mesh.cellCount - 1) + ".");
-        if (nb == o) problems.add(face + " has cell " + std::to_string(o) + " as both owner and neighbour.");
+            problems.add(face() + " has neighbour cell " + std::to_string(nb) + " outside 0.." + std::to_string(mesh.cellCount - 1) + ".");
+        if (nb == o) problems.add(face() + " has cell " + std::to_string(o) + " as both owner and neighbour.");
     }
     return problems.size() == before;
 }
 
-struct DirectedEdge {
-    uint32_t lo, hi;
-    bool forward;  // lo -> hi as the cell's outward face runs
-    uint32_t face;
-};
+// The first face of `cell` with the edge lo-hi, for messages.
+uint32_t faceWithEdge(const Mesh& mesh, const CellFaces& cellFaces, uint32_t cell, uint32_t lo, uint32_t hi) {
+    for (uint32_t k = cellFaces.offsets[cell]; k < cellFaces.offsets[cell + 1]; ++k) {
+        const uint32_t f = cellFaces.faces[k], n = mesh.faceSize(f);
+        const uint32_t* v = mesh.faceBegin(f);
+        for (uint32_t i = 0; i < n; ++i)
+            if (std::min(v[i], v[(i + 1) % n]) == lo && std::max(v[i], v[(i + 1) % n]) == hi) return f;
+    }
+    return UINT32_MAX;
+}
+
+// An edge of a cell's outward surface: (lo << 33) | (hi << 1) | (1 if it runs lo -> hi).
+// Sorting these puts each edge's uses side by side.
+uint64_t directedEdge(uint32_t from, uint32_t to) {
+    const uint64_t lo = std::min(from, to), hi = std::max(from, to);
+    return lo << 33 | hi << 1 | uint64_t(from < to);
+}
 
 void checkCells(const Mesh& mesh, ProblemList& problems) {
     const CellFaces cellFaces = CellFaces::build(mesh);
-    std::vector<DirectedEdge> edges;
+    std::vector<uint64_t> edges;
     for (uint32_t c = 0; c < mesh.cellCount && !problems.full(); ++c) {
-        const std::string cell = "cell " + std::to_string(c);
         if (cellFaces.count(c) == 0) {
-            problems.add(cell + " has no faces.");
+            problems.add("cell " + std::to_string(c) + " has no faces.");
             continue;
         }
         edges.clear();
@@ -125,22 +136,23 @@ void checkCells(const Mesh& mesh, ProblemList& problems) {
             const uint32_t* v = mesh.faceBegin(f);
             const uint32_t n = mesh.faceSize(f);
             for (uint32_t i = 0; i < n; ++i) {
-                uint32_t a = v[i], b = v[(i + 1) % n];
-                if (!outward) std::swap(a, b);
-                edges.push_back({std::min(a, b), std::max(a, b), a < b, f});
+                const uint32_t a = v[i], b = v[(i + 1) % n];
+                edges.push_back(outward ? directedEdge(a, b) : directedEdge(b, a));
             }
         }
-        std::sort(edges.begin(), edges.end(), [](const DirectedEdge& x, const DirectedEdge& y) {
-            return std::tie(x.lo, x.hi, x.forward) < std::tie(y.lo, y.hi, y.forward);
-        });
+        std::sort(edges.begin(), edges.end());
+        // A closed, consistently oriented cell uses every edge exactly once each way: the
+        // sorted list is pairs (backward, forward) of one edge.
         for (size_t i = 0; i < edges.size();) {
+            const uint64_t edge = edges[i] >> 1;
             size_t j = i, forward = 0;
-            for (; j < edges.size() && edges[j].lo == edges[i].lo && edges[j].hi == edges[i].hi; ++j) forward += edges[j].forward;
+            for (; j < edges.size() && edges[j] >> 1 == edge; ++j) forward += edges[j] & 1;
             const size_t backward = (j - i) - forward;
             if (forward != 1 || backward != 1) {
-                problems.add(cell + " is not closed: its edge " + std::to_string(edges[i].lo) + "-" +
-                             std::to_string(edges[i].hi) + " (face " + std::to_string(edges[i].face) + ") is used " +
-                             std::to_string(forward) + " time(s) in one direction and " + std::to_string(backward) +
+                const uint32_t lo = uint32_t(edge >> 32), hi = uint32_t(edge & 0xFFFFFFFFu);
+                problems.add("cell " + std::to_string(c) + " is not closed: its edge " + std::to_string(lo) + "-" +
+                             std::to_string(hi) + " (face " + std::to_string(faceWithEdge(mesh, cellFaces, c, lo, hi)) +
+                             ") is used " + std::to_string(forward) + " time(s) in one direction and " + std::to_string(backward) +
                              " in the other (a closed, consistently oriented cell uses it once each way).");
                 break;
             }

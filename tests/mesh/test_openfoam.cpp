@@ -252,6 +252,9 @@ TEST_F(BadCase, NotACase) {
     EXPECT_NE(e.find("no constant/polyMesh"), std::string::npos) << e;
     EXPECT_FALSE(isOpenFoamCase(dir_ / "constant"));
     EXPECT_TRUE(isOpenFoamCase(dir_));
+    testing::writeText(dir_ / "case.foam", "");  // ParaView's marker file names its case
+    EXPECT_TRUE(isOpenFoamCase(dir_ / "case.foam"));
+    EXPECT_EQ(readOpenFoamCase(dir_ / "case.foam").cellCount, 8u);
 }
 
 TEST_F(BadCase, NanInAFieldIsReported) {
