@@ -72,6 +72,16 @@ TEST_F(Variants, SixtyFourBitLabelsAndThirtyTwoBitScalars) {
     testing::expectSameMesh(ordered, back, 0.0);  // the cube's coordinates are exact in float
 }
 
+TEST_F(Variants, BinaryFaceListOfBinaryLists) {
+    const Mesh ordered = toOpenFoamOrder(cube_);
+    std::string faces = header("binary", "faceList", "faces", "LSB;label=32;scalar=64") + "6\n(";
+    for (uint32_t f = 0; f < ordered.faceCount(); ++f)
+        faces += binaryList(std::vector<int32_t>(ordered.faceBegin(f), ordered.faceBegin(f) + ordered.faceSize(f)));
+    faces += ")\n";
+    testing::writeText(file("faces"), faces);
+    testing::expectSameMesh(ordered, readOpenFoamCase(dir_), 1e-15);
+}
+
 TEST_F(Variants, BigEndianIsRejected) {
     testing::writeText(file("owner"), header("binary", "labelList", "owner", "MSB;label=32;scalar=64") + "0()\n");
     const std::string e = testing::errorOf([&] { readOpenFoamCase(dir_); });
