@@ -82,6 +82,20 @@ TEST_F(Variants, BinaryFaceListOfBinaryLists) {
     testing::expectSameMesh(ordered, readOpenFoamCase(dir_), 1e-15);
 }
 
+TEST_F(Variants, UniformListsMayBeLongerThanTheirFile) {
+    const Mesh box = generateMesh("gen:hexbox?nx=20&ny=20&nz=20");
+    writeOpenFoamMesh(box, dir_, {FoamFormat::Binary, false});
+    const std::string field = header("ascii", "volScalarField", "big") + "internalField nonuniform List<scalar> 8000{4.5};\n";
+    ASSERT_LT(field.size(), 8000u);
+    testing::writeText(dir_ / "0" / "big", field);
+    const Mesh back = readOpenFoamCase(dir_);
+    EXPECT_EQ(back.fields.load(back, "big", "0").values, std::vector<float>(8000, 4.5f));
+    // A corrupt count is an error, not a huge allocation.
+    testing::writeText(file("owner"), header("ascii", "labelList", "owner") + "6000000000000\n(0 0 0)\n");
+    const std::string e = testing::errorOf([&] { readOpenFoamCase(dir_); });
+    EXPECT_NE(e.find("claims 6000000000000 entries"), std::string::npos) << e;
+}
+
 TEST_F(Variants, BigEndianIsRejected) {
     testing::writeText(file("owner"), header("binary", "labelList", "owner", "MSB;label=32;scalar=64") + "0()\n");
     const std::string e = testing::errorOf([&] { readOpenFoamCase(dir_); });

@@ -262,9 +262,14 @@ bool FoamInput::seekEntry(std::string_view keyword) {
 size_t FoamInput::readCount(std::string_view what) {
     const int64_t count = readLabel();
     if (count < 0) fail("the " + std::string(what) + " list has a negative size " + std::to_string(count) + ".");
-    // Every element takes at least one byte, so a count beyond the file is a corrupt count.
-    if (size_t(count) > text_.size()) fail("the " + std::string(what) + " list claims " + std::to_string(count) + " entries, more than the file can hold.");
     return size_t(count);
+}
+
+void FoamInput::checkCountFits(size_t count, std::string_view what) const {
+    // Every listed entry takes at least one byte, so a count beyond the file is corrupt (and
+    // must not be allocated).
+    if (count > text_.size() - std::min(pos_, text_.size()))
+        fail("the " + std::string(what) + " list claims " + std::to_string(count) + " entries, more than the rest of the file can hold (is it truncated?).");
 }
 
 const char* FoamInput::readRaw(size_t bytes, std::string_view what) {
@@ -317,6 +322,7 @@ std::vector<uint32_t> FoamInput::readLabelList(std::string_view what) {
         return labels;
     }
     expect('(', "to open the " + std::string(what) + " list");
+    checkCountFits(count, what);
     labels.resize(count);
     if (header_.binary) {
         if (count) {
@@ -335,6 +341,7 @@ std::vector<uint32_t> FoamInput::readLabelList(std::string_view what) {
 std::vector<double> FoamInput::readScalarList(int components, std::string_view what) {
     const size_t count = readCount(what);
     const size_t tuple = size_t(components);
+    if (peek() != '{') checkCountFits(count, what);
     std::vector<double> values(count * tuple);
     auto readTupleAscii = [&](double* out) {
         if (components == 1) {
@@ -389,6 +396,7 @@ void FoamInput::readFaces(std::vector<uint32_t>& offsets, std::vector<uint32_t>&
     if (header_.className != "faceList") fail("has class '" + header_.className + "' where faceList or faceCompactList was expected.");
     const size_t count = readCount("faces");
     expect('(', "to open the face list");
+    checkCountFits(count, "face");
     offsets.assign(1, 0);
     offsets.reserve(count + 1);
     vertices.clear();
