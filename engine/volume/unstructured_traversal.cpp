@@ -32,8 +32,8 @@ struct Compositing {
 
 struct Segment {
     float t0, t1, s0, s1;
-    float tMid, sMid;
-    bool meanValue;  // sMid at tMid is a mean value sample
+    float sMid;
+    bool meanValue;  // sMid is a mean value sample at the midpoint
 };
 
 // The face after `face` in its cell's cycle; reads the cell index at the terminator.
@@ -95,13 +95,12 @@ float meanValueAt(const UnstructuredBrickView& brick, tsfsl::FaceRef start, cons
 
 float lerpScalar(float a, float b, float f) { return a + (b - a) * f; }
 
+// Linear from s0 at t0 to s1 at t1, through sMid at the midpoint for a mean value segment.
 float segmentValue(const Segment& s, float t) {
-    if (s.meanValue) {
-        if (t < s.tMid) return lerpScalar(s.s0, s.sMid, std::clamp((t - s.t0) / (s.tMid - s.t0), 0.0f, 1.0f));
-        return lerpScalar(s.sMid, s.s1, std::clamp((t - s.tMid) / (s.t1 - s.tMid), 0.0f, 1.0f));
-    }
     if (!(s.t1 > s.t0)) return s.s0;
-    return lerpScalar(s.s0, s.s1, std::clamp((t - s.t0) / (s.t1 - s.t0), 0.0f, 1.0f));
+    const float f = std::clamp((t - s.t0) / (s.t1 - s.t0), 0.0f, 1.0f);
+    if (!s.meanValue) return lerpScalar(s.s0, s.s1, f);
+    return f < 0.5f ? lerpScalar(s.s0, s.sMid, 2.0f * f) : lerpScalar(s.sMid, s.s1, 2.0f * f - 1.0f);
 }
 
 // Samples [a, b) of the segment; returns true when the ray terminated early.
@@ -250,8 +249,8 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
             s.s0 = s0;
             s.meanValue = mode == SamplingMode::MeanValue || (mode == SamplingMode::Adaptive && s.t1 - s.t0 > p.box_min.w);
             if (s.meanValue) {
-                s.tMid = 0.5f * (s.t0 + s.t1);
-                s.sMid = meanValueAt(brick, cell, ray.origin + s.tMid * ray.direction,
+                const float tMid = 0.5f * (s.t0 + s.t1);
+                s.sMid = meanValueAt(brick, cell, ray.origin + tMid * ray.direction,
                                      kMeanValueVertexEpsilon * (s.t1 - s.t0), 0.5f * (s.s0 + s.s1));
             }
         }

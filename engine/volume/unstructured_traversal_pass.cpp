@@ -1,0 +1,114 @@
+#include "volume/unstructured_traversal_pass.h"
+
+#include <algorithm>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+namespace facetray::volume {
+
+using graph::FrameGraph;
+using graph::PassBuilder;
+using graph::PassContext;
+using graph::ResourceHandle;
+
+namespace {
+
+// A storage buffer holding `values` (at least one element: empty buffers cannot be bound).
+template <typename T>
+gpu::Buffer deviceArray(gpu::Context& context, const std::vector<T>& values) {
+    gpu::Buffer buffer(context, std::max<VkDeviceSize>(values.size(), 1) * sizeof(T));
+    if (!values.empty()) buffer.upload(values.data(), values.size() * sizeof(T));
+    return buffer;
+}
+
+}  // namespace
+
+UnstructuredVolume::UnstructuredVolume(gpu::Context& context, const mesh::bricks::BrickedMesh& bricked,
+                                       const std::vector<std::vector<float>>& brickValues,
+                                       const UnstructuredSampling& sampling)
+    : context_(context) {
+    for (const mesh::bricks::Brick& brick : bricked.bricks) {
+        DeviceBrick device{makeUnstructuredBrickParams(brick, sampling),
+                           uint32_t(brick.globalCells.size()),
+                           brick.tsfsl.pointCount,
+                           uint32_t(brick.boundaryFaces.size()),
+                           deviceArray(context, brick.tsfsl.words),
+                           deviceArray(context, brick.tsfsl.vertices),
+                           deviceArray(context, brick.boundaryFaces),
+                           {}};
+        bricks_.push_back(std::move(device));
+    }
+    update(brickValues, sampling);
+}
+
+void UnstructuredVolume::update(const std::vector<std::vector<float>>& brickValues, const UnstructuredSampling& sampling) {
+    if (brickValues.size() != bricks_.size())
+        throw std::invalid_argument("UnstructuredVolume needs one value array per brick (" +
+                                    std::to_string(bricks_.size()) + "), got " + std::to_string(brickValues.size()));
+    if (!(sampling.adaptiveThreshold >= 0.0f))
+        throw std::invalid_argument("adaptive sampling threshold " + std::to_string(sampling.adaptiveThreshold) +
+                                    " is negative");
+    const bool constant = sampling.mode == SamplingMode::Constant;
+    for (size_t b = 0; b < bricks_.size(); ++b) {
+        DeviceBrick& brick = bricks_[b];
+        const size_t expected = constant ? brick.cellCount : brick.pointCount;
+        if (brickValues[b].size() != expected)
+            throw std::invalid_argument("brick " + std::to_string(b) + " has " + std::to_string(brickValues[b].size()) +
+                                        " values, its " + (constant ? "cells" : "points") + " need " +
+                                        std::to_string(expected));
+        if (brick.values.size() != std::max<size_t>(expected, 1) * sizeof(float))
+            brick.values = deviceArray(context_, brickValues[b]);
+        else if (expected > 0)
+            brick.values.upload(brickValues[b].data(), expected * sizeof(float));
+        brick.params.box_min.w = sampling.adaptiveThreshold;
+        brick.params.mode_counts.x = uint32_t(sampling.mode);
+    }
+}
+
+RaySetupBrick UnstructuredVolume::raySetupBrick(uint32_t brick) const {
+    const DeviceBrick& b = bricks_[brick];
+    return {b.words, b.vertices, b.boundaryFaces, b.boundaryFaceCount};
+}
+
+VkDeviceSize UnstructuredVolume::residentBytes() const {
+    VkDeviceSize total = 0;
+    for (const DeviceBrick& b : bricks_)
+        total += b.words.size() + b.vertices.size() + b.boundaryFaces.size() + b.values.size();
+    return total;
+}
+
+UnstructuredPipelines::UnstructuredPipelines(gpu::Context& context)
+    : traverse_(context, {"unstructured_traverse.comp",
+                          {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer,
+                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
+                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
+                           gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
+                           gpu::BindingType::StorageImage},
+                          sizeof(UnstructuredBrickParams)}) {}
+
+TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPipelines& pipelines,
+                                         const VolumeFrameResources& frame, const UnstructuredVolume& volume,
+                                         uint32_t brick, ResourceHandle entryFace, ResourceHandle entryDepth,
+                                         ResourceHandle accumulation, uint32_t width, uint32_t height) {
+    TraversalImages out{accumulation, graph.createImage("exit_depth", {width, height, VK_FORMAT_R32_UINT})};
+    graph.addPass(
+        "tsfsl_traverse",
+        [&](PassBuilder& b) {
+            b.read(entryFace);
+            b.read(entryDepth);
+            out.accumulation = b.modify(accumulation);
+            out.exitDepth = b.write(out.exitDepth);
+        },
+        [&pipelines, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth, width,
+         height](PassContext& ctx) {
+            gpu::BoundResource resources[] = {frame.frameBuffer(),  volume.words(brick),   volume.vertices(brick),
+                                              volume.values(brick), frame.tableBuffer(),   ctx.image(entryFace),
+                                              ctx.image(entryDepth), ctx.image(acc),       ctx.image(exit)};
+            pipelines.traverse().dispatch(ctx.commandBuffer(), resources, &volume.params(brick),
+                                          gpu::groupCount(width, 8), gpu::groupCount(height, 8));
+        });
+    return out;
+}
+
+}  // namespace facetray::volume

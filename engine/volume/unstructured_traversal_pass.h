@@ -1,0 +1,82 @@
+// The Vulkan side of polyhedral rendering: a bricked mesh resident on the GPU (per brick its
+// TSFSL words, vertices, boundary entries and field values, one buffer each so every one
+// stays below the device's storage-buffer range) and the frame-graph pass that traverses one
+// depth layer of one brick (shaders/comp/unstructured_traverse.comp). The mathematics is the
+// C++ reference in unstructured_traversal.h.
+//
+// Per frame, for every brick in brickOrder() and every layer (as renderUnstructuredReference):
+//   RaySetupImages entry = addRaySetup(graph, setupPipelines, volume.raySetupBrick(b), view, previousExit);
+//   TraversalImages out = addUnstructuredTraversal(graph, pipelines, frameResources, volume, b,
+//                                                  entry.entryFace, entry.entryDepth, accumulation);
+//   accumulation = out.accumulation; previousExit = out.exitDepth;
+// between addClearAccumulation and addFinishComposite (structured_march_pass.h).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gpu/compute_pipeline.h"
+#include "gpu/memory.h"
+#include "graph/frame_graph.h"
+#include "mesh/bricks/bricked_mesh.h"
+#include "volume/ray_setup_pass.h"
+#include "volume/structured_march_pass.h"
+#include "volume/unstructured_params.h"
+
+namespace facetray::volume {
+
+class UnstructuredVolume {
+public:
+    // brickValues as gatherBrickValues makes them: per local cell for SamplingMode::Constant,
+    // per local point otherwise. Throws std::invalid_argument when they do not fit the bricks.
+    UnstructuredVolume(gpu::Context& context, const mesh::bricks::BrickedMesh& bricked,
+                       const std::vector<std::vector<float>>& brickValues, const UnstructuredSampling& sampling);
+
+    uint32_t brickCount() const { return uint32_t(bricks_.size()); }
+    // New values (another field or time step, or cell data for the constant mode) and sampling.
+    void update(const std::vector<std::vector<float>>& brickValues, const UnstructuredSampling& sampling);
+
+    const UnstructuredBrickParams& params(uint32_t brick) const { return bricks_[brick].params; }
+    const gpu::Buffer& words(uint32_t brick) const { return bricks_[brick].words; }
+    const gpu::Buffer& vertices(uint32_t brick) const { return bricks_[brick].vertices; }
+    const gpu::Buffer& boundaryFaces(uint32_t brick) const { return bricks_[brick].boundaryFaces; }
+    const gpu::Buffer& values(uint32_t brick) const { return bricks_[brick].values; }
+    // What the ray setup passes read of the brick.
+    RaySetupBrick raySetupBrick(uint32_t brick) const;
+    VkDeviceSize residentBytes() const;
+
+private:
+    struct DeviceBrick {
+        UnstructuredBrickParams params;
+        uint32_t cellCount, pointCount, boundaryFaceCount;
+        gpu::Buffer words, vertices, boundaryFaces, values;
+    };
+    gpu::Context& context_;
+    std::vector<DeviceBrick> bricks_;
+};
+
+class UnstructuredPipelines {
+public:
+    explicit UnstructuredPipelines(gpu::Context& context);
+    const gpu::ComputePipeline& traverse() const { return traverse_; }
+
+private:
+    gpu::ComputePipeline traverse_;
+};
+
+struct TraversalImages {
+    graph::ResourceHandle accumulation;  // the new version of the accumulation image
+    graph::ResourceHandle exitDepth;     // r32ui, for the next layer's ray setup
+};
+
+// Adds "tsfsl_traverse" for one brick and depth layer: reads the ray-setup images, modifies
+// the accumulation image and writes a new exit_depth image (a transient of the graph).
+// exit_depth may hold isTraversalFailure markers: read it back and call checkExitDepths
+// (unstructured_reference.h) to report them with the brick index.
+TraversalImages addUnstructuredTraversal(graph::FrameGraph& graph, const UnstructuredPipelines& pipelines,
+                                         const VolumeFrameResources& frame, const UnstructuredVolume& volume,
+                                         uint32_t brick, graph::ResourceHandle entryFace,
+                                         graph::ResourceHandle entryDepth, graph::ResourceHandle accumulation,
+                                         uint32_t width, uint32_t height);
+
+}  // namespace facetray::volume

@@ -1,0 +1,312 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// TSFSL traversal of one depth layer of one unstructured brick (thesis §2.4.2.3, Figure
+// 2.19): every pixel's ray from the ray-setup entry face through the brick's cells, each
+// cell segment sampled and composited into the accumulation image, and the depth where the
+// ray left the submesh written for the next layer's ray setup. The specification is the
+// C++ reference in engine/volume/unstructured_traversal.{h,cpp}; this shader performs the
+// same operations in the same order.
+//
+// Descriptor set 0 (mirrored in engine/volume/unstructured_params.h):
+//   binding 0  uniform buffer  MarchFrame (std140, 128 bytes)
+//   binding 1  storage buffer  uint words[]         the brick's TSFSL array
+//   binding 2  storage buffer  float vertices[]     x, y, z per vertex
+//   binding 3  storage buffer  float values[]       per local cell (constant) or point
+//   binding 4  storage buffer  vec4 transfer_table[]
+//   binding 5  storage image   r32ui entry_face     (readonly)
+//   binding 6  storage image   r32ui entry_depth    (readonly)
+//   binding 7  storage image   rgba32f accumulation (read and written)
+//   binding 8  storage image   r32ui exit_depth     (written for every pixel)
+//   push constants             UnstructuredBrickParams (std430, 48 bytes)
+// Local size 8x8x1; dispatch ceil(width / 8) x ceil(height / 8) x 1.
+
+#define TRANSFER_TABLE_BINDING 4
+#include "camera.glsl"
+#include "transfer_function.glsl"
+#include "ray_face_intersection.glsl"
+
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+
+// The MarchFrame of engine/volume/march_params.h, as march_params.glsl declares it (that
+// header also declares the structured marcher's push constants, which this pass replaces).
+layout(std140, set = 0, binding = 0) uniform MarchFrame {
+    PackedCamera camera;
+    vec4 window_and_step;             // s_min, 1 / (s_max - s_min), step / unit_distance, step
+    vec4 background_and_termination;  // background rgb, termination transmittance
+    uvec4 mode_table_size;            // mode, transfer table entries, image width, height
+} frame;
+
+layout(std430, set = 0, binding = 1) readonly buffer Words { uint words[]; };
+layout(std430, set = 0, binding = 2) readonly buffer Vertices { float vertices[]; };
+layout(std430, set = 0, binding = 3) readonly buffer Values { float values[]; };
+layout(set = 0, binding = 5, r32ui) uniform readonly uimage2D entry_face_image;
+layout(set = 0, binding = 6, r32ui) uniform readonly uimage2D entry_depth_image;
+layout(set = 0, binding = 7, rgba32f) uniform image2D accumulation_image;
+layout(set = 0, binding = 8, r32ui) uniform writeonly uimage2D exit_depth_image;
+
+layout(push_constant, std430) uniform UnstructuredBrickParams {
+    vec4 box_min;      // xyz: brick box; w: adaptive threshold
+    vec4 box_max;      // xyz: brick box; w: relative t tolerance
+    uvec4 mode_counts; // sampling mode, pointCount, step limit, face limit
+} brick;
+
+#include "tsfsl.glsl"
+#include "unstructured_face_geometry.glsl"
+#include "unstructured_mean_value.glsl"
+
+const uint MARCH_MODE_MAXIMUM_INTENSITY = 1u;
+const uint SAMPLING_CONSTANT = 0u;
+const uint SAMPLING_MEAN_VALUE = 2u;
+const uint SAMPLING_ADAPTIVE = 3u;
+const uint NO_FACE = 0xFFFFFFFFu;
+const uint NO_FURTHER_LAYER = 0xFFFFFFFFu;
+const uint STEP_LIMIT_EXCEEDED = 0xFFFFFFFEu;
+const uint EXIT_NOT_FOUND = 0xFFFFFFFDu;
+const float FAR_AWAY = 3.0e38;
+const float MAX_SUB_STEPS = 1048576.0;
+const float MEAN_VALUE_VERTEX_EPSILON = 1.0e-4;
+const uint RECENT_FACES = 8u;
+
+struct FaceHit {
+    bool found;
+    float t;
+    uint address;
+    bool cellInFront;
+    uint triangle;
+};
+
+struct Segment {
+    float t0, t1, s0, s1;
+    float sMid;
+    bool meanValue;
+};
+
+uint recentFaces[RECENT_FACES];
+uint recentNext = 0u;
+
+void addRecent(uint address) {
+    recentFaces[recentNext] = address;
+    recentNext = (recentNext + 1u) % RECENT_FACES;
+}
+
+bool isRecent(uint address) {
+    for (uint i = 0u; i < RECENT_FACES; ++i)
+        if (recentFaces[i] == address) return true;
+    return false;
+}
+
+// The ray parameters [t_enter, t_exit) of the ray (t >= 0) inside the brick box (as the
+// reference's intersectBrick).
+bool intersectBox(Ray ray, out float t_enter, out float t_exit) {
+    t_enter = 0.0;
+    t_exit = FAR_AWAY;
+    for (int a = 0; a < 3; ++a) {
+        const float o = ray.origin[a], d = ray.direction[a];
+        if (d == 0.0) {
+            if (o < brick.box_min[a] || o > brick.box_max[a]) return false;
+            continue;
+        }
+        const float inverse = 1.0 / d;
+        const float t0 = (brick.box_min[a] - o) * inverse;
+        const float t1 = (brick.box_max[a] - o) * inverse;
+        t_enter = max(t_enter, min(t0, t1));
+        t_exit = min(t_exit, max(t0, t1));
+    }
+    return t_enter < t_exit;
+}
+
+float vertexValue(uint address, uint header, uint v) {
+    if (v < brick.mode_counts.y) return values[v];
+    const uint ring = tsfslSize(header) - TSFSL_FAN_EXTRA_WORDS;
+    float sum = 0.0;
+    for (uint i = 0u; i < ring; ++i) sum += values[words[address + 3u + i]];
+    return sum / float(ring);
+}
+
+float hitValue(ShearedRay sheared, FaceHit hit) {
+    const uint header = words[hit.address];
+    const uvec3 tri = faceTriangle(hit.address, header, hit.triangle);
+    const vec3 w = triangleWeights(sheared, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z));
+    return w.x * vertexValue(hit.address, header, tri.x) + w.y * vertexValue(hit.address, header, tri.y) +
+           w.z * vertexValue(hit.address, header, tri.z);
+}
+
+float meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, float fallback) {
+    MeanValueSums sums = MeanValueSums(0.0, 0.0, false, 0.0);
+    uint unusedCell = 0u;
+    FaceRef face = start;
+    uint faces = 0u;
+    do {
+        const uint header = words[face.address];
+        const float orientation = face.cellInFront ? 1.0 : -1.0;
+        const uint triangles = faceTriangleCount(header);
+        const float centroidValue = triangles > 2u ? vertexValue(face.address, header, brick.mode_counts.y) : 0.0;
+        for (uint i = 0u; i < triangles; ++i) {
+            const uvec3 tri = faceTriangle(face.address, header, i);
+            const float f0 = triangles > 2u ? centroidValue : values[tri.x];
+            addMeanValueTriangle(sums, x, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z), f0,
+                                 values[tri.y], values[tri.z], orientation, vertexEpsilon);
+        }
+        face = nextFace(face, unusedCell);
+    } while (face.address != start.address && !sums.exact && ++faces < brick.mode_counts.w);
+    return meanValueResult(sums, fallback);
+}
+
+float lerpScalar(float a, float b, float f) { return a + (b - a) * f; }
+
+// Linear from s0 at t0 to s1 at t1, through sMid at the midpoint for a mean value segment.
+float segmentValue(Segment s, float t) {
+    if (!(s.t1 > s.t0)) return s.s0;
+    const float f = clamp((t - s.t0) / (s.t1 - s.t0), 0.0, 1.0);
+    if (!s.meanValue) return lerpScalar(s.s0, s.s1, f);
+    return f < 0.5 ? lerpScalar(s.s0, s.sMid, 2.0 * f) : lerpScalar(s.sMid, s.s1, 2.0 * f - 1.0);
+}
+
+// Samples [a, b) of the segment; returns true when the ray terminated early.
+bool compositeSegment(inout vec3 color, inout float transmittance, inout float largest, inout bool sampled, Segment s,
+                      float a, float b, float inverseUnitDistance) {
+    if (!(b > a)) return false;
+    const float step = frame.window_and_step.w;
+    const float len = b - a;
+    const float n = min(max(1.0, ceil(len / step)), MAX_SUB_STEPS);
+    const float h = len / n;
+    const float exponent = h * inverseUnitDistance;
+    const bool mip = frame.mode_table_size.x == MARCH_MODE_MAXIMUM_INTENSITY;
+    for (float j = 0.0; j < n; j += 1.0) {
+        const float t = a + (j + 0.5) * h;
+        const float value = windowScalar(segmentValue(s, t), frame.window_and_step.x, frame.window_and_step.y);
+        sampled = true;
+        if (mip) {
+            largest = max(largest, value);
+            continue;
+        }
+        const vec4 c = lookupTransferTable(value, frame.mode_table_size.y);
+        const float alpha = correctOpacity(c.a, exponent);
+        color += transmittance * alpha * c.rgb;
+        transmittance *= 1.0 - alpha;
+        if (transmittance < frame.background_and_termination.w) return true;
+    }
+    return false;
+}
+
+void main() {
+    const uvec2 pixel = gl_GlobalInvocationID.xy;
+    if (pixel.x >= frame.mode_table_size.z || pixel.y >= frame.mode_table_size.w) return;
+    const ivec2 texel = ivec2(pixel);
+    imageStore(exit_depth_image, texel, uvec4(NO_FURTHER_LAYER));
+
+    const uint entryFace = imageLoad(entry_face_image, texel).r;
+    if (entryFace == NO_FACE) return;
+    const float tEntry = uintBitsToFloat(imageLoad(entry_depth_image, texel).r);
+    if (isnan(tEntry) || isinf(tEntry)) return;
+    const Ray ray = cameraRay(frame.camera, pixel);
+    float tb0, tb1;
+    if (!intersectBox(ray, tb0, tb1) || tEntry >= tb1) return;
+
+    const vec4 accumulation = imageLoad(accumulation_image, texel);
+    const bool mip = frame.mode_table_size.x == MARCH_MODE_MAXIMUM_INTENSITY;
+    vec3 color = accumulation.rgb;
+    float transmittance = 1.0 - accumulation.a;
+    float largest = accumulation.r;
+    bool sampled = false;
+    if (!mip && transmittance < frame.background_and_termination.w) return;
+
+    const uint mode = brick.mode_counts.x;
+    const float inverseUnitDistance = frame.window_and_step.z / frame.window_and_step.w;
+    const float diagonal = length(brick.box_max.xyz - brick.box_min.xyz);
+    const ShearedRay sheared = shearRay(ray.origin, ray.direction);
+
+    FaceRef cell = FaceRef(entryFace & TSFSL_LINK_MASK, (entryFace & TSFSL_FLAG_BIT) != 0u);
+    float tCur = tEntry;
+    for (uint i = 0u; i < RECENT_FACES; ++i) recentFaces[i] = NO_FACE;
+    addRecent(cell.address);
+    float s0 = 0.0;
+    bool first = true;
+    uint exitDepth = NO_FURTHER_LAYER;
+    for (uint steps = 0u;; ++steps) {
+        if (steps >= brick.mode_counts.z) {
+            exitDepth = STEP_LIMIT_EXCEEDED;
+            break;
+        }
+        // Inner loop: every face of the cell (crossCell in the reference).
+        const float tolerance = brick.box_max.w * (abs(tCur) + diagonal);
+        FaceHit exitHit = FaceHit(false, FAR_AWAY, 0u, true, 0u);
+        FaceHit entryHit = FaceHit(false, -FAR_AWAY, 0u, true, 0u);
+        FaceHit behind = FaceHit(false, -FAR_AWAY, 0u, true, 0u);
+        uint cellIndex = 0u, faces = 0u;
+        FaceRef face = cell;
+        do {
+            const uint header = words[face.address];
+            const uint triangles = faceTriangleCount(header);
+            bool test = true;
+            if (triangles > 2u) {
+                const uint centre = words[face.address + 1u];
+                test = raySphereMayHit(ray, vertexPosition(centre), uintBitsToFloat(words[face.address + 2u]));
+            }
+            for (uint i = 0u; test && i < triangles; ++i) {
+                const uvec3 tri = faceTriangle(face.address, header, i);
+                const vec3 p0 = vertexPosition(tri.x);
+                const vec3 p1 = vertexPosition(tri.y);
+                const vec3 p2 = vertexPosition(tri.z);
+                // (p0, q1, q2) winds with its normal out of the current cell.
+                const vec3 q1 = face.cellInFront ? p2 : p1;
+                const vec3 q2 = face.cellInFront ? p1 : p2;
+                float t;
+                if (intersectAlongNormal(sheared, p0, q1, q2, t)) {
+                    const bool recentFace = isRecent(face.address);
+                    const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
+                    if (ahead && t < exitHit.t) exitHit = FaceHit(true, t, face.address, face.cellInFront, i);
+                    if (!ahead && !recentFace && t > behind.t) behind = FaceHit(true, t, face.address, face.cellInFront, i);
+                } else if (first && intersectAlongNormal(sheared, p0, q2, q1, t)) {
+                    if (t <= tCur + tolerance && t > entryHit.t) entryHit = FaceHit(true, t, face.address, face.cellInFront, i);
+                }
+            }
+            face = nextFace(face, cellIndex);
+        } while (face.address != cell.address && ++faces < brick.mode_counts.w);
+        if (face.address != cell.address) {
+            exitDepth = STEP_LIMIT_EXCEEDED;
+            break;
+        }
+        if (!exitHit.found) exitHit = behind;
+        if (!exitHit.found) {
+            exitDepth = EXIT_NOT_FOUND;
+            break;
+        }
+
+        Segment s = Segment(tCur, max(exitHit.t, tCur), 0.0, 0.0, 0.0, false);
+        if (mode == SAMPLING_CONSTANT) {
+            s.s0 = values[cellIndex];
+            s.s1 = s.s0;
+        } else {
+            s.s1 = hitValue(sheared, exitHit);
+            if (first) {
+                s.t0 = entryHit.found ? min(entryHit.t, tCur) : tCur;
+                s0 = entryHit.found ? hitValue(sheared, entryHit) : s.s1;
+            }
+            s.s0 = s0;
+            s.meanValue = mode == SAMPLING_MEAN_VALUE || (mode == SAMPLING_ADAPTIVE && s.t1 - s.t0 > brick.box_min.w);
+            if (s.meanValue) {
+                const float tMid = 0.5 * (s.t0 + s.t1);
+                s.sMid = meanValueAt(cell, ray.origin + tMid * ray.direction,
+                                     MEAN_VALUE_VERTEX_EPSILON * (s.t1 - s.t0), 0.5 * (s.s0 + s.s1));
+            }
+        }
+
+        if (compositeSegment(color, transmittance, largest, sampled, s, max(tCur, tb0), min(s.t1, tb1),
+                             inverseUnitDistance) ||
+            s.t1 >= tb1)
+            break;
+        if (exitHit.cellInFront && (words[exitHit.address] & TSFSL_LINK_MASK) == TSFSL_NO_LINK) {
+            exitDepth = floatBitsToUint(s.t1);
+            break;
+        }
+        cell = FaceRef(exitHit.address, !exitHit.cellInFront);
+        addRecent(cell.address);
+        tCur = s.t1;
+        s0 = s.s1;
+        first = false;
+    }
+    imageStore(exit_depth_image, texel, uvec4(exitDepth));
+    if (sampled)
+        imageStore(accumulation_image, texel, mip ? vec4(largest, 0.0, 0.0, 1.0) : vec4(color, 1.0 - transmittance));
+}

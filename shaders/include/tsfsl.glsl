@@ -1,0 +1,54 @@
+// Reading a brick's packed TSFSL array (docs/tsfsl-layout.md) in GLSL: the same operations
+// as engine/mesh/tsfsl/layout.h, engine/volume/unstructured_face_geometry.cpp and the
+// nextFace step of engine/volume/unstructured_traversal.cpp. The including shader declares
+// `uint words[]` and `float vertices[]` (x, y, z per vertex, tightly packed) first.
+#ifndef FACETRAY_TSFSL_GLSL
+#define FACETRAY_TSFSL_GLSL
+
+const uint TSFSL_LINK_MASK = 0x00FFFFFFu;
+const uint TSFSL_NO_LINK = 0x00FFFFFFu;
+const uint TSFSL_FLAG_BIT = 0x40000000u;
+const uint TSFSL_LAST_BIT = 0x80000000u;
+const uint TSFSL_MAX_PLAIN_VERTICES = 4u;
+const uint TSFSL_FAN_EXTRA_WORDS = 2u;
+
+uint tsfslSize(uint header) { return (header >> 24) & 0x3Fu; }
+
+// A face reference as traversal holds it: header address and whether the cell meant lies
+// in front of the face.
+struct FaceRef {
+    uint address;
+    bool cellInFront;
+};
+
+// The face after `face` in its cell's cycle; sets cellIndex when it passes the terminator.
+FaceRef nextFace(FaceRef face, inout uint cellIndex) {
+    const uint header = words[face.address];
+    if (!face.cellInFront) return FaceRef(header & TSFSL_LINK_MASK, (header & TSFSL_FLAG_BIT) != 0u);
+    const uint after = face.address + 1u + tsfslSize(header);
+    if ((header & TSFSL_LAST_BIT) == 0u) return FaceRef(after, true);
+    const uint terminator = words[after];
+    cellIndex = words[after + 1u];
+    return FaceRef(terminator & TSFSL_LINK_MASK, (terminator & TSFSL_FLAG_BIT) != 0u);
+}
+
+// 1 for a triangle, 2 for a quad, ring n for a fan.
+uint faceTriangleCount(uint header) {
+    const uint size = tsfslSize(header);
+    return size > TSFSL_MAX_PLAIN_VERTICES ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
+}
+
+// Triangle i in the stored orientation: (v0, v1, v2), (v0, v2, v3) for quads,
+// (centroid, ring[i], ring[i + 1 mod n]) for fans.
+uvec3 faceTriangle(uint address, uint header, uint i) {
+    const uint size = tsfslSize(header);
+    const uint data = address + 1u;
+    if (size <= TSFSL_MAX_PLAIN_VERTICES) return uvec3(words[data], words[data + i + 1u], words[data + i + 2u]);
+    const uint ring = size - TSFSL_FAN_EXTRA_WORDS;
+    const uint next = i + 1u == ring ? 0u : i + 1u;
+    return uvec3(words[data], words[data + 2u + i], words[data + 2u + next]);
+}
+
+vec3 vertexPosition(uint v) { return vec3(vertices[3u * v], vertices[3u * v + 1u], vertices[3u * v + 2u]); }
+
+#endif

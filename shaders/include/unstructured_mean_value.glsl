@@ -1,0 +1,72 @@
+// Mean value interpolation one triangle at a time: the operations of
+// engine/volume/unstructured_mean_value.cpp (Ju, Schaefer and Warren's robust form).
+#ifndef FACETRAY_UNSTRUCTURED_MEAN_VALUE_GLSL
+#define FACETRAY_UNSTRUCTURED_MEAN_VALUE_GLSL
+
+const float MEAN_VALUE_ANGLE_EPSILON = 1.0e-3;
+const float MEAN_VALUE_PI = 3.14159265358979;
+
+struct MeanValueSums {
+    float weightedValues;
+    float weights;
+    bool exact;
+    float exactValue;
+};
+
+void addMeanValueTriangle(inout MeanValueSums sums, vec3 x, vec3 p0, vec3 p1, vec3 p2, float f0, float f1, float f2,
+                          float orientation, float vertexEpsilon) {
+    if (sums.exact) return;
+    const vec3 p[3] = vec3[3](p0, p1, p2);
+    const float f[3] = float[3](f0, f1, f2);
+    float d[3];
+    vec3 u[3];
+    for (int i = 0; i < 3; ++i) {
+        d[i] = length(p[i] - x);
+        if (d[i] < vertexEpsilon) {
+            sums.exact = true;
+            sums.exactValue = f[i];
+            return;
+        }
+        u[i] = (p[i] - x) / d[i];
+    }
+    float theta[3];
+    for (int i = 0; i < 3; ++i) {
+        const float l = length(u[(i + 1) % 3] - u[(i + 2) % 3]);
+        theta[i] = 2.0 * asin(min(l * 0.5, 1.0));
+    }
+    const float h = 0.5 * (theta[0] + theta[1] + theta[2]);
+    if (MEAN_VALUE_PI - h < MEAN_VALUE_ANGLE_EPSILON) {
+        float wf = 0.0, ws = 0.0;
+        for (int i = 0; i < 3; ++i) {
+            const float w = sin(theta[i]) * d[(i + 2) % 3] * d[(i + 1) % 3];
+            wf += w * f[i];
+            ws += w;
+        }
+        sums.exact = true;
+        sums.exactValue = ws > 0.0 ? wf / ws : (f[0] + f[1] + f[2]) / 3.0;
+        return;
+    }
+    const float signOfVolume = dot(cross(u[0], u[1]), u[2]) * orientation < 0.0 ? -1.0 : 1.0;
+    const float sinH = sin(h);
+    float c[3], s[3];
+    for (int i = 0; i < 3; ++i) {
+        const float sinNext = sin(theta[(i + 1) % 3]), sinPrev = sin(theta[(i + 2) % 3]);
+        c[i] = (2.0 * sinH * sin(h - theta[i])) / (sinNext * sinPrev) - 1.0;
+        s[i] = signOfVolume * sqrt(max(0.0, 1.0 - c[i] * c[i]));
+        if (!(abs(s[i]) > MEAN_VALUE_ANGLE_EPSILON)) return;
+    }
+    for (int i = 0; i < 3; ++i) {
+        const int next = (i + 1) % 3, prev = (i + 2) % 3;
+        const float w = (theta[i] - c[next] * theta[prev] - c[prev] * theta[next]) / (d[i] * sin(theta[next]) * s[prev]);
+        sums.weightedValues += w * f[i];
+        sums.weights += w;
+    }
+}
+
+float meanValueResult(MeanValueSums sums, float fallback) {
+    if (sums.exact) return sums.exactValue;
+    const float value = sums.weightedValues / sums.weights;
+    return !isnan(value) && !isinf(value) && abs(sums.weights) > 1.0e-30 ? value : fallback;
+}
+
+#endif

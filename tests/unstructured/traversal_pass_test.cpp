@@ -1,0 +1,187 @@
+// The GPU traversal pass (with the GPU ray setup) against the C++ reference renderer, every
+// sampling mode, both projections, on a generated polyhedral mesh and on hotRoomDual.
+#include <algorithm>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "gpu/context.h"
+#include "graph/frame_graph.h"
+#include "io/image_file.h"
+#include "mesh/generators/generate.h"
+#include "mesh/point_interpolation.h"
+#include "ray_setup/ray_setup_support.h"
+#include "support/gpu_test.h"
+#include "support/image_compare.h"
+#include "unstructured/unstructured_support.h"
+#include "volume/ray_setup_pass.h"
+#include "volume/structured_march_pass.h"
+#include "volume/unstructured_reference.h"
+#include "volume/unstructured_traversal_pass.h"
+
+namespace facetray::unstructured_test {
+namespace {
+
+using volume::SamplingMode;
+constexpr uint32_t kSize = 48;
+constexpr uint32_t kMaxLayers = 3;
+
+struct Scene {
+    const mesh::bricks::BrickedMesh* bricked;
+    const std::vector<std::vector<float>>* cellValues;
+    const std::vector<std::vector<float>>* pointValues;
+    mesh::Bounds box;
+    float sMin, sMax;
+    float unitDistanceFraction;  // of the box diagonal
+};
+
+class TraversalPass : public testing::GpuTest {
+protected:
+    void SetUp() override {
+        GpuTest::SetUp();
+        setup_ = std::make_unique<volume::RaySetupPipelines>(context());
+        traverse_ = std::make_unique<volume::UnstructuredPipelines>(context());
+        volumePipelines_ = std::make_unique<volume::VolumePipelines>(context());
+    }
+    void TearDown() override {
+        setup_.reset();
+        traverse_.reset();
+        volumePipelines_.reset();
+        GpuTest::TearDown();
+    }
+
+    static scene::TransferFunction transfer(const Scene& s) {
+        scene::TransferFunction t;
+        t.colors = {{0.0f, {0.1f, 0.2f, 0.9f}}, {0.5f, {0.9f, 0.9f, 0.8f}}, {1.0f, {0.9f, 0.1f, 0.1f}}};
+        t.opacity = {{0.0f, 0.05f}, {0.6f, 0.4f}, {1.0f, 0.9f}};
+        t.s_min = s.sMin;
+        t.s_max = s.sMax;
+        t.unit_distance = float(glm::length(s.box.extent())) * s.unitDistanceFraction;
+        return t;
+    }
+
+    // Renders on the GPU: per brick front to back, kMaxLayers layers of ray setup + traversal.
+    io::RgbaImage gpuImage(const Scene& s, const FrameSetup& setup, const volume::UnstructuredSampling& sampling) {
+        const auto& values = sampling.mode == SamplingMode::Constant ? *s.cellValues : *s.pointValues;
+        volume::UnstructuredVolume device(context(), *s.bricked, values, sampling);
+        volume::VolumeFrameResources frame(context());
+        frame.update(setup.frame, setup.table);
+        gpu::Image color(context(), kSize, kSize, VK_FORMAT_R32G32B32A32_SFLOAT);
+        graph::FrameGraph graph;
+        graph::ResourceHandle accumulation =
+            volume::addClearAccumulation(graph, graph.createImage("accumulation", {kSize, kSize, VK_FORMAT_R32G32B32A32_SFLOAT}));
+        for (uint32_t b : volume::brickOrder(s.bricked->tree, setup.frame.camera)) {
+            graph::ResourceHandle previousExit;
+            for (uint32_t layer = 0; layer < kMaxLayers; ++layer) {
+                const volume::RaySetupImages entry = volume::addRaySetup(
+                    graph, *setup_, device.raySetupBrick(b), {setup.frame.camera, kSize, kSize, std::nullopt}, previousExit);
+                const volume::TraversalImages out = volume::addUnstructuredTraversal(
+                    graph, *traverse_, frame, device, b, entry.entryFace, entry.entryDepth, accumulation, kSize, kSize);
+                accumulation = out.accumulation;
+                previousExit = out.exitDepth;
+                graph.markOutput(out.exitDepth);
+            }
+        }
+        const graph::ResourceHandle output = volume::addFinishComposite(
+            graph, *volumePipelines_, frame, accumulation, graph.importImage("color", color), kSize, kSize);
+        graph.markOutput(output);
+        graph::ResourcePool pool(context());
+        graph::ExecuteOptions options;
+        options.dumpImages = true;
+        const graph::ExecuteResult result = graph.execute(context(), pool, options);
+        size_t exitImages = 0;
+        for (const graph::DumpedImage& d : result.dumps) {
+            if (d.resource != "exit_depth") continue;
+            std::vector<uint32_t> exit(kSize * kSize);
+            std::memcpy(exit.data(), d.texels.data(), exit.size() * sizeof(uint32_t));
+            EXPECT_NO_THROW(volume::checkExitDepths(exit, kSize, uint32_t(exitImages / kMaxLayers), uint32_t(exitImages % kMaxLayers)));
+            ++exitImages;
+        }
+        EXPECT_EQ(exitImages, s.bricked->bricks.size() * kMaxLayers);
+        const std::vector<std::byte> texels = color.download();
+        io::RgbaImage image{kSize, kSize, std::vector<float>(kSize * kSize * 4)};
+        std::memcpy(image.pixels.data(), texels.data(), image.pixels.size() * sizeof(float));
+        return image;
+    }
+
+    static io::RgbaImage referenceImage(const Scene& s, const FrameSetup& setup, const volume::UnstructuredSampling& sampling) {
+        const auto& values = sampling.mode == SamplingMode::Constant ? *s.cellValues : *s.pointValues;
+        const volume::UnstructuredReferenceResult r =
+            volume::renderUnstructuredReference(*s.bricked, values, setup.frame, setup.table, sampling, kMaxLayers, 2);
+        io::RgbaImage image{kSize, kSize, {}};
+        for (const glm::vec4& p : r.image) image.pixels.insert(image.pixels.end(), {p.r, p.g, p.b, p.a});
+        return image;
+    }
+
+    void expectMatchesReference(const std::string& name, const Scene& s) {
+        const glm::vec3 views[] = {{0.3f, -1.0f, -0.45f}, {-0.7f, 0.25f, 0.6f}};
+        const volume::UnstructuredSampling modes[] = {{SamplingMode::Linear, 0.0f},
+                                                      {SamplingMode::Constant, 0.0f},
+                                                      {SamplingMode::MeanValue, 0.0f},
+                                                      {SamplingMode::Adaptive, float(glm::length(s.box.extent())) / 40.0f}};
+        for (int projection = 0; projection < 2; ++projection)
+            for (int variant = 0; variant < 5; ++variant) {
+                // Four sampling modes with emission-absorption, then linear with maximum intensity.
+                const volume::UnstructuredSampling& sampling = modes[variant % 4];
+                const auto compositing =
+                    variant < 4 ? volume::MarchMode::EmissionAbsorption : volume::MarchMode::MaximumIntensity;
+                const scene::Camera camera = ray_setup_test::viewOf(
+                    s.box, views[projection], projection ? scene::Projection::Perspective : scene::Projection::Orthographic);
+                const FrameSetup setup = makeFrame(camera, transfer(s), float(glm::length(s.box.extent())) / 150.0f,
+                                                   compositing, kSize, 1.0f / 255.0f);
+                const std::string label = name + (projection ? "_perspective_" : "_orthographic_") +
+                                          std::to_string(int(sampling.mode)) + (variant < 4 ? "" : "_mip");
+                const io::RgbaImage reference = referenceImage(s, setup, sampling);
+                size_t covered = 0;
+                for (size_t i = 3; i < reference.pixels.size(); i += 4) covered += reference.pixels[i] > 0.01f;
+                ASSERT_GT(covered, kSize * kSize / 5) << label << ": the reference image is almost empty";
+                const io::RgbaImage actual = gpuImage(s, setup, sampling);
+                const testing::ImageDifference d = testing::compareImages(actual, reference, kMaxError);
+                std::cout << label << ": max " << d.maxError << ", mean " << d.meanError << "\n";
+                testing::expectImagesMatch(label, actual, reference, kMaxError, kMeanError);
+            }
+    }
+
+    // Measured on lavapipe: below 6e-5 max and 2e-6 mean (mean value mode: sin/asin differ
+    // in the last bits between the shader and libm; the other modes agree to ~1e-5).
+    static constexpr double kMaxError = 2e-4;
+    static constexpr double kMeanError = 1e-5;
+
+private:
+    std::unique_ptr<volume::RaySetupPipelines> setup_;
+    std::unique_ptr<volume::UnstructuredPipelines> traverse_;
+    std::unique_ptr<volume::VolumePipelines> volumePipelines_;
+};
+
+std::vector<float> hashedCellField(uint32_t cells) {
+    std::vector<float> field(cells);
+    for (uint32_t c = 0; c < cells; ++c) field[c] = float((c * 2654435761u) >> 8) / float(1u << 24);
+    return field;
+}
+
+TEST_F(TraversalPass, GeneratedPolyhedraMatchTheReference) {
+    const mesh::Mesh poly = mesh::generateMesh("gen:poly?cells=1200");
+    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(poly, 500);
+    std::vector<float> points;
+    for (const glm::dvec3& p : poly.points) points.push_back(float(0.5 + 0.5 * std::sin(6.0 * p.x) * std::cos(4.0 * p.y + 2.0 * p.z)));
+    const auto cellValues = volume::gatherBrickValues(bricked, hashedCellField(poly.cellCount), mesh::FieldLocation::Cell);
+    const auto pointValues = volume::gatherBrickValues(bricked, points, mesh::FieldLocation::Point);
+    expectMatchesReference("traverse_poly", {&bricked, &cellValues, &pointValues, mesh::meshBounds(poly), 0.0f, 1.0f, 0.125f});
+}
+
+TEST_F(TraversalPass, HotRoomDualTemperatureMatchesTheReference) {
+    const mesh::Mesh& room = hotRoomDual();
+    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(room, 4000);
+    const mesh::FieldData t = room.fields.load(room, "T", room.fields.timeSteps.back());
+    const mesh::FieldData tPoints = mesh::cellToPoint(room, t, mesh::PointWeighting::Average);
+    const auto cellValues = volume::gatherBrickValues(bricked, t.values, mesh::FieldLocation::Cell);
+    const auto pointValues = volume::gatherBrickValues(bricked, tPoints.values, mesh::FieldLocation::Point);
+    const auto [lo, hi] = std::minmax_element(t.values.begin(), t.values.end());
+    expectMatchesReference("traverse_hotroom", {&bricked, &cellValues, &pointValues, mesh::meshBounds(room), *lo, *hi, 0.02f});
+}
+
+}  // namespace
+}  // namespace facetray::unstructured_test
