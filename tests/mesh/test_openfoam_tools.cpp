@@ -1,5 +1,6 @@
 // Interoperability with OpenFOAM's own tools (Debian's openfoam package); skipped where the
 // tools are not installed.
+#include <algorithm>
 #include <cstdlib>
 
 #include <gtest/gtest.h>
@@ -76,6 +77,46 @@ TEST_F(OpenFoamTools, CheckMeshAcceptsTheGeneratorsTopology) {
             EXPECT_NE(log.find("tetrahedra:    312"), std::string::npos) << log;
         }
     }
+}
+
+// The number after `label` in a checkMesh log ("    cells:            462"), or -1.
+long checkMeshCount(const std::string& log, const std::string& label) {
+    const size_t at = log.find(label);
+    return at == std::string::npos ? -1 : std::stol(log.substr(at + label.size()));
+}
+
+// Meshes made by OpenFOAM itself: hexahedra from blockMesh, then their dual polyhedra from
+// polyDualMesh; the reader agrees with checkMesh's counts.
+TEST_F(OpenFoamTools, ReadsBlockMeshAndPolyDualMesh) {
+    const fs::path dir = testing::scratchFolder("blockMesh");
+    writeOpenFoamMesh(generateMesh("gen:hexbox?nx=1&ny=1&nz=1"), dir, {});  // for system/
+    fs::remove_all(dir / "constant");
+    testing::writeText(dir / "system/blockMeshDict",
+                       "FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }\n"
+                       "convertToMeters 1;\n"
+                       "vertices ((0 0 0) (2 0 0) (2 1 0) (0 1 0) (0 0 1) (2 0 1) (2 1 1) (0 1 1));\n"
+                       "blocks (hex (0 1 2 3 4 5 6 7) (10 6 5) simpleGrading (1 1 1));\n"
+                       "edges ();\n"
+                       "boundary (walls { type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) (0 3 2 1) (4 5 6 7)); });\n"
+                       "mergePatchPairs ();\n");
+    ASSERT_TRUE(runUtility(dir, "blockMesh")) << testing::readText(dir / "log.blockMesh");
+    const Mesh hexes = readOpenFoamCase(dir);
+    EXPECT_EQ(hexes.cellCount, 300u);
+    EXPECT_EQ(hexes.points.size(), 11u * 7 * 6);
+    ASSERT_EQ(hexes.patches.size(), 1u);
+    EXPECT_EQ(hexes.patches[0].name, "walls");
+    EXPECT_EQ(hexes.patches[0].size, 2u * (10 * 6 + 10 * 5 + 6 * 5));
+
+    ASSERT_TRUE(runUtility(dir, "polyDualMesh 60 -overwrite")) << testing::readText(dir / "log.polyDualMesh");
+    runUtility(dir, "checkMesh");
+    const std::string log = testing::readText(dir / "log.checkMesh");
+    const Mesh dual = readOpenFoamCase(dir);
+    EXPECT_EQ(long(dual.cellCount), checkMeshCount(log, "cells:"));
+    EXPECT_EQ(long(dual.cellCount), 11 * 7 * 6);  // one dual cell per hex-mesh point
+    EXPECT_EQ(long(dual.faceCount()), checkMeshCount(log, "faces:"));
+    EXPECT_EQ(long(dual.points.size()), checkMeshCount(log, "points:"));
+    EXPECT_EQ(std::count_if(dual.neighbour.begin(), dual.neighbour.end(), [](int32_t n) { return n != kNoCell; }),
+              checkMeshCount(log, "internal faces:"));
 }
 
 }  // namespace
