@@ -11,8 +11,6 @@
 #include "gpu/context.h"
 #include "gpu/memory.h"
 #include "graph/frame_graph.h"
-#include "mesh/generators/generate.h"
-#include "mesh/openfoam/openfoam_reader.h"
 #include "ray_setup/ray_setup_support.h"
 #include "support/gpu_test.h"
 #include "tsfsl/test_meshes.h"
@@ -129,7 +127,7 @@ TEST_F(RaySetupPass, SmallMeshesMatchTheReferenceInEveryLayer) {
     const Mesh meshes[] = {
         tsfsl_test::meshFromTets({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2, 3}}),
         tsfsl_test::hexBlock(3, 2, 2, 0.2),
-        voxelMesh({4, 4, 1}, [](glm::uvec3 c) { return c.x < 2 || c.y < 2; }),  // an L: entered twice
+        lShapedBlock(),  // entered twice
     };
     for (const Mesh& m : meshes) {
         const Brick brick = wholeMeshBrick(m);
@@ -147,7 +145,7 @@ TEST_F(RaySetupPass, SmallMeshesMatchTheReferenceInEveryLayer) {
 }
 
 TEST_F(RaySetupPass, TheLIsEnteredASecondTimeBehindItsNotch) {
-    const Mesh l = voxelMesh({4, 4, 1}, [](glm::uvec3 c) { return c.x < 2 || c.y < 2; });
+    const Mesh l = lShapedBlock();
     const Brick brick = wholeMeshBrick(l);
     const DeviceBrick device(context(), brick);
     const scene::PackedCamera camera = viewOf(mesh::meshBounds(l), {1, -1, 0}, Projection::Orthographic).packed(N, N);
@@ -164,8 +162,19 @@ TEST_F(RaySetupPass, TheLIsEnteredASecondTimeBehindItsNotch) {
     EXPECT_EQ(expectMatchesReference(brick, device, camera, exits), 0u);
 }
 
+TEST_F(RaySetupPass, AnEyeInsideTheMeshMatchesTheReference) {
+    const Mesh l = lShapedBlock();
+    const Brick brick = wholeMeshBrick(l);
+    const DeviceBrick device(context(), brick);
+    const scene::PackedCamera packed = eyeInsideTheL().packed(N, N);
+    EXPECT_EQ(expectMatchesReference(brick, device, packed, {}), 0u);
+    size_t entries = 0;
+    for (uint32_t f : run(device, packed, {}).entryFace) entries += f != kNoFaceReference;
+    EXPECT_GT(entries, 100u);  // the slab z in [0, 1] is a band across the wide view
+}
+
 TEST_F(RaySetupPass, NonFiniteExitDepthsEndThePixel) {
-    const Mesh l = voxelMesh({4, 4, 1}, [](glm::uvec3 c) { return c.x < 2 || c.y < 2; });
+    const Mesh l = lShapedBlock();
     const Brick brick = wholeMeshBrick(l);
     const DeviceBrick device(context(), brick);
     const scene::PackedCamera camera = viewOf(mesh::meshBounds(l), {1, -1, 0}, Projection::Orthographic).packed(N, N);
@@ -189,12 +198,7 @@ TEST_F(RaySetupPass, RaysAlongSharedEdgesNeverFallThrough) {
     const Mesh block = tsfsl_test::hexBlock(4, 4, 4);
     const Brick brick = wholeMeshBrick(block);
     const DeviceBrick device(context(), brick);
-    scene::Camera headOn;  // pixel centres exactly on the grid lines x, y = 0..4 (see the reference test)
-    headOn.projection = Projection::Orthographic;
-    headOn.parallel_scale = 4.0f;
-    headOn.focal_point = {1.9375f, 2.0625f, 2.0f};
-    headOn.position = {1.9375f, 2.0625f, 10.0f};
-    const scene::PackedCamera camera = headOn.packed(N, N);
+    const scene::PackedCamera camera = gridAlignedHeadOn().packed(N, N);
     const RaySetupLayer layer = run(device, camera, {});
     size_t entries = 0;
     for (uint32_t y = 0; y < N; ++y)
@@ -215,7 +219,7 @@ TEST_F(RaySetupPass, RaysAlongSharedEdgesNeverFallThrough) {
 }
 
 TEST_F(RaySetupPass, ABrickLimitedToItsScreenRectangleKeepsItsEntriesThere) {
-    const Mesh m = mesh::generateMesh("gen:hexbox?nx=8&ny=8&nz=8");
+    const Mesh m = loadTestMesh("gen:hexbox?nx=8&ny=8&nz=8");
     const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(m, 128);
     const Brick& brick = bricked.bricks[1];
     const DeviceBrick device(context(), brick);
@@ -250,9 +254,7 @@ class RaySetupPassMeshes : public RaySetupPass, public ::testing::WithParamInter
 
 TEST_P(RaySetupPassMeshes, EveryBrickMatchesTheReferenceInBothProjections) {
     const MeshCase& c = GetParam();
-    const Mesh m = std::string(c.source) == "hotRoomDual"
-                       ? mesh::readOpenFoamCase(std::string(FACETRAY_SHARED_DATA_DIR) + "/hotRoomDual")
-                       : mesh::generateMesh(c.source);
+    const Mesh m = loadTestMesh(c.source);
     const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(m, c.maxCellsPerBrick);
     size_t ties = 0;
     for (size_t b = 0; b < bricked.bricks.size(); ++b) {

@@ -6,8 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/generators/generate.h"
-#include "mesh/openfoam/openfoam_reader.h"
 #include "ray_setup/ray_setup_support.h"
 #include "tsfsl/test_meshes.h"
 #include "volume/ray_setup_reference.h"
@@ -114,14 +112,8 @@ TEST(RaySetupReference, HexBlockHeadOnEntersAtTheFrontPlane) {
     EXPECT_EQ(expectLayersMatchBruteForce(brick, packed).size(), 1u);
 }
 
-// An L of unit hexahedra in the x-y plane: x in [0, 2] for all y in [0, 4], plus the arm
-// x in [2, 4], y in [0, 2]; the notch x, y in [2, 4] is empty.
-Mesh lShape() {
-    return voxelMesh({4, 4, 1}, [](glm::uvec3 c) { return c.x < 2 || c.y < 2; });
-}
-
 TEST(RaySetupReference, RaysThroughTheNotchOfAnLEnterTwice) {
-    const Mesh l = lShape();
+    const Mesh l = lShapedBlock();
     const Brick brick = wholeMeshBrick(l);
     // Down the diagonal x - y: lines x + y = c with 4 < c < 6 cross the upper arm, the
     // notch, then the right arm.
@@ -160,18 +152,37 @@ TEST(RaySetupReference, RaysThroughTheNotchOfAnLEnterTwice) {
     EXPECT_GT(checked, 100u);
 }
 
+TEST(RaySetupReference, AnEyeInsideTheMeshSeesTheNextPartBehindTheNotch) {
+    const Mesh l = lShapedBlock();
+    const Brick brick = wholeMeshBrick(l);
+    const scene::PackedCamera camera = eyeInsideTheL().packed(N, N);
+    size_t crossing = 0;
+    for (const volume::BoundaryTriangle& tri : volume::boundaryTriangles(brick)) {
+        const glm::vec3 points[3] = {tri.p0, tri.p1, tri.p2};
+        const volume::PixelRect rect = volume::projectedPixelRect(camera, N, N, points);
+        crossing += rect.x0 == 0 && rect.y0 == 0 && rect.x1 == int32_t(N) - 1 && rect.y1 == int32_t(N) - 1;
+    }
+    EXPECT_GT(crossing, 0u);
+    // The first layer starts inside the upper arm: its entries are the right arm's faces.
+    const std::vector<size_t> counts = expectLayersMatchBruteForce(brick, camera);
+    ASSERT_FALSE(counts.empty());
+    EXPECT_GT(counts[0], 100u);  // the slab z in [0, 1] is a band across the wide view
+    const RaySetupLayer layer = referenceRaySetup(brick, camera, N, N, startAtZero());
+    for (uint32_t y = 0; y < N; ++y)
+        for (uint32_t x = 0; x < N; ++x) {
+            const float t = layer.entryT[y * N + x];
+            if (!(t < kInfinity)) continue;
+            const scene::Ray ray = scene::packedCameraRay(camera, x, y);
+            EXPECT_GT((ray.origin + t * ray.direction).x, 2.0f - 1e-4f) << "entries lie on the right arm";
+        }
+}
+
 // Watertightness: a convex box seen head-on with pixel centres exactly on its grid lines
 // (every ray along a shared edge or through a shared vertex), and from a diagonal.
 TEST(RaySetupReference, NoPixelInsideAConvexSilhouetteMissesItsEntry) {
     const Mesh block = tsfsl_test::hexBlock(4, 4, 4);
     const Brick brick = wholeMeshBrick(block);
-    scene::Camera headOn;
-    headOn.projection = Projection::Orthographic;
-    // Pixels of 1/8 unit with centres at x, y = -2 + k / 8: the lines x, y = 0..4 hit centres.
-    headOn.parallel_scale = 4.0f;
-    headOn.focal_point = {1.9375f, 2.0625f, 2.0f};
-    headOn.position = {1.9375f, 2.0625f, 10.0f};
-    const scene::PackedCamera exact = headOn.packed(N, N);
+    const scene::PackedCamera exact = gridAlignedHeadOn().packed(N, N);
     ASSERT_EQ(scene::packedCameraRay(exact, 16, 48).origin.x, 0.0f);
     ASSERT_EQ(scene::packedCameraRay(exact, 16, 48).origin.y, 0.0f);
     const scene::PackedCamera views[] = {
@@ -208,16 +219,10 @@ struct MeshCase {
     uint32_t sampleStride;  // brute force on every n-th pixel
 };
 
-Mesh loadMesh(const MeshCase& c) {
-    if (std::string(c.source) == "hotRoomDual")
-        return mesh::readOpenFoamCase(std::string(FACETRAY_SHARED_DATA_DIR) + "/hotRoomDual");
-    return mesh::generateMesh(c.source);
-}
-
 class BrickMeshes : public ::testing::TestWithParam<MeshCase> {};
 
 TEST_P(BrickMeshes, EveryBrickAndLayerMatchesBruteForce) {
-    const Mesh m = loadMesh(GetParam());
+    const Mesh m = loadTestMesh(GetParam().source);
     const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(m, GetParam().maxCellsPerBrick);
     ASSERT_GT(bricked.bricks.size(), 1u);
     const glm::vec3 directions[] = {{-0.6f, -1.0f, -0.45f}, {0.8f, 0.3f, -0.5f}};

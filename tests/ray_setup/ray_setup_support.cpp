@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "mesh/generators/generate.h"
+#include "mesh/openfoam/openfoam_reader.h"
 #include "volume/ray_face_intersection.h"
 
 namespace facetray::ray_setup_test {
@@ -59,6 +61,34 @@ mesh::Mesh voxelMesh(glm::uvec3 dims, const std::function<bool(glm::uvec3)>& occ
                 }
             }
     return m;
+}
+
+mesh::Mesh lShapedBlock() {
+    return voxelMesh({4, 4, 1}, [](glm::uvec3 c) { return c.x < 2 || c.y < 2; });
+}
+
+scene::Camera eyeInsideTheL() {
+    scene::Camera camera;
+    camera.position = {1.0f, 3.5f, 0.5f};
+    camera.focal_point = {3.0f, 1.0f, 0.5f};
+    camera.view_up = {0, 0, 1};
+    camera.view_angle_deg = 100.0f;
+    return camera;
+}
+
+scene::Camera gridAlignedHeadOn() {
+    // 64 pixels over 2 * parallel_scale = 8 units; the image's left edge at x = -2 - 1/16.
+    scene::Camera camera;
+    camera.projection = scene::Projection::Orthographic;
+    camera.parallel_scale = 4.0f;
+    camera.focal_point = {1.9375f, 2.0625f, 2.0f};
+    camera.position = {1.9375f, 2.0625f, 10.0f};
+    return camera;
+}
+
+mesh::Mesh loadTestMesh(const std::string& source) {
+    if (source == "hotRoomDual") return mesh::readOpenFoamCase(std::string(FACETRAY_SHARED_DATA_DIR) + "/hotRoomDual");
+    return mesh::generateMesh(source);
 }
 
 mesh::bricks::Brick wholeMeshBrick(const mesh::Mesh& mesh) {

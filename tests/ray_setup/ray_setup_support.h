@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -20,6 +21,22 @@ inline constexpr uint32_t kImageSize = 64;
 // Unit hexahedra on the cells (i, j, k) of a dims grid for which occupied() holds, faces
 // matched, boundary faces outward (so a non-convex block when cells are left out).
 mesh::Mesh voxelMesh(glm::uvec3 dims, const std::function<bool(glm::uvec3)>& occupied);
+
+// An L of unit hexahedra in the x-y plane, one cell thick: x in [0, 2] for all y in [0, 4],
+// plus the arm x in [2, 4], y in [0, 2]; the notch x, y in [2, 4] is empty.
+mesh::Mesh lShapedBlock();
+
+// A wide perspective view from inside the L's upper arm across the notch at the right arm:
+// the faces around the eye cross the eye plane.
+scene::Camera eyeInsideTheL();
+
+// Orthographic, looking down -z at the box [0, 4]^2 in x and y, with square pixels of 1/8
+// whose centres lie exactly on the lines x, y = 0, 1, .. 4 (pixel columns and rows 16 + 8k,
+// rows counted from the top), so rays run along shared edges and through shared vertices.
+scene::Camera gridAlignedHeadOn();
+
+// A generator spec ("gen:...") or "hotRoomDual" (the shared OpenFOAM case).
+mesh::Mesh loadTestMesh(const std::string& source);
 
 // The whole mesh as one brick.
 mesh::bricks::Brick wholeMeshBrick(const mesh::Mesh& mesh);
