@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +24,21 @@ UnstructuredBrickParams makeUnstructuredBrickParams(const mesh::bricks::Brick& b
     params.box_max = glm::vec4(glm::vec3(brick.box.hi), kDefaultTTolerance);
     params.mode_counts = glm::uvec4(uint32_t(sampling.mode), packed.pointCount, 4u * cells + 64u, maxFaces);
     return params;
+}
+
+float projectedCellPixels(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera) {
+    const double pixel = glm::length(glm::dvec3(glm::vec3(camera.pixel_dy)));
+    if (camera.eye.w != 0.0f) return float(brick.maxCellDiameter / pixel);
+    const glm::dvec3 eye(glm::vec3(camera.eye)), forward(glm::vec3(camera.forward));
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 p((corner & 1) ? brick.box.hi.x : brick.box.lo.x, (corner & 2) ? brick.box.hi.y : brick.box.lo.y,
+                           (corner & 4) ? brick.box.hi.z : brick.box.lo.z);
+        nearest = std::min(nearest, glm::dot(p - eye, forward));
+    }
+    // The image plane lies at distance 1, where one pixel is |pixel_dy| wide.
+    if (!(nearest > 0.0)) return std::numeric_limits<float>::infinity();
+    return float(brick.maxCellDiameter / (nearest * pixel));
 }
 
 }  // namespace facetray::volume

@@ -22,6 +22,7 @@
 #include <glm/glm.hpp>
 
 #include "mesh/bricks/bricked_mesh.h"
+#include "scene/camera.h"
 
 namespace facetray::volume {
 
@@ -68,5 +69,10 @@ struct UnstructuredSampling {
 // the face bound is the largest face count of a cell in the brick. Throws
 // std::invalid_argument for a negative adaptive threshold.
 UnstructuredBrickParams makeUnstructuredBrickParams(const mesh::bricks::Brick& brick, const UnstructuredSampling& sampling);
+
+// The brick's largest cell diameter in pixels, measured at the brick-box corner nearest to
+// the eye plane (thesis §2.4.2.3: bricks whose cells project to one pixel or less are worth
+// sampling constant only). Infinity when the box reaches the eye plane (perspective).
+float projectedCellPixels(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera);
 
 }  // namespace facetray::volume

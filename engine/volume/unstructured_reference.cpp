@@ -53,10 +53,20 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
                                                         const MarchFrame& frame, std::span<const glm::vec4> table,
                                                         const UnstructuredSampling& sampling, uint32_t maxLayers,
                                                         unsigned threads) {
-    if (brickValues.size() != bricked.bricks.size())
-        throw std::invalid_argument("renderUnstructuredReference needs one value array per brick (" +
+    return renderUnstructuredReference(bricked, brickValues, frame, table,
+                                       std::vector<UnstructuredSampling>(bricked.bricks.size(), sampling), maxLayers,
+                                       threads);
+}
+
+UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::BrickedMesh& bricked,
+                                                        const std::vector<std::vector<float>>& brickValues,
+                                                        const MarchFrame& frame, std::span<const glm::vec4> table,
+                                                        const std::vector<UnstructuredSampling>& sampling,
+                                                        uint32_t maxLayers, unsigned threads) {
+    if (brickValues.size() != bricked.bricks.size() || sampling.size() != bricked.bricks.size())
+        throw std::invalid_argument("renderUnstructuredReference needs one value array and sampling per brick (" +
                                     std::to_string(bricked.bricks.size()) + "), got " +
-                                    std::to_string(brickValues.size()));
+                                    std::to_string(brickValues.size()) + " and " + std::to_string(sampling.size()));
     const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
     const size_t pixels = size_t(width) * height;
     const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
@@ -65,14 +75,14 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
     std::vector<uint32_t> entryDepth(pixels), exitDepth;
     for (uint32_t b : brickOrder(bricked.tree, frame.camera)) {
         const mesh::bricks::Brick& brick = bricked.bricks[b];
-        const bool constant = sampling.mode == SamplingMode::Constant;
+        const bool constant = sampling[b].mode == SamplingMode::Constant;
         const size_t expected = constant ? brick.globalCells.size() : brick.tsfsl.pointCount;
         if (brickValues[b].size() != expected)
             throw std::invalid_argument("brick " + std::to_string(b) + " has " + std::to_string(brickValues[b].size()) +
                                         " values, its " + (constant ? "cells" : "points") + " need " +
                                         std::to_string(expected));
         const UnstructuredBrickView view{brick.tsfsl.words, brick.tsfsl.vertices, brickValues[b],
-                                         makeUnstructuredBrickParams(brick, sampling)};
+                                         makeUnstructuredBrickParams(brick, sampling[b])};
         // Layer 0 starts at t = 0; terminated rays skip the brick.
         for (size_t i = 0; i < pixels; ++i)
             tMin[i] = !mip && 1.0f - result.accumulation.pixels[i].a < frame.background_and_termination.w

@@ -55,5 +55,11 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
                                                         const MarchFrame& frame, std::span<const glm::vec4> table,
                                                         const UnstructuredSampling& sampling, uint32_t maxLayers,
                                                         unsigned threads = 1);
+// The same with a sampling per brick (projectedCellPixels <= 1: Constant with cell values).
+UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::BrickedMesh& bricked,
+                                                        const std::vector<std::vector<float>>& brickValues,
+                                                        const MarchFrame& frame, std::span<const glm::vec4> table,
+                                                        const std::vector<UnstructuredSampling>& sampling,
+                                                        uint32_t maxLayers, unsigned threads = 1);
 
 }  // namespace facetray::volume

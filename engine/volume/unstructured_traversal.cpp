@@ -144,8 +144,9 @@ CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray
     CellCrossing crossing;
     crossing.exit.t = kFarAway;
     crossing.entry.t = -kFarAway;
-    FaceHit behind;
+    FaceHit behind, behindAny;
     behind.t = -kFarAway;
+    behindAny.t = -kFarAway;
     uint32_t faces = 0;
     tsfsl::FaceRef face = cell;
     do {
@@ -172,6 +173,7 @@ CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray
                 const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
                 if (ahead && t < crossing.exit.t) crossing.exit = {true, t, face.address, face.cellInFront, i};
                 if (!ahead && !recentFace && t > behind.t) behind = {true, t, face.address, face.cellInFront, i};
+                if (!ahead && t > behindAny.t) behindAny = {true, t, face.address, face.cellInFront, i};
             } else if (findEntry && intersectAlongNormal(sheared, p0, q2, q1, t)) {
                 if (t <= tCur + tolerance && t > crossing.entry.t)
                     crossing.entry = {true, t, face.address, face.cellInFront, i};
@@ -180,9 +182,10 @@ CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray
         face = nextFace(brick.words, face, crossing.cell);
     } while (face.address != cell.address && ++faces < brick.params.mode_counts.w);
     crossing.closed = face.address == cell.address;
-    // Fans of neighbouring non-planar faces can cut through each other, so a ray can leave a
-    // cell's boundary before it last entered it: then the nearest exit behind it is the way on.
-    if (!crossing.exit.found) crossing.exit = behind;
+    // Fans of non-planar faces can cut through each other or fold over themselves, so a ray
+    // can leave a cell's boundary before it last entered it: then the nearest exit behind it
+    // is the way on, on a face not crossed recently if there is one.
+    if (!crossing.exit.found) crossing.exit = behind.found ? behind : behindAny;
     return crossing;
 }
 

@@ -9,9 +9,9 @@
 // of neighbouring triangles at a shared edge differ by rounding, so a ray through an edge
 // may see the next exit slightly behind; the recent faces keep it from circling round the
 // edge, and the face it came in through is the most recent). Without such an exit, the
-// exit hit nearest behind t_current on a face not crossed recently counts (fans of
-// non-planar faces can cut through each other: the ray then leaves a cell before it last
-// entered it). The outer loop samples the
+// exit hit nearest behind t_current counts, on a face not crossed recently if there is one
+// (fans of non-planar faces can cut through each other or fold over themselves: the ray
+// then leaves a cell before it last entered it). The outer loop samples the
 // segment and steps across the exit face (negated flag) until the ray leaves the submesh
 // (no cell behind), passes the far side of the brick box, or terminates early. A non-convex
 // cell is simply entered again later; every step counts against 4 x cells + 64.

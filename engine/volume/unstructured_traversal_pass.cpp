@@ -27,9 +27,15 @@ gpu::Buffer deviceArray(gpu::Context& context, const std::vector<T>& values) {
 UnstructuredVolume::UnstructuredVolume(gpu::Context& context, const mesh::bricks::BrickedMesh& bricked,
                                        const std::vector<std::vector<float>>& brickValues,
                                        const UnstructuredSampling& sampling)
+    : UnstructuredVolume(context, bricked, brickValues, std::vector<UnstructuredSampling>(bricked.bricks.size(), sampling)) {}
+
+UnstructuredVolume::UnstructuredVolume(gpu::Context& context, const mesh::bricks::BrickedMesh& bricked,
+                                       const std::vector<std::vector<float>>& brickValues,
+                                       const std::vector<UnstructuredSampling>& sampling)
     : context_(context) {
     for (const mesh::bricks::Brick& brick : bricked.bricks) {
-        DeviceBrick device{makeUnstructuredBrickParams(brick, sampling),
+        // The sampling fields of the parameters are set by update().
+        DeviceBrick device{makeUnstructuredBrickParams(brick, {}),
                            uint32_t(brick.globalCells.size()),
                            brick.tsfsl.pointCount,
                            uint32_t(brick.boundaryFaces.size()),
@@ -43,15 +49,21 @@ UnstructuredVolume::UnstructuredVolume(gpu::Context& context, const mesh::bricks
 }
 
 void UnstructuredVolume::update(const std::vector<std::vector<float>>& brickValues, const UnstructuredSampling& sampling) {
-    if (brickValues.size() != bricks_.size())
-        throw std::invalid_argument("UnstructuredVolume needs one value array per brick (" +
-                                    std::to_string(bricks_.size()) + "), got " + std::to_string(brickValues.size()));
-    if (!(sampling.adaptiveThreshold >= 0.0f))
-        throw std::invalid_argument("adaptive sampling threshold " + std::to_string(sampling.adaptiveThreshold) +
-                                    " is negative");
-    const bool constant = sampling.mode == SamplingMode::Constant;
+    update(brickValues, std::vector<UnstructuredSampling>(bricks_.size(), sampling));
+}
+
+void UnstructuredVolume::update(const std::vector<std::vector<float>>& brickValues,
+                                const std::vector<UnstructuredSampling>& sampling) {
+    if (brickValues.size() != bricks_.size() || sampling.size() != bricks_.size())
+        throw std::invalid_argument("UnstructuredVolume needs one value array and sampling per brick (" +
+                                    std::to_string(bricks_.size()) + "), got " + std::to_string(brickValues.size()) +
+                                    " and " + std::to_string(sampling.size()));
     for (size_t b = 0; b < bricks_.size(); ++b) {
+        if (!(sampling[b].adaptiveThreshold >= 0.0f))
+            throw std::invalid_argument("brick " + std::to_string(b) + ": adaptive sampling threshold " +
+                                        std::to_string(sampling[b].adaptiveThreshold) + " is negative");
         DeviceBrick& brick = bricks_[b];
+        const bool constant = sampling[b].mode == SamplingMode::Constant;
         const size_t expected = constant ? brick.cellCount : brick.pointCount;
         if (brickValues[b].size() != expected)
             throw std::invalid_argument("brick " + std::to_string(b) + " has " + std::to_string(brickValues[b].size()) +
@@ -61,8 +73,8 @@ void UnstructuredVolume::update(const std::vector<std::vector<float>>& brickValu
             brick.values = deviceArray(context_, brickValues[b]);
         else if (expected > 0)
             brick.values.upload(brickValues[b].data(), expected * sizeof(float));
-        brick.params.box_min.w = sampling.adaptiveThreshold;
-        brick.params.mode_counts.x = uint32_t(sampling.mode);
+        brick.params.box_min.w = sampling[b].adaptiveThreshold;
+        brick.params.mode_counts.x = uint32_t(sampling[b].mode);
     }
 }
 

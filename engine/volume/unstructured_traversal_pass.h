@@ -31,10 +31,16 @@ public:
     // per local point otherwise. Throws std::invalid_argument when they do not fit the bricks.
     UnstructuredVolume(gpu::Context& context, const mesh::bricks::BrickedMesh& bricked,
                        const std::vector<std::vector<float>>& brickValues, const UnstructuredSampling& sampling);
+    // A sampling per brick (see update).
+    UnstructuredVolume(gpu::Context& context, const mesh::bricks::BrickedMesh& bricked,
+                       const std::vector<std::vector<float>>& brickValues,
+                       const std::vector<UnstructuredSampling>& sampling);
 
     uint32_t brickCount() const { return uint32_t(bricks_.size()); }
     // New values (another field or time step, or cell data for the constant mode) and sampling.
     void update(const std::vector<std::vector<float>>& brickValues, const UnstructuredSampling& sampling);
+    // The same with a sampling per brick (projectedCellPixels <= 1: Constant with cell values).
+    void update(const std::vector<std::vector<float>>& brickValues, const std::vector<UnstructuredSampling>& sampling);
 
     const UnstructuredBrickParams& params(uint32_t brick) const { return bricks_[brick].params; }
     const gpu::Buffer& words(uint32_t brick) const { return bricks_[brick].words; }

@@ -233,6 +233,7 @@ void main() {
         FaceHit exitHit = FaceHit(false, FAR_AWAY, 0u, true, 0u);
         FaceHit entryHit = FaceHit(false, -FAR_AWAY, 0u, true, 0u);
         FaceHit behind = FaceHit(false, -FAR_AWAY, 0u, true, 0u);
+        FaceHit behindAny = FaceHit(false, -FAR_AWAY, 0u, true, 0u);
         uint cellIndex = 0u, faces = 0u;
         FaceRef face = cell;
         do {
@@ -257,6 +258,7 @@ void main() {
                     const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
                     if (ahead && t < exitHit.t) exitHit = FaceHit(true, t, face.address, face.cellInFront, i);
                     if (!ahead && !recentFace && t > behind.t) behind = FaceHit(true, t, face.address, face.cellInFront, i);
+                    if (!ahead && t > behindAny.t) behindAny = FaceHit(true, t, face.address, face.cellInFront, i);
                 } else if (first && intersectAlongNormal(sheared, p0, q2, q1, t)) {
                     if (t <= tCur + tolerance && t > entryHit.t) entryHit = FaceHit(true, t, face.address, face.cellInFront, i);
                 }
@@ -267,7 +269,7 @@ void main() {
             exitDepth = STEP_LIMIT_EXCEEDED;
             break;
         }
-        if (!exitHit.found) exitHit = behind;
+        if (!exitHit.found) exitHit = behind.found ? behind : behindAny;
         if (!exitHit.found) {
             exitDepth = EXIT_NOT_FOUND;
             break;

@@ -3,6 +3,7 @@
 // through hand-built meshes, including rays exactly through shared edges and vertices.
 #include <bit>
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -179,6 +180,36 @@ TEST(CellCrossing, CorruptFaceCyclesEndWithAFailureMarker) {
         stepLimit += exit == volume::kStepLimitExceeded;
     }
     EXPECT_GT(stepLimit, 0);
+}
+
+}  // namespace
+}  // namespace facetray::unstructured_test
+
+namespace facetray::unstructured_test {
+namespace {
+
+TEST(ProjectedCellSize, ShrinksWithDistanceAndFollowsTheImageResolution) {
+    const mesh::bricks::Brick brick = ray_setup_test::wholeMeshBrick(tsfsl_test::hexBlock(2, 2, 2));
+    const double diameter = std::sqrt(3.0);
+    ASSERT_NEAR(brick.maxCellDiameter, diameter, 1e-9);
+    scene::Camera camera;
+    camera.focal_point = {1, 1, 1};
+    camera.view_angle_deg = 30.0f;
+    float previous = std::numeric_limits<float>::infinity();
+    for (float distance : {4.0f, 40.0f, 400.0f}) {
+        camera.position = {1, 1, 2 + distance};  // the nearest box face lies `distance` away
+        const float pixels = volume::projectedCellPixels(brick, camera.packed(100, 100));
+        // 100 pixels span 2 tan(15 deg) at distance 1.
+        EXPECT_NEAR(pixels, diameter / distance * 100.0 / (2.0 * std::tan(glm::radians(15.0))), 1e-3 * pixels);
+        EXPECT_LT(pixels, previous);
+        previous = pixels;
+    }
+    EXPECT_LT(volume::projectedCellPixels(brick, camera.packed(100, 100)), 1.0f);
+    camera.position = {1, 1, 1.5f};  // inside the box
+    EXPECT_EQ(volume::projectedCellPixels(brick, camera.packed(100, 100)), std::numeric_limits<float>::infinity());
+    camera.projection = scene::Projection::Orthographic;
+    camera.parallel_scale = 5.0f;
+    EXPECT_NEAR(volume::projectedCellPixels(brick, camera.packed(100, 100)), diameter / 0.1, 1e-3);
 }
 
 }  // namespace
