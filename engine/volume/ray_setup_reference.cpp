@@ -29,6 +29,22 @@ glm::vec3 vertexAt(const mesh::tsfsl::PackedTsfsl& tsfsl, uint32_t index, size_t
             tsfsl.vertices[3 * size_t(index) + 2]};
 }
 
+// A triangle clipped by four planes has at most 3 + 4 vertices.
+constexpr uint32_t kMaxClippedVertices = 7;
+
+// The pixels whose centres lie in [uMin, uMax] x [vMin, vMax] (pixel x has its centre at
+// u = x + 0.5), rounded outwards, clamped before converting so nothing overflows.
+PixelRect pixelsCovering(float uMin, float vMin, float uMax, float vMax, uint32_t width, uint32_t height) {
+    auto low = [](float c, uint32_t size) {
+        return std::max(int32_t(std::floor(std::clamp(c - 0.5f - kPixelMargin, -1.0f, float(size)))), 0);
+    };
+    auto high = [](float c, uint32_t size) {
+        return std::min(int32_t(std::ceil(std::clamp(c - 0.5f + kPixelMargin, -1.0f, float(size)))),
+                        int32_t(size) - 1);
+    };
+    return {low(uMin, width), low(vMin, height), high(uMax, width), high(vMax, height)};
+}
+
 }  // namespace
 
 std::vector<BoundaryTriangle> boundaryTriangles(const mesh::bricks::Brick& brick) {
@@ -82,15 +98,54 @@ PixelRect projectedPixelRect(const scene::PackedCamera& camera, uint32_t width, 
     }
     if (!anyInFront) return {0, 0, -1, -1};
     if (anyNearEyePlane) return whole;
-    // Pixel x has its centre at u = x + 0.5; clamp before converting so nothing overflows.
-    auto low = [](float c, uint32_t size) {
-        return int32_t(std::floor(std::clamp(c - 0.5f - kPixelMargin, -1.0f, float(size))));
-    };
-    auto high = [](float c, uint32_t size) {
-        return int32_t(std::ceil(std::clamp(c - 0.5f + kPixelMargin, -1.0f, float(size))));
-    };
-    return {std::max(low(uMin, width), 0), std::max(low(vMin, height), 0), std::min(high(uMax, width), whole.x1),
-            std::min(high(vMax, height), whole.y1)};
+    return pixelsCovering(uMin, vMin, uMax, vMax, width, height);
+}
+
+PixelRect projectedTriangleRect(const scene::PackedCamera& camera, uint32_t width, uint32_t height,
+                                const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
+    const glm::vec3 points[3] = {p0, p1, p2};
+    const glm::vec3 eye(camera.eye), forward(camera.forward), corner(camera.corner);
+    bool allInFront = true;
+    for (const glm::vec3& p : points)
+        allInFront = allInFront && glm::dot(p - eye, forward) > kEyePlaneTolerance * glm::length(p - eye);
+    if (camera.eye.w != 0.0f || allInFront) return projectedPixelRect(camera, width, height, points);
+    // Each vertex as (u * depth, v * depth, depth), u and v in pixels from the top-left image
+    // corner: linear in the position, so clipping can interpolate these directly.
+    const glm::vec3 dx(camera.pixel_dx), dy(camera.pixel_dy);
+    const float dxx = glm::dot(dx, dx), dyy = glm::dot(dy, dy);
+    const float cornerU = glm::dot(corner, dx) / dxx, cornerV = glm::dot(corner, dy) / dyy;
+    glm::vec3 polygon[kMaxClippedVertices], clipped[kMaxClippedVertices];
+    for (int k = 0; k < 3; ++k) {
+        const glm::vec3 q = points[k] - eye;
+        const float depth = glm::dot(q, forward);
+        polygon[k] = {glm::dot(q, dx) / dxx - depth * cornerU, glm::dot(q, dy) / dyy - depth * cornerV, depth};
+    }
+    // Sutherland-Hodgman against -1 <= u <= width + 1 and -1 <= v <= height + 1, i.e. the
+    // planes a * h.x + b * h.y + c * h.z >= 0 through the eye.
+    const glm::vec3 planes[4] = {{1.0f, 0.0f, 1.0f}, {-1.0f, 0.0f, float(width) + 1.0f},
+                                 {0.0f, 1.0f, 1.0f}, {0.0f, -1.0f, float(height) + 1.0f}};
+    uint32_t n = 3;
+    for (const glm::vec3& plane : planes) {
+        uint32_t m = 0;
+        for (uint32_t i = 0; i < n; ++i) {
+            const glm::vec3 current = polygon[i], next = polygon[(i + 1) % n];
+            const float fc = glm::dot(plane, current), fn = glm::dot(plane, next);
+            if (fc >= 0.0f) clipped[m++] = current;
+            if ((fc >= 0.0f) != (fn >= 0.0f)) clipped[m++] = current + (fc / (fc - fn)) * (next - current);
+        }
+        n = m;
+        std::copy(clipped, clipped + n, polygon);
+    }
+    if (n == 0) return {0, 0, -1, -1};
+    float uMin = std::numeric_limits<float>::max(), vMin = uMin, uMax = -uMin, vMax = -uMin;
+    for (uint32_t i = 0; i < n; ++i) {
+        // In the widened frustum depth >= 0, and depth 0 only at the eye.
+        if (!(polygon[i].z > 0.0f)) return {0, 0, int32_t(width) - 1, int32_t(height) - 1};
+        const float u = polygon[i].x / polygon[i].z, v = polygon[i].y / polygon[i].z;
+        uMin = std::min(uMin, u), uMax = std::max(uMax, u);
+        vMin = std::min(vMin, v), vMax = std::max(vMax, v);
+    }
+    return pixelsCovering(uMin, vMin, uMax, vMax, width, height);
 }
 
 bool facesAwayFromCamera(const scene::PackedCamera& camera, const glm::vec3& p0, const glm::vec3& p1,
@@ -129,8 +184,7 @@ RaySetupLayer referenceRaySetup(const mesh::bricks::Brick& brick, const scene::P
     // Rasterise: each boundary triangle visits the pixels its projection may cover.
     for (const BoundaryTriangle& tri : boundaryTriangles(brick)) {
         if (facesAwayFromCamera(camera, tri.p0, tri.p1, tri.p2)) continue;
-        const glm::vec3 points[3] = {tri.p0, tri.p1, tri.p2};
-        const PixelRect rect = projectedPixelRect(camera, width, height, points);
+        const PixelRect rect = projectedTriangleRect(camera, width, height, tri.p0, tri.p1, tri.p2);
         for (int32_t y = rect.y0; y <= rect.y1; ++y)
             for (int32_t x = rect.x0; x <= rect.x1; ++x) {
                 const size_t i = size_t(y) * width + size_t(x);

@@ -64,9 +64,16 @@ struct PixelRect {
 // The pixels whose centre rays can hit the convex hull of `points` with t > 0: the bounding
 // box of their projections, rounded outwards, clamped to the image. The whole image when a
 // point lies on or behind the eye plane while another lies in front; empty when all lie
-// behind. shaders/include/ray_setup.glsl (projectedTriangleRect) does the same for three points.
+// behind.
 PixelRect projectedPixelRect(const scene::PackedCamera& camera, uint32_t width, uint32_t height,
                              std::span<const glm::vec3> points);
+
+// The same for a triangle, but tight when it crosses the eye plane: with perspective such a
+// triangle is first clipped to the view frustum (widened by a pixel), so only what lies in
+// view is projected. The whole image only when the clipped triangle reaches the eye itself.
+// shaders/include/ray_setup.glsl (projectedTriangleRect) performs the same operations.
+PixelRect projectedTriangleRect(const scene::PackedCamera& camera, uint32_t width, uint32_t height,
+                                const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2);
 
 // Whether no camera ray can cross the triangle along its normal: the triangle faces away
 // from the eye (perspective) or the view direction (orthographic) by clearly more than

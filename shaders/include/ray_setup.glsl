@@ -39,6 +39,7 @@ const uint FLAG_BIT = 0x40000000u;
 const uint MAX_PLAIN_VERTICES = 4u;
 const float PIXEL_MARGIN = 0.01;
 const float EYE_PLANE_TOLERANCE = 1e-6;
+const int MAX_CLIPPED_VERTICES = 7;  // a triangle clipped by four planes
 const float BACK_FACING_COSINE = 1e-3;
 const float NEAREST_T_MARGIN = 1e-3;
 
@@ -51,36 +52,70 @@ vec3 vertexAt(uint index) {
     return vec3(vertices[3u * index], vertices[3u * index + 1u], vertices[3u * index + 2u]);
 }
 
-// projectedPixelRect of ray_setup_reference.cpp for one triangle: x0, y0, x1, y1.
+// pixelsCovering of ray_setup_reference.cpp: x0, y0, x1, y1.
+ivec4 pixelsCovering(vec2 lo, vec2 hi) {
+    const vec2 size = vec2(setup.sizes.xy);
+    const ivec2 first = ivec2(floor(clamp(lo - 0.5 - PIXEL_MARGIN, vec2(-1.0), size)));
+    const ivec2 last = ivec2(ceil(clamp(hi - 0.5 + PIXEL_MARGIN, vec2(-1.0), size)));
+    return ivec4(max(first, ivec2(0)), min(last, ivec2(setup.sizes.xy) - 1));
+}
+
+// projectedTriangleRect of ray_setup_reference.cpp: x0, y0, x1, y1 (empty: x0 > x1).
 ivec4 projectedTriangleRect(vec3 p[3]) {
-    const ivec4 whole = ivec4(0, 0, int(setup.sizes.x) - 1, int(setup.sizes.y) - 1);
-    const bool orthographic = setup.camera.eye.w != 0.0;
+    const ivec4 empty = ivec4(0, 0, -1, -1);
     const vec3 dx = setup.camera.pixel_dx.xyz, dy = setup.camera.pixel_dy.xyz;
     const float dxx = dot(dx, dx), dyy = dot(dy, dy);
+    const bool orthographic = setup.camera.eye.w != 0.0;
     vec2 lo = vec2(3.0e38), hi = vec2(-3.0e38);
-    bool anyInFront = false, anyNearEyePlane = false;
+    bool anyInFront = false, allInFront = true;
     for (int k = 0; k < 3; ++k) {
         const vec3 q = p[k] - setup.camera.eye.xyz;
         const float depth = dot(q, setup.camera.forward.xyz);
         anyInFront = anyInFront || depth > 0.0;
-        vec3 onPlane = q - setup.camera.corner.xyz;
-        if (!orthographic) {
-            if (depth <= EYE_PLANE_TOLERANCE * length(q)) {
-                anyNearEyePlane = true;
-                continue;
-            }
-            onPlane = q / depth - setup.camera.corner.xyz;
-        }
+        allInFront = allInFront && depth > EYE_PLANE_TOLERANCE * length(q);
+        // Orthographic: offset from the top-left corner; perspective: on the image plane.
+        const vec3 onPlane = (orthographic ? q : q / depth) - setup.camera.corner.xyz;
         const vec2 uv = vec2(dot(onPlane, dx) / dxx, dot(onPlane, dy) / dyy);
         lo = min(lo, uv);
         hi = max(hi, uv);
     }
-    if (!anyInFront) return ivec4(0, 0, -1, -1);
-    if (anyNearEyePlane) return whole;
-    const vec2 size = vec2(setup.sizes.xy);
-    const ivec2 first = ivec2(floor(clamp(lo - 0.5 - PIXEL_MARGIN, vec2(-1.0), size)));
-    const ivec2 last = ivec2(ceil(clamp(hi - 0.5 + PIXEL_MARGIN, vec2(-1.0), size)));
-    return ivec4(max(first, whole.xy), min(last, whole.zw));
+    if (!anyInFront) return empty;
+    if (orthographic || allInFront) return pixelsCovering(lo, hi);
+    // Perspective across the eye plane: (u * depth, v * depth, depth) per vertex, clipped to
+    // the widened frustum.
+    lo = vec2(3.0e38);
+    hi = vec2(-3.0e38);
+    const vec3 corner = setup.camera.corner.xyz;
+    const float cornerU = dot(corner, dx) / dxx, cornerV = dot(corner, dy) / dyy;
+    vec3 polygon[MAX_CLIPPED_VERTICES], clipped[MAX_CLIPPED_VERTICES];
+    for (int k = 0; k < 3; ++k) {
+        const vec3 q = p[k] - setup.camera.eye.xyz;
+        const float depth = dot(q, setup.camera.forward.xyz);
+        polygon[k] = vec3(dot(q, dx) / dxx - depth * cornerU, dot(q, dy) / dyy - depth * cornerV, depth);
+    }
+    const vec3 planes[4] = vec3[4](vec3(1.0, 0.0, 1.0), vec3(-1.0, 0.0, float(setup.sizes.x) + 1.0),
+                                   vec3(0.0, 1.0, 1.0), vec3(0.0, -1.0, float(setup.sizes.y) + 1.0));
+    int n = 3;
+    for (int j = 0; j < 4; ++j) {
+        int m = 0;
+        for (int i = 0; i < n; ++i) {
+            const vec3 current = polygon[i], next = polygon[(i + 1) % n];
+            const float fc = dot(planes[j], current), fn = dot(planes[j], next);
+            if (fc >= 0.0) clipped[m++] = current;
+            if ((fc >= 0.0) != (fn >= 0.0)) clipped[m++] = current + (fc / (fc - fn)) * (next - current);
+        }
+        n = m;
+        for (int i = 0; i < n; ++i) polygon[i] = clipped[i];
+    }
+    if (n == 0) return empty;
+    for (int i = 0; i < n; ++i) {
+        // In the widened frustum depth >= 0, and depth 0 only at the eye.
+        if (!(polygon[i].z > 0.0)) return ivec4(0, 0, ivec2(setup.sizes.xy) - 1);
+        const vec2 uv = polygon[i].xy / polygon[i].z;
+        lo = min(lo, uv);
+        hi = max(hi, uv);
+    }
+    return pixelsCovering(lo, hi);
 }
 
 // facesAwayFromCamera of ray_setup_reference.cpp.

@@ -267,6 +267,8 @@ TEST_P(RaySetupPassMeshes, EveryBrickMatchesTheReferenceInBothProjections) {
             const RaySetupLayer first = volume::referenceRaySetup(brick, camera, N, N, std::vector<float>(N * N, 0.0f));
             ties += expectMatchesReference(brick, device, camera, submeshExit(brick, camera, first));
         }
+        SCOPED_TRACE("brick " + std::to_string(b) + " from inside");
+        ties += expectMatchesReference(brick, device, eyeInside(m).packed(N, N), {});
     }
     EXPECT_EQ(ties, 0u);
 }

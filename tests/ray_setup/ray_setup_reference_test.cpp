@@ -2,12 +2,14 @@
 // entries, depth layers through a non-convex block, and watertightness on shared edges.
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "ray_setup/ray_setup_support.h"
 #include "tsfsl/test_meshes.h"
+#include "volume/ray_face_intersection.h"
 #include "volume/ray_setup_reference.h"
 
 namespace facetray::ray_setup_test {
@@ -156,13 +158,6 @@ TEST(RaySetupReference, AnEyeInsideTheMeshSeesTheNextPartBehindTheNotch) {
     const Mesh l = lShapedBlock();
     const Brick brick = wholeMeshBrick(l);
     const scene::PackedCamera camera = eyeInsideTheL().packed(N, N);
-    size_t crossing = 0;
-    for (const volume::BoundaryTriangle& tri : volume::boundaryTriangles(brick)) {
-        const glm::vec3 points[3] = {tri.p0, tri.p1, tri.p2};
-        const volume::PixelRect rect = volume::projectedPixelRect(camera, N, N, points);
-        crossing += rect.x0 == 0 && rect.y0 == 0 && rect.x1 == int32_t(N) - 1 && rect.y1 == int32_t(N) - 1;
-    }
-    EXPECT_GT(crossing, 0u);
     // The first layer starts inside the upper arm: its entries are the right arm's faces.
     const std::vector<size_t> counts = expectLayersMatchBruteForce(brick, camera);
     ASSERT_FALSE(counts.empty());
@@ -237,6 +232,9 @@ TEST_P(BrickMeshes, EveryBrickAndLayerMatchesBruteForce) {
             ASSERT_FALSE(counts.empty());
             EXPECT_GT(counts[0], 50u);
         }
+        // The eye in the middle of the mesh: the other bricks' faces cross its eye plane.
+        SCOPED_TRACE("brick " + std::to_string(b) + " from inside");
+        expectLayersMatchBruteForce(brick, eyeInside(m).packed(N, N), GetParam().sampleStride);
     }
 }
 
@@ -245,6 +243,41 @@ INSTANTIATE_TEST_SUITE_P(Meshes, BrickMeshes,
                                            MeshCase{"poly", "gen:poly?cells=400", 100, 3},
                                            MeshCase{"hotRoomDual", "hotRoomDual", 3000, 17}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+TEST(RaySetupReference, TriangleRectanglesHoldEveryPixelThatSeesThemAcrossTheEyePlane) {
+    scene::Camera camera;
+    camera.position = {0, 0, 0};
+    camera.focal_point = {0, 0, -1};
+    camera.view_angle_deg = 60.0f;
+    const scene::PackedCamera packed = camera.packed(N, N);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> coordinate(-3.0f, 3.0f);
+    size_t crossing = 0, tight = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        const glm::vec3 p0(coordinate(rng), coordinate(rng), coordinate(rng));
+        const glm::vec3 p1(coordinate(rng), coordinate(rng), coordinate(rng));
+        const glm::vec3 p2(coordinate(rng), coordinate(rng), coordinate(rng));
+        const volume::PixelRect rect = volume::projectedTriangleRect(packed, N, N, p0, p1, p2);
+        const bool crosses = std::min({p0.z, p1.z, p2.z}) < 0.0f && std::max({p0.z, p1.z, p2.z}) > 0.0f;
+        crossing += crosses;
+        tight += crosses && !rect.empty() && (rect.x1 - rect.x0 + 1) * (rect.y1 - rect.y0 + 1) < int32_t(N * N / 2);
+        for (uint32_t y = 0; y < N; ++y)
+            for (uint32_t x = 0; x < N; ++x) {
+                const scene::Ray ray = scene::packedCameraRay(packed, x, y);
+                const volume::ShearedRay sheared = volume::shearRay(ray.origin, ray.direction);
+                float t;
+                const bool hit = volume::intersectAlongNormal(sheared, p0, p1, p2, t) ||
+                                 volume::intersectAlongNormal(sheared, p0, p2, p1, t);
+                if (hit && t > 0.0f) {
+                    EXPECT_TRUE(int32_t(x) >= rect.x0 && int32_t(x) <= rect.x1 && int32_t(y) >= rect.y0 &&
+                                int32_t(y) <= rect.y1)
+                        << "trial " << trial << " pixel " << x << "," << y;
+                }
+            }
+    }
+    EXPECT_GT(crossing, 50u);
+    EXPECT_GT(tight, 10u) << "clipping to the frustum keeps triangles across the eye plane small";
+}
 
 TEST(RaySetupReference, BoxRectangleHoldsEveryPixelThatSeesTheBox) {
     const Bounds box{{0.2, 0.1, -0.3}, {0.9, 0.5, 0.4}};

@@ -76,6 +76,15 @@ scene::Camera eyeInsideTheL() {
     return camera;
 }
 
+scene::Camera eyeInside(const mesh::Mesh& mesh) {
+    scene::Camera camera;
+    camera.position = glm::vec3(mesh::meshBounds(mesh).center());
+    camera.focal_point = camera.position + glm::vec3(-0.6f, -1.0f, -0.45f);
+    camera.view_up = {0, 0, 1};
+    camera.view_angle_deg = 90.0f;
+    return camera;
+}
+
 scene::Camera gridAlignedHeadOn() {
     // 64 pixels over 2 * parallel_scale = 8 units; the image's left edge at x = -2 - 1/16.
     scene::Camera camera;
@@ -133,8 +142,7 @@ std::vector<float> submeshExit(const mesh::bricks::Brick& brick, const scene::Pa
                                const RaySetupLayer& layer) {
     std::vector<float> exits(layer.entryT.size(), kInfinity);
     for (const BoundaryTriangle& tri : volume::boundaryTriangles(brick)) {
-        const glm::vec3 points[3] = {tri.p0, tri.p1, tri.p2};
-        const volume::PixelRect rect = volume::projectedPixelRect(camera, layer.width, layer.height, points);
+        const volume::PixelRect rect = volume::projectedTriangleRect(camera, layer.width, layer.height, tri.p0, tri.p1, tri.p2);
         for (int32_t y = rect.y0; y <= rect.y1; ++y)
             for (int32_t x = rect.x0; x <= rect.x1; ++x) {
                 const size_t i = size_t(y) * layer.width + size_t(x);

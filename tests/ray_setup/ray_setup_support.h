@@ -30,6 +30,9 @@ mesh::Mesh lShapedBlock();
 // the faces around the eye cross the eye plane.
 scene::Camera eyeInsideTheL();
 
+// A wide perspective view from the centre of the mesh's bounding box.
+scene::Camera eyeInside(const mesh::Mesh& mesh);
+
 // Orthographic, looking down -z at the box [0, 4]^2 in x and y, with square pixels of 1/8
 // whose centres lie exactly on the lines x, y = 0, 1, .. 4 (pixel columns and rows 16 + 8k,
 // rows counted from the top), so rays run along shared edges and through shared vertices.
