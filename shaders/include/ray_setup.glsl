@@ -33,10 +33,9 @@ layout(std430, set = 0, binding = 1) readonly buffer Vertices { float vertices[]
 layout(std430, set = 0, binding = 2) readonly buffer BoundaryFaces { uint boundaryFaces[]; };
 layout(set = 0, binding = 3, r32ui) uniform readonly uimage2D startDepth;
 
+#include "tsfsl.glsl"
+
 const uint FIRST_NON_FINITE_BITS = 0x7F800000u;  // floatBitsToUint(+infinity)
-const uint ADDRESS_MASK = 0x00FFFFFFu;
-const uint FLAG_BIT = 0x40000000u;
-const uint MAX_PLAIN_VERTICES = 4u;
 const float PIXEL_MARGIN = 0.01;
 const float EYE_PLANE_TOLERANCE = 1e-6;
 const int MAX_CLIPPED_VERTICES = 7;  // a triangle clipped by four planes
@@ -47,10 +46,6 @@ void recordHit(ivec2 pixel, uint tBits, uint faceReference);
 // Whether a hit with t bits >= tLowerBits could still change the pixel (an early-z test
 // on what the including shader has found so far; it must never drop a possible winner).
 bool pixelMayTake(ivec2 pixel, uint tLowerBits);
-
-vec3 vertexAt(uint index) {
-    return vec3(vertices[3u * index], vertices[3u * index + 1u], vertices[3u * index + 2u]);
-}
 
 // pixelsCovering of ray_setup_reference.cpp: x0, y0, x1, y1.
 ivec4 pixelsCovering(vec2 lo, vec2 hi) {
@@ -162,21 +157,13 @@ void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference) {
 
 void rasteriseBoundaryFace(uint entryIndex) {
     const uint entry = boundaryFaces[entryIndex];
-    const uint address = entry & ADDRESS_MASK;
-    const uint faceReference = entry & (ADDRESS_MASK | FLAG_BIT);
-    const uint size = (words[address] >> 24) & 0x3Fu;
-    if (size > MAX_PLAIN_VERTICES) {
-        // Fan: centroid, radius^2 (not needed here: the projected box culls), ring.
-        const vec3 middle = vertexAt(words[address + 1u]);
-        const uint ring = address + 3u, n = size - 2u;
-        for (uint i = 0u; i < n; ++i)
-            rasteriseTriangle(middle, vertexAt(words[ring + i]), vertexAt(words[ring + (i + 1u) % n]),
-                              faceReference);
-    } else {
-        const vec3 v0 = vertexAt(words[address + 1u]);
-        for (uint i = 1u; i + 1u < size; ++i)
-            rasteriseTriangle(v0, vertexAt(words[address + 1u + i]), vertexAt(words[address + 2u + i]),
-                              faceReference);
+    const uint address = entry & TSFSL_LINK_MASK;
+    const uint faceReference = entry & (TSFSL_LINK_MASK | TSFSL_FLAG_BIT);
+    const uint header = words[address];
+    // Fans need no bounding-sphere test here: each triangle's projected box culls pixels.
+    for (uint i = 0u; i < faceTriangleCount(header); ++i) {
+        const uvec3 v = faceTriangle(address, header, i);
+        rasteriseTriangle(vertexPosition(v.x), vertexPosition(v.y), vertexPosition(v.z), faceReference);
     }
 }
 
