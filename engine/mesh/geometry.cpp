@@ -1,5 +1,7 @@
 #include "mesh/geometry.h"
 
+#include "mesh/parallel_for.h"
+
 namespace facetray::mesh {
 
 glm::dvec3 faceVertexAverage(const Mesh& mesh, uint32_t face) {
@@ -36,46 +38,42 @@ glm::dvec3 faceCentroid(const Mesh& mesh, uint32_t face) { return faceGeometry(m
 glm::dvec3 faceAreaVector(const Mesh& mesh, uint32_t face) { return faceGeometry(mesh, face).areaVector; }
 
 CellGeometry computeCellGeometry(const Mesh& mesh) {
-    const uint32_t faces = mesh.faceCount();
-    std::vector<glm::dvec3> centroids(faces);
-    for (uint32_t f = 0; f < faces; ++f) centroids[f] = faceCentroid(mesh, f);
-
-    // The tetrahedra's apex: the mean of the cell's face centroids.
-    std::vector<glm::dvec3> estimate(mesh.cellCount, glm::dvec3(0.0));
-    std::vector<uint32_t> faceCounts(mesh.cellCount, 0);
-    for (uint32_t f = 0; f < faces; ++f) {
-        estimate[mesh.owner[f]] += centroids[f];
-        ++faceCounts[mesh.owner[f]];
-        if (mesh.neighbour[f] != kNoCell) {
-            estimate[mesh.neighbour[f]] += centroids[f];
-            ++faceCounts[mesh.neighbour[f]];
-        }
-    }
-    for (uint32_t c = 0; c < mesh.cellCount; ++c)
-        if (faceCounts[c]) estimate[c] /= double(faceCounts[c]);
+    std::vector<glm::dvec3> centroids(mesh.faceCount());
+    parallelFor(mesh.faceCount(), [&](size_t begin, size_t end, size_t) {
+        for (size_t f = begin; f < end; ++f) centroids[f] = faceCentroid(mesh, uint32_t(f));
+    });
+    const CellFaces cellFaces = CellFaces::build(mesh);
 
     CellGeometry g;
     g.centroids.assign(mesh.cellCount, glm::dvec3(0.0));
     g.volumes.assign(mesh.cellCount, 0.0);
-    auto addFace = [&](uint32_t f, int32_t cell, double sign) {
-        const uint32_t* v = mesh.faceBegin(f);
-        const uint32_t n = mesh.faceSize(f);
-        const glm::dvec3& fc = centroids[f];
-        const glm::dvec3& apex = estimate[cell];
-        for (uint32_t i = 0; i < n; ++i) {
-            const glm::dvec3& a = mesh.points[v[i]];
-            const glm::dvec3& b = mesh.points[v[(i + 1) % n]];
-            const double volume = sign * glm::dot(glm::cross(a - fc, b - fc), fc - apex) / 6.0;
-            g.volumes[cell] += volume;
-            g.centroids[cell] += volume * 0.25 * (apex + fc + a + b);
+    parallelFor(mesh.cellCount, [&](size_t begin, size_t end, size_t) {
+        for (size_t c = begin; c < end; ++c) {
+            const uint32_t first = cellFaces.offsets[c], last = cellFaces.offsets[c + 1];
+            // The tetrahedra's apex: the mean of the cell's face centroids.
+            glm::dvec3 apex(0.0);
+            for (uint32_t k = first; k < last; ++k) apex += centroids[cellFaces.faces[k]];
+            if (last > first) apex /= double(last - first);
+            double volume = 0.0;
+            glm::dvec3 weighted(0.0);
+            for (uint32_t k = first; k < last; ++k) {
+                const uint32_t f = cellFaces.faces[k];
+                const double sign = mesh.owner[f] == int32_t(c) ? 1.0 : -1.0;
+                const uint32_t* v = mesh.faceBegin(f);
+                const uint32_t n = mesh.faceSize(f);
+                const glm::dvec3& fc = centroids[f];
+                for (uint32_t i = 0; i < n; ++i) {
+                    const glm::dvec3& a = mesh.points[v[i]];
+                    const glm::dvec3& b = mesh.points[v[i + 1 < n ? i + 1 : 0]];
+                    const double tet = sign * glm::dot(glm::cross(a - fc, b - fc), fc - apex) / 6.0;
+                    volume += tet;
+                    weighted += tet * 0.25 * (apex + fc + a + b);
+                }
+            }
+            g.volumes[c] = volume;
+            g.centroids[c] = std::abs(volume) > 1e-300 ? weighted / volume : apex;
         }
-    };
-    for (uint32_t f = 0; f < faces; ++f) {
-        addFace(f, mesh.owner[f], 1.0);
-        if (mesh.neighbour[f] != kNoCell) addFace(f, mesh.neighbour[f], -1.0);
-    }
-    for (uint32_t c = 0; c < mesh.cellCount; ++c)
-        g.centroids[c] = std::abs(g.volumes[c]) > 1e-300 ? g.centroids[c] / g.volumes[c] : estimate[c];
+    });
     return g;
 }
 

@@ -6,6 +6,7 @@
 
 #include "mesh/geometry.h"
 #include "mesh/mesh_error.h"
+#include "mesh/parallel_for.h"
 
 namespace facetray::mesh {
 namespace {
@@ -19,6 +20,12 @@ public:
     }
     std::vector<std::string> take() { return std::move(problems_); }
     size_t size() const { return problems_.size(); }
+    size_t remaining() const { return limit_ - problems_.size(); }
+    // Appends problems found elsewhere (already prefixed with the source) up to the limit.
+    void append(std::vector<std::string> more) {
+        for (std::string& p : more)
+            if (!full()) problems_.push_back(std::move(p));
+    }
 
 private:
     std::string source_;
@@ -121,11 +128,11 @@ uint64_t directedEdge(uint32_t from, uint32_t to) {
     return lo << 33 | hi << 1 | uint64_t(from < to);
 }
 
-void checkCells(const Mesh& mesh, ProblemList& problems) {
-    const CellFaces cellFaces = CellFaces::build(mesh);
+// Closedness of cells begin .. end.
+void checkCellRange(const Mesh& mesh, const CellFaces& cellFaces, size_t begin, size_t end, ProblemList& problems) {
     std::vector<uint64_t> edges;
-    for (uint32_t c = 0; c < mesh.cellCount && !problems.full(); ++c) {
-        if (cellFaces.count(c) == 0) {
+    for (size_t c = begin; c < end && !problems.full(); ++c) {
+        if (cellFaces.count(uint32_t(c)) == 0) {
             problems.add("cell " + std::to_string(c) + " has no faces.");
             continue;
         }
@@ -136,7 +143,7 @@ void checkCells(const Mesh& mesh, ProblemList& problems) {
             const uint32_t* v = mesh.faceBegin(f);
             const uint32_t n = mesh.faceSize(f);
             for (uint32_t i = 0; i < n; ++i) {
-                const uint32_t a = v[i], b = v[(i + 1) % n];
+                const uint32_t a = v[i], b = v[i + 1 < n ? i + 1 : 0];
                 edges.push_back(outward ? directedEdge(a, b) : directedEdge(b, a));
             }
         }
@@ -151,7 +158,7 @@ void checkCells(const Mesh& mesh, ProblemList& problems) {
             if (forward != 1 || backward != 1) {
                 const uint32_t lo = uint32_t(edge >> 32), hi = uint32_t(edge & 0xFFFFFFFFu);
                 problems.add("cell " + std::to_string(c) + " is not closed: its edge " + std::to_string(lo) + "-" +
-                             std::to_string(hi) + " (face " + std::to_string(faceWithEdge(mesh, cellFaces, c, lo, hi)) +
+                             std::to_string(hi) + " (face " + std::to_string(faceWithEdge(mesh, cellFaces, uint32_t(c), lo, hi)) +
                              ") is used " + std::to_string(forward) + " time(s) in one direction and " + std::to_string(backward) +
                              " in the other (a closed, consistently oriented cell uses it once each way).");
                 break;
@@ -159,6 +166,14 @@ void checkCells(const Mesh& mesh, ProblemList& problems) {
             i = j;
         }
     }
+}
+
+void checkCells(const Mesh& mesh, ProblemList& problems) {
+    const CellFaces cellFaces = CellFaces::build(mesh);
+    // Each range keeps its own first problems; in range order they are the mesh's first ones.
+    std::vector<ProblemList> found(parallelRanges(mesh.cellCount), ProblemList(mesh, problems.remaining()));
+    parallelFor(mesh.cellCount, [&](size_t begin, size_t end, size_t range) { checkCellRange(mesh, cellFaces, begin, end, found[range]); });
+    for (ProblemList& list : found) problems.append(list.take());
     if (problems.size()) return;
     const std::vector<double> volumes = cellVolumes(mesh);
     for (uint32_t c = 0; c < mesh.cellCount && !problems.full(); ++c)

@@ -132,6 +132,20 @@ TEST(Validate, CellWithoutFaces) {
     expectError(m, "cell 8 has no faces");
 }
 
+TEST(Validate, ProblemsOfALargeMeshComeInCellOrder) {
+    // Large enough to be checked in several ranges at once: the order must not depend on that.
+    Mesh m = generateMesh("gen:hexbox?nx=40&ny=40&nz=40");
+    for (uint32_t f : {m.faceCount() / 2 - 1000, 10u})  // internal faces
+        std::reverse(m.faceVertices.begin() + m.faceOffsets[f], m.faceVertices.begin() + m.faceOffsets[f + 1]);
+    const std::vector<std::string> problems = findMeshProblems(m, 10);
+    ASSERT_EQ(problems.size(), 4u);
+    std::vector<uint32_t> cells;
+    for (const std::string& p : problems) cells.push_back(uint32_t(std::stoul(p.substr(p.find("cell ") + 5))));
+    EXPECT_TRUE(std::is_sorted(cells.begin(), cells.end()));
+    EXPECT_EQ(cells.front(), uint32_t(std::min(m.owner[10], m.neighbour[10])));
+    EXPECT_EQ(findMeshProblems(m, 3).size(), 3u);
+}
+
 TEST(Validate, ReportsSeveralProblems) {
     Mesh m = box();
     m.points[0].x = NAN;
