@@ -7,7 +7,8 @@
 // Per frame, for every brick in brickOrder() and every layer (as renderUnstructuredReference):
 //   RaySetupImages entry = addRaySetup(graph, setupPipelines, volume.raySetupBrick(b), view, previousExit);
 //   TraversalImages out = addUnstructuredTraversal(graph, pipelines, frameResources, volume, b,
-//                                                  entry.entryFace, entry.entryDepth, accumulation);
+//                                                  entry.entryFace, entry.entryDepth, accumulation,
+//                                                  width, height);
 //   accumulation = out.accumulation; previousExit = out.exitDepth;
 // between addClearAccumulation and addFinishComposite (structured_march_pass.h).
 #pragma once
