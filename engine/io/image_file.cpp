@@ -31,14 +31,18 @@ uint8_t quantise(float v) {
     return static_cast<uint8_t>(std::lround(std::min(v, 1.0f) * 255.0f));
 }
 
+// The colour is already composited over the background, so the PNG is opaque RGB, as a
+// VTK or ParaView screenshot; coverage (alpha) is kept in the EXR.
 void writePng(const std::filesystem::path& path, const RgbaImage& image) {
-    std::vector<uint8_t> bytes(image.pixels.size());
-    std::transform(image.pixels.begin(), image.pixels.end(), bytes.begin(), quantise);
+    std::vector<uint8_t> bytes;
+    bytes.reserve(image.pixels.size() / 4 * 3);
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        if (i % 4 != 3) bytes.push_back(quantise(image.pixels[i]));
     png_image png{};
     png.version = PNG_IMAGE_VERSION;
     png.width = image.width;
     png.height = image.height;
-    png.format = PNG_FORMAT_RGBA;
+    png.format = PNG_FORMAT_RGB;
     if (!png_image_write_to_file(&png, path.c_str(), 0, bytes.data(), 0, nullptr))
         throw std::runtime_error(path.string() + ": cannot write PNG: " + png.message);
 }

@@ -1,6 +1,7 @@
-// RGBA float images on disk: PNG (8 bits per channel, values quantised without a gamma
-// curve, as VTK and ParaView write screenshots) and OpenEXR (32-bit float, linear),
-// chosen by the extension. Rows are stored top to bottom.
+// RGBA float images on disk: PNG (opaque RGB, 8 bits per channel, values quantised without a
+// gamma curve, as VTK and ParaView write screenshots; reading gives alpha 1) and OpenEXR
+// (RGBA 32-bit float, linear, alpha = coverage), chosen by the extension. Rows are stored
+// top to bottom.
 #pragma once
 
 #include <cstdint>

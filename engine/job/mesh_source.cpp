@@ -32,7 +32,8 @@ mesh::Mesh readMesh(const std::string& source) {
 
 mesh::Mesh loadMesh(const std::string& source) {
     mesh::Mesh mesh = readMesh(source);
-    mesh::validateMesh(mesh);
+    // The file readers validate what they read; generated meshes are checked here.
+    if (mesh::isGeneratorSpec(source)) mesh::validateMesh(mesh);
     return mesh;
 }
 

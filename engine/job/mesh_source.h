@@ -1,6 +1,7 @@
 // Meshes a scene or `facetray info` can name: an OpenFOAM case directory, a .vtu or
 // legacy .vtk file, or a generator (gen:hexbox, gen:mixed, gen:poly). Every mesh is
-// validated on load, so later stages never see an open cell or an index out of range.
+// validated on load (by its reader, or here for generators), so later stages never see an
+// open cell or an index out of range.
 #pragma once
 
 #include <string>

@@ -1,8 +1,14 @@
 #include "job/renderer.h"
 
+#include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
+#include "job/mesh_source.h"
 #include "job/structured_renderer.h"
+#include "job/unstructured_renderer.h"
+#include "mesh/point_interpolation.h"
 #include "job/volume_source.h"
 
 namespace facetray::job {
@@ -36,6 +42,39 @@ void fitSceneToData(scene::Scene& scene, const glm::vec3& boundsMin, const glm::
     }
 }
 
+glm::vec2 finiteRange(const std::vector<float>& values) {
+    glm::vec2 range(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest());
+    for (float v : values)
+        if (std::isfinite(v)) range = glm::vec2(std::min(range.x, v), std::max(range.y, v));
+    return range.x <= range.y ? range : glm::vec2(0.0f, 1.0f);
+}
+
+// The scalar the scene asks for, at the right location for its sampling mode: cell data for
+// constant sampling, point data (interpolated from cells if need be) for the others.
+mesh::FieldData loadSceneField(const mesh::Mesh& mesh, scene::Scene& scene) {
+    const std::string& source = scene.data.path;
+    if (mesh.fields.timeSteps.empty() || mesh.fields.fields.empty())
+        throw std::runtime_error(source + ": the mesh has no fields to render");
+    std::string name = scene.data.field;
+    if (name.empty()) name = mesh.fields.scalarFields().front().name;
+    std::optional<mesh::FieldInfo> info = mesh.fields.resolve(name);
+    if (!info) {
+        std::string names;
+        for (const auto& f : mesh.fields.scalarFields()) names += " " + f.name;
+        throw std::runtime_error(source + ": no field '" + name + "' (it has:" + names + ")");
+    }
+    if (info->components != 1) name += "_mag";  // a vector renders as its magnitude
+    const std::string time = scene.data.time.empty() ? mesh.fields.timeSteps.back() : scene.data.time;
+    mesh::FieldData field = mesh.fields.load(mesh, name, time);
+    const bool constant = scene.render.sampling == scene::Sampling::Constant;
+    if (constant && field.info.location == mesh::FieldLocation::Point)
+        throw std::runtime_error(source + ": field '" + name +
+                                 "' is point data; constant sampling needs cell data (use linear sampling)");
+    if (!constant && field.info.location == mesh::FieldLocation::Cell)
+        field = mesh::cellToPoint(mesh, field, mesh::PointWeighting::CellVolume);
+    return field;
+}
+
 }  // namespace
 
 void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides) {
@@ -63,7 +102,11 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
         fitSceneToData(scene, grid.boundsMin(), grid.boundsMax(), grid.valueRange());
         return std::make_unique<StructuredRenderer>(context, scene, std::move(grid));
     }
-    throw std::runtime_error(scene.data.path + ": not a volume this renderer reads (.nrrd, gen:marschner_lobb, gen:blobs)");
+    mesh::Mesh mesh = loadMesh(scene.data.path);
+    mesh::FieldData field = loadSceneField(mesh, scene);
+    const mesh::Bounds bounds = mesh::meshBounds(mesh);
+    fitSceneToData(scene, glm::vec3(bounds.lo), glm::vec3(bounds.hi), finiteRange(field.values));
+    return std::make_unique<UnstructuredRenderer>(context, scene, mesh, field);
 }
 
 }  // namespace facetray::job

@@ -1,10 +1,10 @@
 #include "job/structured_renderer.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 
 #include "gpu/context.h"
+#include "job/frame_runner.h"
 
 namespace facetray::job {
 
@@ -44,19 +44,7 @@ FrameReport StructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImage
     accumulation = volume::addStructuredMarch(graph, pipelines_, frameResources_, volume_, order_, accumulation, width_, height_);
     volume::addFinishComposite(graph, pipelines_, frameResources_, accumulation, color, width_, height_);
 
-    FrameReport report;
-    const auto start = std::chrono::steady_clock::now();
-    graph::ExecuteResult result = graph.execute(context_, pool_, {.timestamps = true, .dumpImages = dumpImages});
-    report.frameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    report.passes = std::move(result.passes);
-    report.dumps = std::move(result.dumps);
-
-    auto texels = color_.download();
-    image.width = width_;
-    image.height = height_;
-    image.pixels.resize(size_t(width_) * height_ * 4);
-    std::memcpy(image.pixels.data(), texels.data(), texels.size());
-    return report;
+    return runFrameGraph(graph, context_, pool_, color_, dumpImages, image);
 }
 
 void StructuredRenderer::renderReference(io::RgbaImage& image, unsigned threads) const {

@@ -229,6 +229,12 @@ RenderSettings readRender(ObjectReader render) {
         if (r.termination_transparency < 0.0f || r.termination_transparency >= 1.0f)
             render.fail("must lie in [0, 1)", "termination_transparency");
     }
+    if (render.has("depth_layers")) {
+        const double layers = render.number("depth_layers");
+        if (layers < 1 || layers > 64 || layers != std::floor(layers))
+            render.fail("must be a whole number from 1 to 64", "depth_layers");
+        r.depth_layers = uint32_t(layers);
+    }
     render.rejectUnknownKeys();
     return r;
 }

@@ -43,6 +43,8 @@ struct RenderSettings {
     float step = 0.0f;
     // Rays stop once their remaining transparency falls below this.
     float termination_transparency = 1.0f / 255.0f;
+    // Unstructured bricks: how often a ray may leave and re-enter a non-convex mesh per brick.
+    uint32_t depth_layers = 4;
 };
 
 struct Scene {

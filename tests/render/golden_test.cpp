@@ -31,9 +31,10 @@ TEST_P(GoldenImageTest, MatchesGolden) {
         GTEST_SKIP() << "rewrote " << golden;
     }
     ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing";
-    // The golden is 8-bit: compare the render quantised the same way, allowing a few
+    // The golden is 8-bit opaque RGB: compare the render quantised the same way, allowing a few
     // steps per pixel and a fraction of a step on average for float differences.
-    for (float& v : image.pixels) v = std::round(std::clamp(v, 0.0f, 1.0f) * 255.0f) / 255.0f;
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        image.pixels[i] = i % 4 == 3 ? 1.0f : std::round(std::clamp(image.pixels[i], 0.0f, 1.0f) * 255.0f) / 255.0f;
     testing::expectImagesMatch("golden_" + name, image, io::readImage(golden), 3.0 / 255.0, 0.1 / 255.0);
 }
 

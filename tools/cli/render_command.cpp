@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "gpu/context.h"
 #include "io/image_file.h"
+#include "job/default_scene.h"
 #include "job/timing_report.h"
 
 namespace facetray::cli {
@@ -13,8 +14,8 @@ namespace facetray::cli {
 namespace {
 
 struct RenderOptions {
-    std::string scene;
-    std::string output;
+    std::string scene;  // empty: the built-in default scene
+    std::string output = "facetray.png";
     std::string timing;
     std::string dump;
     job::SceneOverrides overrides;
@@ -64,7 +65,8 @@ void writeDumps(const std::filesystem::path& directory, const std::vector<graph:
 
 void runRender(const RenderOptions& options) {
     io::formatForPath(options.output);  // refuse a bad extension before any work
-    scene::Scene scene = loadSceneWithOverrides(options.scene, options.overrides);
+    scene::Scene scene = options.scene.empty() ? job::defaultScene() : scene::loadScene(options.scene);
+    job::applyOverrides(scene, options.overrides);
     gpu::Context context;
     auto renderer = job::makeRenderer(context, scene);
     io::RgbaImage image;
@@ -83,8 +85,10 @@ void runRender(const RenderOptions& options) {
 Command addRenderCommand(CLI::App& app) {
     auto options = std::make_shared<RenderOptions>();
     CLI::App* render = app.add_subcommand("render", "Render a scene to an image (.png: 8-bit, .exr: float)");
-    render->add_option("scene", options->scene, "Scene file (JSON, see docs/scene-format.md)")->required();
-    render->add_option("-o,--output", options->output, "Output image: OUT.png or OUT.exr")->required();
+    render->add_option("scene", options->scene,
+                       "Scene file (JSON, see docs/scene-format.md); without one, a built-in scene of a "
+                       "generated polyhedral mesh");
+    render->add_option("-o,--output", options->output, "Output image: OUT.png or OUT.exr")->capture_default_str();
     render->add_option("--timing", options->timing, "Write the per-pass timing report (JSON) here");
     render->add_option("--dump", options->dump, "Write every image of the frame graph as DIR/<pass>.<resource>.exr");
     addSceneOverrideOptions(*render, options->overrides);

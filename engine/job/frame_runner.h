@@ -1,0 +1,14 @@
+// Runs one built frame graph and reads its colour image back: what every renderer's
+// renderFrame ends with.
+#pragma once
+
+#include "gpu/memory.h"
+#include "graph/frame_graph.h"
+#include "job/renderer.h"
+
+namespace facetray::job {
+
+FrameReport runFrameGraph(graph::FrameGraph& graph, gpu::Context& context, graph::ResourcePool& pool,
+                          const gpu::Image& color, bool dumpImages, io::RgbaImage& image);
+
+}  // namespace facetray::job

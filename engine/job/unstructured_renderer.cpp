@@ -1,0 +1,99 @@
+#include "job/unstructured_renderer.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "gpu/context.h"
+#include "job/frame_runner.h"
+#include "volume/unstructured_reference.h"
+
+namespace facetray::job {
+
+namespace {
+
+volume::SamplingMode samplingMode(scene::Sampling sampling) {
+    switch (sampling) {
+        case scene::Sampling::Constant: return volume::SamplingMode::Constant;
+        case scene::Sampling::Linear: return volume::SamplingMode::Linear;
+        case scene::Sampling::MeanValue: return volume::SamplingMode::MeanValue;
+        case scene::Sampling::Adaptive: return volume::SamplingMode::Adaptive;
+    }
+    return volume::SamplingMode::Linear;
+}
+
+volume::MarchSettings unstructuredSettings(const scene::Scene& scene, const mesh::Mesh& mesh) {
+    volume::MarchSettings settings;
+    settings.step = scene.render.step > 0.0f ? scene.render.step : defaultUnstructuredStep(mesh);
+    settings.mode = scene.render.mode == scene::CompositeMode::MaximumIntensity ? volume::MarchMode::MaximumIntensity
+                                                                                : volume::MarchMode::EmissionAbsorption;
+    settings.termination_transmittance = scene.render.termination_transparency;
+    settings.background = scene.render.background;
+    return settings;
+}
+
+}  // namespace
+
+float defaultUnstructuredStep(const mesh::Mesh& mesh) {
+    const glm::dvec3 extent = mesh::meshBounds(mesh).extent();
+    const double cellVolume = extent.x * extent.y * extent.z / std::max<uint32_t>(mesh.cellCount, 1);
+    return float(0.5 * std::cbrt(cellVolume));
+}
+
+UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
+                                           const mesh::FieldData& field)
+    : context_(context),
+      width_(scene.render.width),
+      height_(scene.render.height),
+      maxLayers_(scene.render.depth_layers),
+      bricked_(mesh::bricks::buildBricks(mesh)),
+      brickValues_(volume::gatherBrickValues(bricked_, field.values, field.info.location)),
+      sampling_{samplingMode(scene.render.sampling), 2.0f * defaultUnstructuredStep(mesh)},
+      table_(scene.transfer.sampleTable()),
+      frame_(volume::makeMarchFrame(scene.camera, scene.transfer, unstructuredSettings(scene, mesh), table_.size(),
+                                    width_, height_)),
+      volumePipelines_(context),
+      setupPipelines_(context),
+      traversalPipelines_(context),
+      frameResources_(context),
+      volume_(context, bricked_, brickValues_, sampling_),
+      order_(volume::brickOrder(bricked_.tree, frame_.camera)),
+      color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
+      pool_(context) {
+    frameResources_.update(frame_, table_);
+}
+
+FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
+    graph::FrameGraph graph;
+    auto accumulation = graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT});
+    auto color = graph.importImage("color", color_);
+    accumulation = volume::addClearAccumulation(graph, accumulation);
+    const volume::RaySetupView view{frame_.camera, width_, height_, std::nullopt};
+    for (uint32_t b : order_) {
+        graph::ResourceHandle previousExit;  // none: the first layer starts at the eye
+        for (uint32_t layer = 0; layer < maxLayers_; ++layer) {
+            volume::RaySetupImages entry =
+                volume::addRaySetup(graph, setupPipelines_, volume_.raySetupBrick(b), view, previousExit);
+            volume::TraversalImages out = volume::addUnstructuredTraversal(
+                graph, traversalPipelines_, frameResources_, volume_, b, entry.entryFace, entry.entryDepth,
+                accumulation, width_, height_);
+            accumulation = out.accumulation;
+            previousExit = out.exitDepth;
+        }
+    }
+    volume::addFinishComposite(graph, volumePipelines_, frameResources_, accumulation, color, width_, height_);
+
+    return runFrameGraph(graph, context_, pool_, color_, dumpImages, image);
+}
+
+void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned threads) const {
+    const auto result =
+        volume::renderUnstructuredReference(bricked_, brickValues_, frame_, table_, sampling_, maxLayers_, threads);
+    image.width = width_;
+    image.height = height_;
+    image.pixels.resize(result.image.size() * 4);
+    std::memcpy(image.pixels.data(), result.image.data(), image.pixels.size() * sizeof(float));
+}
+
+MemoryReport UnstructuredRenderer::memory() const { return {0, volume_.residentBytes() + frameResources_.tableBuffer().size()}; }
+
+}  // namespace facetray::job

@@ -1,0 +1,45 @@
+// A mesh (tetrahedra to general polyhedra) rendered by TSFSL ray casting (thesis §2.4):
+// per brick, front to back, per depth layer: ray setup, then traversal with sampling and
+// compositing into the shared accumulation image.
+#pragma once
+
+#include "job/renderer.h"
+#include "mesh/bricks/bricked_mesh.h"
+#include "mesh/fields.h"
+#include "volume/ray_setup_pass.h"
+#include "volume/structured_march_pass.h"
+#include "volume/unstructured_traversal_pass.h"
+
+namespace facetray::job {
+
+class UnstructuredRenderer : public Renderer {
+public:
+    // `field` holds one scalar per cell (constant sampling) or per point (the others).
+    UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
+                         const mesh::FieldData& field);
+    FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
+    void renderReference(io::RgbaImage& image, unsigned threads) const override;
+    MemoryReport memory() const override;
+
+private:
+    gpu::Context& context_;
+    uint32_t width_, height_, maxLayers_;
+    mesh::bricks::BrickedMesh bricked_;
+    std::vector<std::vector<float>> brickValues_;
+    volume::UnstructuredSampling sampling_;
+    std::vector<glm::vec4> table_;
+    volume::MarchFrame frame_;
+    volume::VolumePipelines volumePipelines_;
+    volume::RaySetupPipelines setupPipelines_;
+    volume::UnstructuredPipelines traversalPipelines_;
+    volume::VolumeFrameResources frameResources_;
+    volume::UnstructuredVolume volume_;
+    std::vector<uint32_t> order_;
+    gpu::Image color_;
+    graph::ResourcePool pool_;
+};
+
+// The sample step a scene without one gets: half the edge of a cube of the mean cell volume.
+float defaultUnstructuredStep(const mesh::Mesh& mesh);
+
+}  // namespace facetray::job
