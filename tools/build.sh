@@ -1,8 +1,17 @@
 #!/usr/bin/env bash
 # Installs what facetray needs from Debian (when something is missing and we may),
-# then configures and builds into build/. Usage: tools/build.sh [extra cmake args]
+# then configures and builds into build/.
+# Usage: tools/build.sh [--with-test-tools] [extra cmake args]
+#   --with-test-tools  also OpenFOAM, whose own tools (blockMesh, polyDualMesh,
+#                      foamFormatConvert, checkMesh) some tests compare against
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+test_tools=()
+if [ "${1:-}" = "--with-test-tools" ]; then
+  test_tools=(openfoam)
+  shift
+fi
 
 packages=(
   build-essential cmake pkg-config
@@ -10,6 +19,7 @@ packages=(
   libglm-dev libglfw3-dev libopenexr-dev libtinygltf-dev libstb-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libpng-dev zlib1g-dev libtinyxml2-dev
   python3-vtk9 python3-numpy xvfb
+  "${test_tools[@]}"
 )
 missing=()
 for p in "${packages[@]}"; do
