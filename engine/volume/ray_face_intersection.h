@@ -45,22 +45,33 @@ inline float differenceOfProducts(float a, float b, float c, float d) {
     return f + e;
 }
 
-// Ray parameter t of the hit (along the direction shearRay was given; unit length gives
-// distances), or false when the ray misses or crosses against the normal.
-inline bool intersectAlongNormal(const ShearedRay& ray, const glm::vec3& p0, const glm::vec3& p1,
-                                 const glm::vec3& p2, float& t) {
+// The triangle in the ray's sheared frame: the three edge functions (u, v, w), which give
+// both the hit test and the barycentric weights, and the sheared depths of the vertices.
+struct ShearedTriangle {
+    float u, v, w;
+    float za, zb, zc;
+};
+
+inline ShearedTriangle shearTriangle(const ShearedRay& ray, const glm::vec3& p0, const glm::vec3& p1,
+                                     const glm::vec3& p2) {
     const glm::vec3 a = p0 - ray.origin, b = p1 - ray.origin, c = p2 - ray.origin;
     const float ax = a[ray.kx] - ray.sx * a[ray.kz], ay = a[ray.ky] - ray.sy * a[ray.kz];
     const float bx = b[ray.kx] - ray.sx * b[ray.kz], by = b[ray.ky] - ray.sy * b[ray.kz];
     const float cx = c[ray.kx] - ray.sx * c[ray.kz], cy = c[ray.ky] - ray.sy * c[ray.kz];
-    const float u = differenceOfProducts(cx, by, cy, bx);
-    const float v = differenceOfProducts(ax, cy, ay, cx);
-    const float w = differenceOfProducts(bx, ay, by, ax);
+    return {differenceOfProducts(cx, by, cy, bx), differenceOfProducts(ax, cy, ay, cx),
+            differenceOfProducts(bx, ay, by, ax), ray.sz * a[ray.kz], ray.sz * b[ray.kz], ray.sz * c[ray.kz]};
+}
+
+// Ray parameter t of the hit (along the direction shearRay was given; unit length gives
+// distances), or false when the ray misses or crosses against the normal.
+inline bool intersectAlongNormal(const ShearedRay& ray, const glm::vec3& p0, const glm::vec3& p1,
+                                 const glm::vec3& p2, float& t) {
+    const ShearedTriangle s = shearTriangle(ray, p0, p1, p2);
     // In the sheared frame dot(n, d) > 0 makes all three edge functions non-positive.
-    if (u > 0.0f || v > 0.0f || w > 0.0f) return false;
-    const float det = u + v + w;
+    if (s.u > 0.0f || s.v > 0.0f || s.w > 0.0f) return false;
+    const float det = s.u + s.v + s.w;
     if (det == 0.0f) return false;
-    const float tScaled = u * (ray.sz * a[ray.kz]) + v * (ray.sz * b[ray.kz]) + w * (ray.sz * c[ray.kz]);
+    const float tScaled = s.u * s.za + s.v * s.zb + s.w * s.zc;
     t = tScaled / det;
     return true;
 }

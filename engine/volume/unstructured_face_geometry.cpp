@@ -27,15 +27,9 @@ bool raySphereMayHit(const scene::Ray& ray, const glm::vec3& centroid, float rad
 }
 
 glm::vec3 triangleWeights(const ShearedRay& ray, const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2) {
-    const glm::vec3 a = p0 - ray.origin, b = p1 - ray.origin, c = p2 - ray.origin;
-    const float ax = a[ray.kx] - ray.sx * a[ray.kz], ay = a[ray.ky] - ray.sy * a[ray.kz];
-    const float bx = b[ray.kx] - ray.sx * b[ray.kz], by = b[ray.ky] - ray.sy * b[ray.kz];
-    const float cx = c[ray.kx] - ray.sx * c[ray.kz], cy = c[ray.ky] - ray.sy * c[ray.kz];
-    const float u = differenceOfProducts(cx, by, cy, bx);
-    const float v = differenceOfProducts(ax, cy, ay, cx);
-    const float w = differenceOfProducts(bx, ay, by, ax);
-    const float inverse = 1.0f / (u + v + w);
-    return {u * inverse, v * inverse, w * inverse};
+    const ShearedTriangle s = shearTriangle(ray, p0, p1, p2);
+    const float inverse = 1.0f / (s.u + s.v + s.w);
+    return {s.u * inverse, s.v * inverse, s.w * inverse};
 }
 
 }  // namespace facetray::volume

@@ -35,9 +35,14 @@ float differenceOfProducts(float a, float b, float c, float d) {
     return r;
 }
 
-// t of the hit where the ray moves along cross(p1 - p0, p2 - p0); false otherwise.
-bool intersectAlongNormal(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2, out float t) {
-    t = 0.0;
+// The triangle in the ray's sheared frame: the edge functions (u, v, w), for the hit test and
+// the barycentric weights, and the sheared depths of the vertices.
+struct ShearedTriangle {
+    float u, v, w;
+    float za, zb, zc;
+};
+
+ShearedTriangle shearTriangle(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2) {
     precise vec3 a = p0 - ray.origin;
     precise vec3 b = p1 - ray.origin;
     precise vec3 c = p2 - ray.origin;
@@ -47,14 +52,22 @@ bool intersectAlongNormal(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2, out float t
     precise float by = b[ray.ky] - ray.sy * b[ray.kz];
     precise float cx = c[ray.kx] - ray.sx * c[ray.kz];
     precise float cy = c[ray.ky] - ray.sy * c[ray.kz];
-    const float u = differenceOfProducts(cx, by, cy, bx);
-    const float v = differenceOfProducts(ax, cy, ay, cx);
-    const float w = differenceOfProducts(bx, ay, by, ax);
+    precise float za = ray.sz * a[ray.kz];
+    precise float zb = ray.sz * b[ray.kz];
+    precise float zc = ray.sz * c[ray.kz];
+    return ShearedTriangle(differenceOfProducts(cx, by, cy, bx), differenceOfProducts(ax, cy, ay, cx),
+                           differenceOfProducts(bx, ay, by, ax), za, zb, zc);
+}
+
+// t of the hit where the ray moves along cross(p1 - p0, p2 - p0); false otherwise.
+bool intersectAlongNormal(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2, out float t) {
+    t = 0.0;
+    const ShearedTriangle s = shearTriangle(ray, p0, p1, p2);
     // In the sheared frame dot(n, d) > 0 makes all three edge functions non-positive.
-    if (u > 0.0 || v > 0.0 || w > 0.0) return false;
-    precise float det = u + v + w;
+    if (s.u > 0.0 || s.v > 0.0 || s.w > 0.0) return false;
+    precise float det = s.u + s.v + s.w;
     if (det == 0.0) return false;
-    precise float tScaled = u * (ray.sz * a[ray.kz]) + v * (ray.sz * b[ray.kz]) + w * (ray.sz * c[ray.kz]);
+    precise float tScaled = s.u * s.za + s.v * s.zb + s.w * s.zc;
     t = tScaled / det;
     return true;
 }

@@ -13,20 +13,9 @@ bool raySphereMayHit(Ray ray, vec3 sphereCentre, float radiusSquared) {
 }
 
 vec3 triangleWeights(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2) {
-    precise vec3 a = p0 - ray.origin;
-    precise vec3 b = p1 - ray.origin;
-    precise vec3 c = p2 - ray.origin;
-    precise float ax = a[ray.kx] - ray.sx * a[ray.kz];
-    precise float ay = a[ray.ky] - ray.sy * a[ray.kz];
-    precise float bx = b[ray.kx] - ray.sx * b[ray.kz];
-    precise float by = b[ray.ky] - ray.sy * b[ray.kz];
-    precise float cx = c[ray.kx] - ray.sx * c[ray.kz];
-    precise float cy = c[ray.ky] - ray.sy * c[ray.kz];
-    const float u = differenceOfProducts(cx, by, cy, bx);
-    const float v = differenceOfProducts(ax, cy, ay, cx);
-    const float w = differenceOfProducts(bx, ay, by, ax);
-    precise float inverse = 1.0 / (u + v + w);
-    precise vec3 weights = vec3(u * inverse, v * inverse, w * inverse);
+    const ShearedTriangle s = shearTriangle(ray, p0, p1, p2);
+    precise float inverse = 1.0 / (s.u + s.v + s.w);
+    precise vec3 weights = vec3(s.u * inverse, s.v * inverse, s.w * inverse);
     return weights;
 }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "support/signed_volumes.h"
+
 #include <chrono>
 #include <map>
 #include <random>
@@ -10,24 +12,6 @@ namespace facetray::mesh {
 namespace {
 
 using Points = std::vector<glm::dvec3>;
-
-// Per cell: the signed volume of its outward faces (owner as stored, neighbour reversed), by
-// the divergence theorem over triangles fanned around each face's vertex average.
-std::vector<double> signedVolumes(const Mesh& mesh) {
-    std::vector<double> volumes(mesh.cellCount, 0.0);
-    for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
-        const uint32_t* v = mesh.faceBegin(f);
-        const uint32_t n = mesh.faceSize(f);
-        glm::dvec3 c(0.0);
-        for (uint32_t k = 0; k < n; ++k) c += mesh.points[v[k]];
-        c /= double(n);
-        double sixV = 0.0;
-        for (uint32_t k = 0; k < n; ++k) sixV += glm::dot(c, glm::cross(mesh.points[v[k]], mesh.points[v[(k + 1) % n]]));
-        volumes[mesh.owner[f]] += sixV / 6.0;
-        if (mesh.neighbour[f] != kNoCell) volumes[mesh.neighbour[f]] -= sixV / 6.0;
-    }
-    return volumes;
-}
 
 // Every cell closed: each of its edges used exactly once in each direction by its outward faces.
 void expectClosedCells(const Mesh& mesh) {
@@ -81,7 +65,7 @@ TEST(CellBuilder, EachStandardTypeIsClosedWithOutwardFaces) {
         EXPECT_EQ(mesh.cellCount, 1u);
         EXPECT_EQ(mesh.faceCount(), c.faces);
         EXPECT_EQ(interiorFaces(mesh), 0u);
-        EXPECT_NEAR(signedVolumes(mesh)[0], c.volume, 1e-12);
+        EXPECT_NEAR(testing::signedCellVolumes(mesh)[0], c.volume, 1e-12);
         expectClosedCells(mesh);
         // VTK's positive point order needs no flipping: the first face is VTK's first face.
         const glm::dvec3 centroid = [&] {
@@ -99,7 +83,7 @@ TEST(CellBuilder, EachStandardTypeIsClosedWithOutwardFaces) {
 
 TEST(CellBuilder, MirroredPointOrderIsTurnedOutward) {
     const Mesh mesh = single(VtkCellType::Tetra, {0, 2, 1, 3}, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
-    EXPECT_NEAR(signedVolumes(mesh)[0], 1.0 / 6.0, 1e-12);
+    EXPECT_NEAR(testing::signedCellVolumes(mesh)[0], 1.0 / 6.0, 1e-12);
     expectClosedCells(mesh);
 }
 
@@ -130,7 +114,7 @@ TEST(CellBuilder, HexBlockSharesInteriorFacesOnce) {
     EXPECT_EQ(mesh.cellCount, 8u);
     EXPECT_EQ(mesh.faceCount(), 36u);
     EXPECT_EQ(interiorFaces(mesh), 12u);
-    for (double v : signedVolumes(mesh)) EXPECT_NEAR(v, 1.0, 1e-12);
+    for (double v : testing::signedCellVolumes(mesh)) EXPECT_NEAR(v, 1.0, 1e-12);
     expectClosedCells(mesh);
     for (uint32_t f = 0; f < mesh.faceCount(); ++f)
         if (mesh.neighbour[f] != kNoCell) {
@@ -165,8 +149,8 @@ TEST(CellBuilder, HexPyramidTetShareFaces) {
     const Mesh mesh = builder.finish(points);
     EXPECT_EQ(mesh.faceCount(), 6u + 5u + 4u - 2u);  // two faces each stored once
     EXPECT_EQ(interiorFaces(mesh), 2u);
-    for (double v : signedVolumes(mesh)) EXPECT_GT(v, 0.0);
-    EXPECT_NEAR(signedVolumes(mesh)[1], 1.0 / 3.0, 1e-12);
+    for (double v : testing::signedCellVolumes(mesh)) EXPECT_GT(v, 0.0);
+    EXPECT_NEAR(testing::signedCellVolumes(mesh)[1], 1.0 / 3.0, 1e-12);
     expectClosedCells(mesh);
 }
 
@@ -180,8 +164,8 @@ TEST(CellBuilder, HexWedgeShareAQuad) {
     const Mesh mesh = builder.finish(points);
     EXPECT_EQ(mesh.faceCount(), 10u);
     EXPECT_EQ(interiorFaces(mesh), 1u);
-    EXPECT_NEAR(signedVolumes(mesh)[0], 1.0, 1e-12);
-    EXPECT_NEAR(signedVolumes(mesh)[1], 0.5, 1e-12);
+    EXPECT_NEAR(testing::signedCellVolumes(mesh)[0], 1.0, 1e-12);
+    EXPECT_NEAR(testing::signedCellVolumes(mesh)[1], 0.5, 1e-12);
     expectClosedCells(mesh);
 }
 
@@ -205,7 +189,7 @@ TEST(CellBuilder, PolyhedronWithScrambledFaceOrientationNextToHex) {
     const Mesh mesh = builder.finish(points);
     EXPECT_EQ(mesh.faceCount(), 11u);
     EXPECT_EQ(interiorFaces(mesh), 1u);
-    for (double v : signedVolumes(mesh)) EXPECT_NEAR(v, 1.0, 1e-12);
+    for (double v : testing::signedCellVolumes(mesh)) EXPECT_NEAR(v, 1.0, 1e-12);
     expectClosedCells(mesh);
 }
 

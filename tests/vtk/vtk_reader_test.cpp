@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "support/signed_volumes.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -28,22 +30,6 @@ nlohmann::json expectations() {
     return nlohmann::json::parse(in);
 }
 
-std::vector<double> cellVolumes(const Mesh& mesh) {
-    std::vector<double> volumes(mesh.cellCount, 0.0);
-    for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
-        const uint32_t* v = mesh.faceBegin(f);
-        const uint32_t n = mesh.faceSize(f);
-        glm::dvec3 c(0.0);
-        for (uint32_t k = 0; k < n; ++k) c += mesh.points[v[k]];
-        c /= double(n);
-        double sixV = 0.0;
-        for (uint32_t k = 0; k < n; ++k) sixV += glm::dot(c, glm::cross(mesh.points[v[k]], mesh.points[v[(k + 1) % n]]));
-        volumes[mesh.owner[f]] += sixV / 6.0;
-        if (mesh.neighbour[f] != kNoCell) volumes[mesh.neighbour[f]] -= sixV / 6.0;
-    }
-    return volumes;
-}
-
 std::optional<CellType> standardType(int vtkType) {
     switch (vtkType) {
         case 10: return CellType::Tet;
@@ -69,7 +55,7 @@ TEST(VtkFiles, EveryEncodingReadsAsVtkDescribesIt) {
         EXPECT_EQ(interior, expected["interior_faces"].get<long>());
 
         const CellFaces cellFaces = CellFaces::build(mesh);
-        const std::vector<double> volumes = cellVolumes(mesh);
+        const std::vector<double> volumes = testing::signedCellVolumes(mesh);
         for (uint32_t c = 0; c < mesh.cellCount; ++c) {
             EXPECT_EQ(cellFaces.count(c), expected["faces_per_cell"][c].get<uint32_t>()) << "cell " << c;
             EXPECT_GT(volumes[c], 0.0) << "cell " << c;
@@ -198,7 +184,7 @@ TEST(VtuErrors, HandWrittenFileReads) {
     const Mesh mesh = readVtu(writeFile("good.vtu", vtu({})));
     EXPECT_EQ(mesh.cellCount, 1u);
     EXPECT_EQ(mesh.faceCount(), 4u);
-    EXPECT_NEAR(cellVolumes(mesh)[0], 1.0 / 6.0, 1e-12);
+    EXPECT_NEAR(testing::signedCellVolumes(mesh)[0], 1.0 / 6.0, 1e-12);
 }
 
 TEST(VtuErrors, EachProblemIsNamed) {
@@ -242,7 +228,7 @@ TEST(VtuErrors, PolyhedronFaceStreams) {
     p.extraCells = R"(<DataArray type="Int64" Name="faces" format="ascii">4 3 0 1 2 3 0 1 3 3 1 2 3 3 2 0 3</DataArray>
         <DataArray type="Int64" Name="faceoffsets" format="ascii">17</DataArray>)";
     const Mesh mesh = readVtu(writeFile("poly_good.vtu", vtu(p)));
-    EXPECT_NEAR(cellVolumes(mesh)[0], 1.0 / 6.0, 1e-12);
+    EXPECT_NEAR(testing::signedCellVolumes(mesh)[0], 1.0 / 6.0, 1e-12);
 
     p.extraCells = R"(<DataArray type="Int64" Name="faces" format="ascii">4 3 0 1 2 2 0 1 3 1 2 3 3 2 0 3</DataArray>
         <DataArray type="Int64" Name="faceoffsets" format="ascii">16</DataArray>)";
@@ -268,7 +254,7 @@ TEST(LegacyVtkErrors, HandWrittenFileReads) {
     EXPECT_EQ(mesh.cellCount, 1u);
     EXPECT_EQ(mesh.fields.load(mesh, "T", "0").values, std::vector<float>{7.5f});
     const Mesh poly = readLegacyVtk(writeFile("poly.vtk", legacy("CELLS 1 18\n17 4 3 0 1 2 3 0 1 3 3 1 2 3 3 2 0 3\n", "CELL_TYPES 1\n42\n")));
-    EXPECT_NEAR(cellVolumes(poly)[0], 1.0 / 6.0, 1e-12);
+    EXPECT_NEAR(testing::signedCellVolumes(poly)[0], 1.0 / 6.0, 1e-12);
 }
 
 // The less common attribute sections: read (tensors and colour tables skipped), in order.
