@@ -2,14 +2,14 @@
 # Installs what facetray needs from Debian (when something is missing and we may),
 # then configures and builds into build/.
 # Usage: tools/build.sh [--with-test-tools] [extra cmake args]
-#   --with-test-tools  also OpenFOAM, whose own tools (blockMesh, polyDualMesh,
+#   --with-test-tools  also OpenFOAM and gmsh, whose own tools (gmsh, blockMesh, polyDualMesh,
 #                      foamFormatConvert, checkMesh) some tests compare against
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 test_tools=()
 if [ "${1:-}" = "--with-test-tools" ]; then
-  test_tools=(openfoam)
+  test_tools=(openfoam gmsh)
   shift
 fi
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mesh/cell_types.h"
 #include "mesh/generators/generate.h"
 #include "mesh/openfoam/openfoam_reader.h"
 #include "mesh/openfoam/openfoam_writer.h"
@@ -117,6 +118,47 @@ TEST_F(OpenFoamTools, ReadsBlockMeshAndPolyDualMesh) {
     EXPECT_EQ(long(dual.points.size()), checkMeshCount(log, "points:"));
     EXPECT_EQ(std::count_if(dual.neighbour.begin(), dual.neighbour.end(), [](int32_t n) { return n != kNoCell; }),
               checkMeshCount(log, "internal faces:"));
+}
+
+// Tetrahedra from gmsh (a non-convex box with a bore, the kind of mesh VTK's ray casters are
+// measured on), converted by gmshToFoam: the reader agrees with checkMesh and sees only
+// tetrahedra; their polyDualMesh dual reads as general polyhedra.
+TEST_F(OpenFoamTools, ReadsGmshTetrahedraAndTheirDual) {
+    if (std::system("command -v gmsh >/dev/null 2>&1") != 0) GTEST_SKIP() << "gmsh is not installed (Debian package gmsh)";
+    const fs::path dir = testing::scratchFolder("gmshBore");
+    writeOpenFoamMesh(generateMesh("gen:hexbox?nx=1&ny=1&nz=1"), dir, {});  // for system/
+    fs::remove_all(dir / "constant");
+    testing::writeText(dir / "bore.geo",
+                       "SetFactory(\"OpenCASCADE\");\n"
+                       "Box(1) = {0, 0, 0, 2, 1, 1};\n"
+                       "Cylinder(2) = {0.6, -0.1, 0.5, 0, 1.2, 0, 0.25};\n"
+                       "BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };\n"
+                       "Physical Surface(\"walls\") = Surface{:};\n"
+                       "Physical Volume(\"solid\") = {3};\n"
+                       "Mesh.CharacteristicLengthMax = 0.15;\n");
+    const std::string gmsh = "cd \"" + dir.string() + "\" && gmsh -3 bore.geo -o bore.msh -format msh22 -nt 1 > log.gmsh 2>&1";
+    ASSERT_EQ(std::system(gmsh.c_str()), 0) << testing::readText(dir / "log.gmsh");
+    ASSERT_TRUE(runUtility(dir, "gmshToFoam bore.msh")) << testing::readText(dir / "log.gmshToFoam");
+    runUtility(dir, "checkMesh");
+    std::string log = testing::readText(dir / "log.checkMesh");
+    const Mesh tets = readOpenFoamCase(dir);
+    EXPECT_GT(tets.cellCount, 500u);
+    EXPECT_EQ(long(tets.cellCount), checkMeshCount(log, "cells:"));
+    EXPECT_EQ(long(tets.faceCount()), checkMeshCount(log, "faces:"));
+    EXPECT_EQ(long(tets.points.size()), checkMeshCount(log, "points:"));
+    EXPECT_EQ(countCellTypes(tets)[size_t(CellType::Tet)], tets.cellCount);
+
+    // polyDualMesh leaves the gmsh cell zone empty; drop it as the shared data's recipe does.
+    fs::remove_all(dir / "constant/polyMesh/cellZones");
+    fs::remove_all(dir / "constant/polyMesh/sets");
+    ASSERT_TRUE(runUtility(dir, "polyDualMesh 60 -overwrite -concaveMultiCells")) << testing::readText(dir / "log.polyDualMesh");
+    fs::remove_all(dir / "constant/polyMesh/cellZones");
+    runUtility(dir, "checkMesh");
+    log = testing::readText(dir / "log.checkMesh");
+    const Mesh dual = readOpenFoamCase(dir);
+    EXPECT_EQ(long(dual.cellCount), checkMeshCount(log, "cells:"));
+    EXPECT_EQ(long(dual.faceCount()), checkMeshCount(log, "faces:"));
+    EXPECT_GT(countCellTypes(dual)[size_t(CellType::Polyhedron)], dual.cellCount / 2);
 }
 
 }  // namespace
