@@ -53,6 +53,25 @@ TEST_F(ContextTest, DispatchWithWrongBindingCountIsRefused) {
     });
 }
 
+// Without validation: asking for far more than the device has is the test's point, and the
+// layer would rightly report it.
+TEST(ContextErrors, OutOfDeviceMemoryIsAClearError) {
+    ContextOptions options;
+    options.preferCpu = true;
+    Context context(options);
+    try {
+        Buffer huge(context, VkDeviceSize(1) << 44);  // 16 TiB
+        FAIL() << "a 16 TiB buffer was allocated";
+    } catch (const OutOfDeviceMemory& e) {
+        EXPECT_NE(std::string(e.what()).find("too little memory"), std::string::npos) << e.what();
+    }
+    // The context still works afterwards.
+    Buffer small(context, 64);
+    std::vector<uint32_t> words(16, 7);
+    small.upload<uint32_t>(words);
+    EXPECT_EQ(small.download<uint32_t>(), words);
+}
+
 TEST(ContextErrors, UnknownShaderNameIsAClearError) {
     ContextOptions options;
     options.preferCpu = true;

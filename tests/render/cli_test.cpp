@@ -112,10 +112,37 @@ TEST_F(CommandLineTest, BadGeneratorParameter) {
     expectRenderFails(writeScene(R"({"data": {"path": "gen:marschner_lobb?sise=8"}})"), {"sise"});
 }
 
+TEST_F(CommandLineTest, InfoReportsTheKeysOfDesign) {
+    CommandResult run = runFacetray("info 'gen:poly?cells=300' --json");
+    ASSERT_EQ(run.status, 0) << run.output;
+    for (const char* key : {"\"cells\"", "\"faces\"", "\"boundary_faces\"", "\"points\"", "\"cell_types\"", "\"polyhedron\"",
+                            "\"max_faces_per_cell\"", "\"max_vertices_per_face\"", "\"tet_equivalent\"", "\"bricks\"",
+                            "\"tsfsl_bytes\"", "\"bytes_per_cell\"", "\"bytes_per_tet_equivalent\""})
+        EXPECT_NE(run.output.find(key), std::string::npos) << key;
+}
+
+TEST_F(CommandLineTest, InfoOnAMissingMesh) {
+    CommandResult run = runFacetray("info " + (dir_ / "no_case").string());
+    EXPECT_EQ(run.status, 1);
+    EXPECT_NE(run.output.find("no_case"), std::string::npos) << run.output;
+}
+
+TEST_F(CommandLineTest, ExportBoundaryWritesGlb) {
+    const auto out = dir_ / "boundary.glb";
+    CommandResult run = runFacetray("export-boundary 'gen:hexbox?nx=3&ny=3&nz=3' -o " + out.string() + " --field temperature");
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("108 triangles"), std::string::npos) << run.output;  // 6 sides x 9 quads x 2
+    EXPECT_TRUE(std::filesystem::exists(out));
+    CommandResult bad = runFacetray("export-boundary gen:hexbox -o " + (dir_ / "b.glb").string() + " --field nope");
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.output.find("nope"), std::string::npos) << bad.output;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "b.glb"));
+}
+
 TEST_F(CommandLineTest, HelpTellsEveryVerb) {
     CommandResult run = runFacetray("--help");
     EXPECT_EQ(run.status, 0);
-    for (const char* verb : {"render", "bench"}) EXPECT_NE(run.output.find(verb), std::string::npos) << run.output;
+    for (const char* verb : {"render", "bench", "info", "export-boundary"}) EXPECT_NE(run.output.find(verb), std::string::npos) << run.output;
     CommandResult render = runFacetray("render --help");
     for (const char* option : {"--output", "--timing", "--dump", "--data", "--field", "--time", "--size"})
         EXPECT_NE(render.output.find(option), std::string::npos) << option;
