@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "job/mesh_source.h"
+#include "job/progress.h"
 #include "job/structured_renderer.h"
 #include "job/unstructured_renderer.h"
 #include "mesh/point_interpolation.h"
@@ -97,15 +98,25 @@ void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides) {
 
 std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scene) {
     if (isVolumeSource(scene.data.path)) {
-        volume::ScalarGrid grid = loadVolume(scene.data.path);
+        volume::ScalarGrid grid = [&] {
+            ProgressStep step("loading volume " + scene.data.path);
+            return loadVolume(scene.data.path);
+        }();
         grid.validate(scene.data.path);
         fitSceneToData(scene, grid.boundsMin(), grid.boundsMax(), grid.valueRange());
         return std::make_unique<StructuredRenderer>(context, scene, std::move(grid));
     }
-    mesh::Mesh mesh = loadMesh(scene.data.path);
-    mesh::FieldData field = loadSceneField(mesh, scene);
+    mesh::Mesh mesh = [&] {
+        ProgressStep step("reading mesh " + scene.data.path);
+        return loadMesh(scene.data.path);
+    }();
+    mesh::FieldData field = [&] {
+        ProgressStep step("loading field");
+        return loadSceneField(mesh, scene);
+    }();
     const mesh::Bounds bounds = mesh::meshBounds(mesh);
     fitSceneToData(scene, glm::vec3(bounds.lo), glm::vec3(bounds.hi), finiteRange(field.values));
+    ProgressStep step("building bricks and TSFSL, uploading (" + std::to_string(mesh.cellCount) + " cells)");
     return std::make_unique<UnstructuredRenderer>(context, scene, mesh, field);
 }
 

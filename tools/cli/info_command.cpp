@@ -3,6 +3,7 @@
 
 #include "cli/commands.h"
 #include "job/mesh_source.h"
+#include "job/progress.h"
 #include "mesh/bricks/bricked_mesh.h"
 #include "mesh/stats/mesh_statistics.h"
 
@@ -44,8 +45,14 @@ nlohmann::json statisticsJson(const mesh::Mesh& m, const mesh::stats::MeshStatis
 }
 
 void runInfo(const InfoOptions& options) {
-    mesh::Mesh m = job::loadMesh(options.mesh);
-    mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(m, options.maxCellsPerBrick);
+    mesh::Mesh m = [&] {
+        job::ProgressStep step("reading mesh " + options.mesh);
+        return job::loadMesh(options.mesh);
+    }();
+    mesh::bricks::BrickedMesh bricked = [&] {
+        job::ProgressStep step("building bricks and TSFSL");
+        return mesh::bricks::buildBricks(m, options.maxCellsPerBrick);
+    }();
     nlohmann::json info = statisticsJson(m, mesh::stats::computeStatistics(m, bricked));
     if (options.json) {
         std::cout << info.dump(2) << "\n";
