@@ -199,6 +199,9 @@ void FrameGraph::planAllocation(bool allowAliasing) {
             }
         }
     }
+    // An output is read after the frame: nothing may take its memory once it is written.
+    for (const Version& v : versions_)
+        if (v.output && first[v.physical] != unused) last[v.physical] = uint32_t(order.size());
     // Greedy interval assignment: a slot whose last user ran before this resource's first
     // user, with an identical description, is reused.
     struct Slot {

@@ -111,6 +111,21 @@ TEST(FrameGraphCompile, TransientsWithDisjointLifetimesShareAnAllocation) {
     EXPECT_EQ(graph.compile(false).transientSlots, 3u);
 }
 
+TEST(FrameGraphCompile, OutputsKeepTheirMemoryToTheEndOfTheFrame) {
+    FrameGraph graph;
+    auto a = graph.createBuffer("a", {256});
+    auto b = graph.createBuffer("b", {256});
+    auto c = graph.createBuffer("c", {256});
+    graph.addPass("pa", [&](PassBuilder& p) { p.write(a); }, noop);
+    graph.addPass("pb", [&](PassBuilder& p) { p.read(a); p.write(b); }, noop);
+    graph.addPass("pc", [&](PassBuilder& p) { p.read(b); p.write(c); }, noop);
+    graph.markOutput(a);  // read back after the frame: c must not overwrite it
+    graph.markOutput(c);
+    const auto& compiled = graph.compile(true);
+    EXPECT_EQ(compiled.transientSlots, 3u);
+    EXPECT_NE(compiled.physicalSlot[0], compiled.physicalSlot[2]);
+}
+
 TEST(FrameGraphCompile, DifferentDescriptionsAreNeverAliased) {
     FrameGraph graph;
     auto a = graph.createBuffer("a", {256});
