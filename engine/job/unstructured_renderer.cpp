@@ -54,10 +54,12 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       volumePipelines_(context),
       setupPipelines_(context),
       traversalPipelines_(context),
+      checkPipeline_(context),
       frameResources_(context),
       volume_(context, bricked_, brickValues_, sampling_),
       order_(volume::brickOrder(bricked_.tree, frame_.camera)),
       color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
+      traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * maxLayers_ * sizeof(uint32_t)),
       pool_(context) {
     frameResources_.update(frame_, table_);
 }
@@ -66,6 +68,7 @@ FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpIma
     graph::FrameGraph graph;
     auto accumulation = graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT});
     auto color = graph.importImage("color", color_);
+    auto failures = volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", traversalFailures_));
     accumulation = volume::addClearAccumulation(graph, accumulation);
     const volume::RaySetupView view{frame_.camera, width_, height_, std::nullopt};
     for (uint32_t b : order_) {
@@ -78,11 +81,15 @@ FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpIma
                 accumulation, width_, height_);
             accumulation = out.accumulation;
             previousExit = out.exitDepth;
+            failures = volume::addTraversalCheck(graph, checkPipeline_, out.exitDepth, failures, b * maxLayers_ + layer,
+                                                 width_, height_);
         }
     }
     volume::addFinishComposite(graph, volumePipelines_, frameResources_, accumulation, color, width_, height_);
 
-    return runFrameGraph(graph, context_, pool_, color_, dumpImages, image);
+    FrameReport report = runFrameGraph(graph, context_, pool_, color_, dumpImages, image);
+    volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
+    return report;
 }
 
 void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned threads) const {

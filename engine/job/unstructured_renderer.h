@@ -8,6 +8,7 @@
 #include "mesh/fields.h"
 #include "volume/ray_setup_pass.h"
 #include "volume/structured_march_pass.h"
+#include "volume/traversal_check_pass.h"
 #include "volume/unstructured_traversal_pass.h"
 
 namespace facetray::job {
@@ -32,10 +33,12 @@ private:
     volume::VolumePipelines volumePipelines_;
     volume::RaySetupPipelines setupPipelines_;
     volume::UnstructuredPipelines traversalPipelines_;
+    volume::TraversalCheckPipeline checkPipeline_;
     volume::VolumeFrameResources frameResources_;
     volume::UnstructuredVolume volume_;
     std::vector<uint32_t> order_;
     gpu::Image color_;
+    gpu::Buffer traversalFailures_;  // one counter per brick and depth layer
     graph::ResourcePool pool_;
 };
 

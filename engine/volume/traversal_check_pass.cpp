@@ -1,0 +1,58 @@
+#include "volume/traversal_check_pass.h"
+
+#include <string>
+
+#include "gpu/memory.h"
+#include "volume/unstructured_reference.h"
+
+namespace facetray::volume {
+
+namespace {
+
+struct CheckPush {
+    uint32_t slot, width, height;
+};
+
+}  // namespace
+
+TraversalCheckPipeline::TraversalCheckPipeline(gpu::Context& context)
+    : pipeline_(context, {"traversal_check.comp", {gpu::BindingType::StorageImage, gpu::BindingType::StorageBuffer},
+                          sizeof(CheckPush)}) {}
+
+graph::ResourceHandle addClearTraversalFailures(graph::FrameGraph& graph, graph::ResourceHandle failures) {
+    graph.addPass(
+        "clear_traversal_failures", [&](graph::PassBuilder& b) { failures = b.write(failures); },
+        [failures](graph::PassContext& ctx) {
+            vkCmdFillBuffer(ctx.commandBuffer(), ctx.buffer(failures).handle(), 0, VK_WHOLE_SIZE, 0);
+        });
+    return failures;
+}
+
+graph::ResourceHandle addTraversalCheck(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
+                                        graph::ResourceHandle exitDepth, graph::ResourceHandle failures, uint32_t slot,
+                                        uint32_t width, uint32_t height) {
+    graph.addPass(
+        "check_traversal",
+        [&](graph::PassBuilder& b) {
+            b.read(exitDepth);
+            failures = b.modify(failures);
+        },
+        [&pipeline, exitDepth, failures, slot, width, height](graph::PassContext& ctx) {
+            gpu::BoundResource resources[] = {ctx.image(exitDepth), ctx.buffer(failures)};
+            const CheckPush push{slot, width, height};
+            pipeline.pipeline().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(width, 8),
+                                         gpu::groupCount(height, 8));
+        });
+    return failures;
+}
+
+void reportTraversalFailures(std::span<const uint32_t> counters, uint32_t layers) {
+    for (size_t slot = 0; slot < counters.size(); ++slot) {
+        if (counters[slot] == 0) continue;
+        throw TraversalError("the traversal of brick " + std::to_string(slot / layers) + ", depth layer " +
+                             std::to_string(slot % layers) + " failed for " + std::to_string(counters[slot]) +
+                             " rays (a corrupt TSFSL array, or a cell without an exit along the ray)");
+    }
+}
+
+}  // namespace facetray::volume

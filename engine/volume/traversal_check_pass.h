@@ -1,0 +1,35 @@
+// Counts, per brick and depth layer, the rays whose TSFSL traversal failed (the failure
+// markers of unstructured_params.h in exit_depth), into a small buffer the host reads after
+// the frame: a corrupt array or a traversal fault is reported with its brick, not drawn.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "gpu/compute_pipeline.h"
+#include "graph/frame_graph.h"
+
+namespace facetray::volume {
+
+class TraversalCheckPipeline {
+public:
+    explicit TraversalCheckPipeline(gpu::Context& context);
+    const gpu::ComputePipeline& pipeline() const { return pipeline_; }
+
+private:
+    gpu::ComputePipeline pipeline_;
+};
+
+// "clear_traversal_failures": zeroes the counters; returns the cleared handle.
+graph::ResourceHandle addClearTraversalFailures(graph::FrameGraph& graph, graph::ResourceHandle failures);
+
+// "check_traversal": adds the failed rays of one exit_depth image to counter `slot`.
+graph::ResourceHandle addTraversalCheck(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
+                                        graph::ResourceHandle exitDepth, graph::ResourceHandle failures, uint32_t slot,
+                                        uint32_t width, uint32_t height);
+
+// Throws TraversalError naming the first brick and layer with failed rays; counters are
+// laid out brick-major (slot = brick * layers + layer).
+void reportTraversalFailures(std::span<const uint32_t> counters, uint32_t layers);
+
+}  // namespace facetray::volume

@@ -1,0 +1,23 @@
+#version 460
+// Counts the rays of one brick and depth layer whose traversal failed (exit_depth holds
+// kStepLimitExceeded 0xFFFFFFFE or kExitNotFound 0xFFFFFFFD, engine/volume/unstructured_params.h),
+// so the host can report the brick instead of showing a silently wrong picture.
+//   binding 0  storage image   r32ui exit_depth (read)
+//   binding 1  storage buffer  uint failures[] (one counter per brick and layer)
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+
+layout(set = 0, binding = 0, r32ui) uniform readonly uimage2D exit_depth;
+layout(std430, set = 0, binding = 1) buffer Failures { uint failures[]; };
+
+layout(push_constant) uniform Params {
+    uint slot;
+    uint width;
+    uint height;
+} params;
+
+void main() {
+    const uvec2 pixel = gl_GlobalInvocationID.xy;
+    if (pixel.x >= params.width || pixel.y >= params.height) return;
+    const uint depth = imageLoad(exit_depth, ivec2(pixel)).r;
+    if (depth == 0xFFFFFFFEu || depth == 0xFFFFFFFDu) atomicAdd(failures[params.slot], 1u);
+}
