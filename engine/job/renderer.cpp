@@ -50,9 +50,10 @@ glm::vec2 finiteRange(const std::vector<float>& values) {
     return range.x <= range.y ? range : glm::vec2(0.0f, 1.0f);
 }
 
-// The scalar the scene asks for, at the right location for its sampling mode: cell data for
-// constant sampling, point data (interpolated from cells if need be) for the others.
-mesh::FieldData loadSceneField(const mesh::Mesh& mesh, scene::Scene& scene) {
+// The scalar the scene asks for: its cell values where it is cell data (constant sampling,
+// and sub-pixel bricks), and point values (interpolated from cells if need be) for the smooth
+// sampling modes.
+SceneField loadSceneField(const mesh::Mesh& mesh, scene::Scene& scene) {
     const std::string& source = scene.data.path;
     if (mesh.fields.timeSteps.empty() || mesh.fields.fields.empty())
         throw std::runtime_error(source + ": the mesh has no fields to render");
@@ -66,13 +67,18 @@ mesh::FieldData loadSceneField(const mesh::Mesh& mesh, scene::Scene& scene) {
     }
     if (info->components != 1) name += "_mag";  // a vector renders as its magnitude
     const std::string time = scene.data.time.empty() ? mesh.fields.timeSteps.back() : scene.data.time;
-    mesh::FieldData field = mesh.fields.load(mesh, name, time);
+    mesh::FieldData loaded = mesh.fields.load(mesh, name, time);
     const bool constant = scene.render.sampling == scene::Sampling::Constant;
-    if (constant && field.info.location == mesh::FieldLocation::Point)
-        throw std::runtime_error(source + ": field '" + name +
-                                 "' is point data; constant sampling needs cell data (use linear sampling)");
-    if (!constant && field.info.location == mesh::FieldLocation::Cell)
-        field = mesh::cellToPoint(mesh, field, mesh::PointWeighting::CellVolume);
+    SceneField field;
+    if (loaded.info.location == mesh::FieldLocation::Point) {
+        if (constant)
+            throw std::runtime_error(source + ": field '" + name +
+                                     "' is point data; constant sampling needs cell data (use linear sampling)");
+        field.point = std::move(loaded);
+        return field;
+    }
+    if (!constant) field.point = mesh::cellToPoint(mesh, loaded, mesh::PointWeighting::CellVolume);
+    field.cell = std::move(loaded);
     return field;
 }
 
@@ -110,12 +116,13 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
         ProgressStep step("reading mesh " + scene.data.path);
         return loadMesh(scene.data.path);
     }();
-    mesh::FieldData field = [&] {
+    SceneField field = [&] {
         ProgressStep step("loading field");
         return loadSceneField(mesh, scene);
     }();
     const mesh::Bounds bounds = mesh::meshBounds(mesh);
-    fitSceneToData(scene, glm::vec3(bounds.lo), glm::vec3(bounds.hi), finiteRange(field.values));
+    fitSceneToData(scene, glm::vec3(bounds.lo), glm::vec3(bounds.hi),
+                   finiteRange(field.cell ? field.cell->values : field.point->values));
     ProgressStep step("building bricks and TSFSL, uploading (" + std::to_string(mesh.cellCount) + " cells)");
     return std::make_unique<UnstructuredRenderer>(context, scene, mesh, field);
 }

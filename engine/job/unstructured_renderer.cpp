@@ -31,6 +31,28 @@ volume::MarchSettings unstructuredSettings(const scene::Scene& scene, const mesh
     return settings;
 }
 
+// Per brick: constant sampling where its cells are at most a pixel wide and cell values
+// exist, the scene's mode elsewhere.
+std::vector<volume::UnstructuredSampling> brickSampling(const mesh::bricks::BrickedMesh& bricked, const SceneField& field,
+                                                        const volume::UnstructuredSampling& requested,
+                                                        const scene::PackedCamera& camera) {
+    std::vector<volume::UnstructuredSampling> sampling(bricked.bricks.size(), requested);
+    if (!field.cell || requested.mode == volume::SamplingMode::Constant) return sampling;
+    for (size_t b = 0; b < bricked.bricks.size(); ++b)
+        if (volume::projectedCellPixels(bricked.bricks[b], camera) <= 1.0f) sampling[b].mode = volume::SamplingMode::Constant;
+    return sampling;
+}
+
+std::vector<std::vector<float>> brickValues(const mesh::bricks::BrickedMesh& bricked, const SceneField& field,
+                                            const std::vector<volume::UnstructuredSampling>& sampling) {
+    std::vector<std::vector<float>> values(bricked.bricks.size());
+    for (size_t b = 0; b < bricked.bricks.size(); ++b) {
+        const mesh::FieldData& data = sampling[b].mode == volume::SamplingMode::Constant ? *field.cell : *field.point;
+        values[b] = volume::gatherBrickValues(bricked.bricks[b], data.values, data.info.location);
+    }
+    return values;
+}
+
 }  // namespace
 
 float defaultUnstructuredStep(const mesh::Mesh& mesh) {
@@ -40,17 +62,18 @@ float defaultUnstructuredStep(const mesh::Mesh& mesh) {
 }
 
 UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
-                                           const mesh::FieldData& field)
+                                           const SceneField& field)
     : context_(context),
       width_(scene.render.width),
       height_(scene.render.height),
       maxLayers_(scene.render.depth_layers),
       bricked_(mesh::bricks::buildBricks(mesh)),
-      brickValues_(volume::gatherBrickValues(bricked_, field.values, field.info.location)),
-      sampling_{samplingMode(scene.render.sampling), 2.0f * defaultUnstructuredStep(mesh)},
       table_(scene.transfer.sampleTable()),
       frame_(volume::makeMarchFrame(scene.camera, scene.transfer, unstructuredSettings(scene, mesh), table_.size(),
                                     width_, height_)),
+      sampling_(brickSampling(bricked_, field,
+                              {samplingMode(scene.render.sampling), 2.0f * defaultUnstructuredStep(mesh)}, frame_.camera)),
+      brickValues_(brickValues(bricked_, field, sampling_)),
       volumePipelines_(context),
       setupPipelines_(context),
       traversalPipelines_(context),

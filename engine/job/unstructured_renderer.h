@@ -3,6 +3,8 @@
 // compositing into the shared accumulation image.
 #pragma once
 
+#include <optional>
+
 #include "job/renderer.h"
 #include "mesh/bricks/bricked_mesh.h"
 #include "mesh/fields.h"
@@ -13,11 +15,19 @@
 
 namespace facetray::job {
 
+// One scalar field of a mesh as the renderer takes it: cell values where the field is cell
+// data, point values where a smooth sampling mode needs them.
+struct SceneField {
+    std::optional<mesh::FieldData> cell;
+    std::optional<mesh::FieldData> point;
+};
+
 class UnstructuredRenderer : public Renderer {
 public:
-    // `field` holds one scalar per cell (constant sampling) or per point (the others).
+    // Bricks whose cells project to one pixel or less sample constant (thesis §2.4.2.3)
+    // where the field has cell values; the others use the scene's sampling mode.
     UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
-                         const mesh::FieldData& field);
+                         const SceneField& field);
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
@@ -26,10 +36,10 @@ private:
     gpu::Context& context_;
     uint32_t width_, height_, maxLayers_;
     mesh::bricks::BrickedMesh bricked_;
-    std::vector<std::vector<float>> brickValues_;
-    volume::UnstructuredSampling sampling_;
     std::vector<glm::vec4> table_;
     volume::MarchFrame frame_;
+    std::vector<volume::UnstructuredSampling> sampling_;  // per brick
+    std::vector<std::vector<float>> brickValues_;
     volume::VolumePipelines volumePipelines_;
     volume::RaySetupPipelines setupPipelines_;
     volume::UnstructuredPipelines traversalPipelines_;

@@ -1,0 +1,45 @@
+// The job's polyhedral renderer on the real case: GPU frame against the C++ reference, and
+// the automatic switch to constant sampling where cells project to a pixel or less.
+#include <gtest/gtest.h>
+
+#include "job/renderer.h"
+#include "support/gpu_test.h"
+#include "support/image_compare.h"
+
+namespace facetray::job {
+namespace {
+
+class UnstructuredRendererTest : public testing::GpuTest {
+protected:
+    io::RgbaImage render(scene::Sampling sampling, uint32_t size) {
+        scene::Scene s = scene::loadScene(std::filesystem::path(FACETRAY_SOURCE_DIR) / "scenes/hotroom_temperature.json");
+        s.render.sampling = sampling;
+        applyOverrides(s, {.width = size, .height = size});
+        auto renderer = makeRenderer(context(), s);
+        io::RgbaImage image;
+        renderer->renderFrame(image, false);
+        io::RgbaImage reference;
+        renderer->renderReference(reference, 2);
+        testing::expectImagesMatch("hotroom_" + std::to_string(size), image, reference, 5e-4, 1e-5);
+        return image;
+    }
+};
+
+TEST_F(UnstructuredRendererTest, SubPixelCellsSampleConstant) {
+    // At 4x4 a pixel spans more than 2.5 m, wider than any cell: linear switches to constant.
+    const io::RgbaImage linear = render(scene::Sampling::Linear, 4);
+    const io::RgbaImage constant = render(scene::Sampling::Constant, 4);
+    double coverage = 0.0;
+    for (size_t i = 3; i < linear.pixels.size(); i += 4) coverage += linear.pixels[i];
+    ASSERT_GT(coverage, 0.05) << "the plume must show, or the comparison proves nothing";
+    EXPECT_EQ(testing::compareImages(linear, constant, 0.0).maxError, 0.0);
+}
+
+TEST_F(UnstructuredRendererTest, CellsOfSeveralPixelsKeepLinearSampling) {
+    const io::RgbaImage linear = render(scene::Sampling::Linear, 48);
+    const io::RgbaImage constant = render(scene::Sampling::Constant, 48);
+    EXPECT_GT(testing::compareImages(linear, constant, 0.0).maxError, 1e-3);
+}
+
+}  // namespace
+}  // namespace facetray::job
