@@ -238,29 +238,34 @@ void main() {
         FaceRef face = cell;
         do {
             const uint header = words[face.address];
-            const uint triangles = faceTriangleCount(header);
-            bool test = true;
-            if (triangles > 2u) {
-                const uint centre = words[face.address + 1u];
-                test = raySphereMayHit(ray, vertexPosition(centre), uintBitsToFloat(words[face.address + 2u]));
-            }
-            for (uint i = 0u; test && i < triangles; ++i) {
-                const uvec3 tri = faceTriangle(face.address, header, i);
-                const vec3 p0 = vertexPosition(tri.x);
-                const vec3 p1 = vertexPosition(tri.y);
-                const vec3 p2 = vertexPosition(tri.z);
-                // (p0, q1, q2) winds with its normal out of the current cell.
-                const vec3 q1 = face.cellInFront ? p2 : p1;
-                const vec3 q2 = face.cellInFront ? p1 : p2;
-                float t;
-                if (intersectAlongNormal(sheared, p0, q1, q2, t)) {
-                    const bool recentFace = isRecent(face.address);
-                    const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
-                    if (ahead && t < exitHit.t) exitHit = FaceHit(true, t, face.address, face.cellInFront, i);
-                    if (!ahead && !recentFace && t > behind.t) behind = FaceHit(true, t, face.address, face.cellInFront, i);
-                    if (!ahead && t > behindAny.t) behindAny = FaceHit(true, t, face.address, face.cellInFront, i);
-                } else if (first && intersectAlongNormal(sheared, p0, q2, q1, t)) {
-                    if (t <= tCur + tolerance && t > entryHit.t) entryHit = FaceHit(true, t, face.address, face.cellInFront, i);
+            const uint size = tsfslSize(header);
+            const bool fan = size > TSFSL_MAX_PLAIN_VERTICES;
+            const uint triangles = fan ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
+            const uint data = face.address + 1u;
+            // Triangle i is (apex, ring[i], ring[i + 1]) (faceTriangle); each vertex is sheared
+            // once per face. A fan's apex is its centroid, the centre of its bounding sphere.
+            const vec3 apexPosition = vertexPosition(words[data]);
+            if (!fan || raySphereMayHit(ray, apexPosition, uintBitsToFloat(words[data + 1u]))) {
+                const uint ring = fan ? data + 2u : data + 1u;
+                const vec3 apex = shearVertex(sheared, apexPosition);
+                vec3 b = shearVertex(sheared, vertexPosition(words[ring]));
+                for (uint i = 0u; i < triangles; ++i) {
+                    const uint next = fan && i + 1u == triangles ? 0u : i + 1u;
+                    const vec3 c = shearVertex(sheared, vertexPosition(words[ring + next]));
+                    // (apex, q1, q2) winds with its normal out of the current cell.
+                    const vec3 q1 = face.cellInFront ? c : b;
+                    const vec3 q2 = face.cellInFront ? b : c;
+                    b = c;
+                    float t;
+                    if (intersectSheared(apex, q1, q2, t)) {
+                        const bool recentFace = isRecent(face.address);
+                        const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
+                        if (ahead && t < exitHit.t) exitHit = FaceHit(true, t, face.address, face.cellInFront, i);
+                        if (!ahead && !recentFace && t > behind.t) behind = FaceHit(true, t, face.address, face.cellInFront, i);
+                        if (!ahead && t > behindAny.t) behindAny = FaceHit(true, t, face.address, face.cellInFront, i);
+                    } else if (first && intersectSheared(apex, q2, q1, t)) {
+                        if (t <= tCur + tolerance && t > entryHit.t) entryHit = FaceHit(true, t, face.address, face.cellInFront, i);
+                    }
                 }
             }
             face = nextFace(face, cellIndex);

@@ -42,27 +42,29 @@ struct ShearedTriangle {
     float za, zb, zc;
 };
 
-ShearedTriangle shearTriangle(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2) {
-    precise vec3 a = p0 - ray.origin;
-    precise vec3 b = p1 - ray.origin;
-    precise vec3 c = p2 - ray.origin;
-    precise float ax = a[ray.kx] - ray.sx * a[ray.kz];
-    precise float ay = a[ray.ky] - ray.sy * a[ray.kz];
-    precise float bx = b[ray.kx] - ray.sx * b[ray.kz];
-    precise float by = b[ray.ky] - ray.sy * b[ray.kz];
-    precise float cx = c[ray.kx] - ray.sx * c[ray.kz];
-    precise float cy = c[ray.ky] - ray.sy * c[ray.kz];
-    precise float za = ray.sz * a[ray.kz];
-    precise float zb = ray.sz * b[ray.kz];
-    precise float zc = ray.sz * c[ray.kz];
-    return ShearedTriangle(differenceOfProducts(cx, by, cy, bx), differenceOfProducts(ax, cy, ay, cx),
-                           differenceOfProducts(bx, ay, by, ax), za, zb, zc);
+// One vertex in the ray's sheared frame: (x, y, z) with the ray along +z. A vertex shared by
+// several triangles is transformed once and passed to shearedTriangle for each.
+vec3 shearVertex(ShearedRay ray, vec3 p) {
+    precise vec3 a = p - ray.origin;
+    precise float x = a[ray.kx] - ray.sx * a[ray.kz];
+    precise float y = a[ray.ky] - ray.sy * a[ray.kz];
+    precise float z = ray.sz * a[ray.kz];
+    return vec3(x, y, z);
 }
 
-// t of the hit where the ray moves along cross(p1 - p0, p2 - p0); false otherwise.
-bool intersectAlongNormal(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2, out float t) {
+ShearedTriangle shearedTriangle(vec3 a, vec3 b, vec3 c) {
+    return ShearedTriangle(differenceOfProducts(c.x, b.y, c.y, b.x), differenceOfProducts(a.x, c.y, a.y, c.x),
+                           differenceOfProducts(b.x, a.y, b.y, a.x), a.z, b.z, c.z);
+}
+
+ShearedTriangle shearTriangle(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2) {
+    return shearedTriangle(shearVertex(ray, p0), shearVertex(ray, p1), shearVertex(ray, p2));
+}
+
+// The hit test of intersectAlongNormal on vertices already in the sheared frame.
+bool intersectSheared(vec3 a, vec3 b, vec3 c, out float t) {
     t = 0.0;
-    const ShearedTriangle s = shearTriangle(ray, p0, p1, p2);
+    const ShearedTriangle s = shearedTriangle(a, b, c);
     // In the sheared frame dot(n, d) > 0 makes all three edge functions non-positive.
     if (s.u > 0.0 || s.v > 0.0 || s.w > 0.0) return false;
     precise float det = s.u + s.v + s.w;
@@ -70,6 +72,11 @@ bool intersectAlongNormal(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2, out float t
     precise float tScaled = s.u * s.za + s.v * s.zb + s.w * s.zc;
     t = tScaled / det;
     return true;
+}
+
+// t of the hit where the ray moves along cross(p1 - p0, p2 - p0); false otherwise.
+bool intersectAlongNormal(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2, out float t) {
+    return intersectSheared(shearVertex(ray, p0), shearVertex(ray, p1), shearVertex(ray, p2), t);
 }
 
 #endif
