@@ -65,7 +65,6 @@ const uint EXIT_NOT_FOUND = 0xFFFFFFFDu;
 const float FAR_AWAY = 3.0e38;
 const float MAX_SUB_STEPS = 1048576.0;
 const float MEAN_VALUE_VERTEX_EPSILON = 1.0e-4;
-const uint RECENT_FACES = 8u;
 
 struct FaceHit {
     bool found;
@@ -81,19 +80,17 @@ struct Segment {
     bool meanValue;
 };
 
-uint recentFaces[RECENT_FACES];
-uint recentNext = 0u;
+// The entry faces of the last eight cells, newest first (the reference's recent faces).
+// Two vectors shifted by a fixed amount rather than an array with a moving index: a
+// dynamically indexed array lives in per-lane scratch memory on CPU drivers.
+uvec4 recentNewer = uvec4(0xFFFFFFFFu), recentOlder = uvec4(0xFFFFFFFFu);
 
 void addRecent(uint address) {
-    recentFaces[recentNext] = address;
-    recentNext = (recentNext + 1u) % RECENT_FACES;
+    recentOlder = uvec4(recentNewer.w, recentOlder.xyz);
+    recentNewer = uvec4(address, recentNewer.xyz);
 }
 
-bool isRecent(uint address) {
-    for (uint i = 0u; i < RECENT_FACES; ++i)
-        if (recentFaces[i] == address) return true;
-    return false;
-}
+bool isRecent(uint address) { return any(equal(recentNewer, uvec4(address))) || any(equal(recentOlder, uvec4(address))); }
 
 // The ray parameters [t_enter, t_exit) of the ray (t >= 0) inside the brick box (as the
 // reference's intersectBrick).
@@ -218,7 +215,6 @@ void main() {
 
     FaceRef cell = FaceRef(entryFace & TSFSL_LINK_MASK, (entryFace & TSFSL_FLAG_BIT) != 0u);
     float tCur = tEntry;
-    for (uint i = 0u; i < RECENT_FACES; ++i) recentFaces[i] = NO_FACE;
     addRecent(cell.address);
     float s0 = 0.0;
     bool first = true;
