@@ -33,6 +33,7 @@ StructuredRenderer::StructuredRenderer(gpu::Context& context, const scene::Scene
       pool_(context) {
     frame_ = volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, grid_), table_.size(), width_, height_);
     frameResources_.update(frame_, table_);
+    volume_.updateOccupancy(frame_, table_);
     order_ = volume::frontToBack(volume_.bricks(), scene.camera);
 }
 

@@ -90,24 +90,36 @@ void VolumeFrameResources::update(const MarchFrame& frame, const std::vector<glm
 }
 
 StructuredVolume::StructuredVolume(gpu::Context& context, const ScalarGrid& grid, size_t maxBrickVoxels)
-    : bricks_(splitGrid(grid, maxBrickVoxels)) {
+    : context_(context), bricks_(splitGrid(grid, maxBrickVoxels)) {
     for (const GridBrick& brick : bricks_) {
         std::vector<float> values = brickVoxels(grid, brick);
         voxels_.emplace_back(context, values.size() * sizeof(float));
         voxels_.back().upload<float>(values);
+        macroCells_.push_back(buildMacroCells(values, brick.dims));
+    }
+}
+
+void StructuredVolume::updateOccupancy(const MarchFrame& frame, std::span<const glm::vec4> table) {
+    occupancy_.clear();
+    for (size_t b = 0; b < bricks_.size(); ++b) {
+        const std::vector<uint32_t> words = occupancyWords(macroCells_[b], bricks_[b].params, frame, table);
+        occupancy_.emplace_back(context_, words.size() * sizeof(uint32_t));
+        occupancy_.back().upload<uint32_t>(words);
     }
 }
 
 VkDeviceSize StructuredVolume::residentBytes() const {
     VkDeviceSize total = 0;
     for (const gpu::Buffer& b : voxels_) total += b.size();
+    for (const gpu::Buffer& b : occupancy_) total += b.size();
     return total;
 }
 
 VolumePipelines::VolumePipelines(gpu::Context& context)
     : march_(context, {"march_structured.comp",
                        {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer,
-                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage},
+                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
+                        gpu::BindingType::StorageBuffer},
                        sizeof(MarchBrick)}),
       finish_(context, {"finish_composite.comp",
                         {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer,
@@ -132,7 +144,7 @@ ResourceHandle addStructuredMarch(FrameGraph& graph, const VolumePipelines& pipe
             "march_structured", [&](PassBuilder& builder) { accumulation = builder.modify(accumulation); },
             [&pipelines, &frame, &volume, b, accumulation, width, height](PassContext& ctx) {
                 gpu::BoundResource resources[] = {frame.frameBuffer(), volume.voxels(b), frame.tableBuffer(),
-                                                  ctx.image(accumulation)};
+                                                  ctx.image(accumulation), volume.occupancy(b)};
                 pipelines.march().dispatch(ctx.commandBuffer(), resources, &volume.bricks()[b].params,
                                            gpu::groupCount(width, 8), gpu::groupCount(height, 8));
             });

@@ -10,6 +10,7 @@
 #include "gpu/compute_pipeline.h"
 #include "gpu/memory.h"
 #include "graph/frame_graph.h"
+#include "volume/empty_space.h"
 #include "volume/march_params.h"
 #include "volume/scalar_grid.h"
 
@@ -52,11 +53,18 @@ public:
     const std::vector<GridBrick>& bricks() const { return bricks_; }
     // One buffer per brick: each stays below the device's storage-buffer range.
     const gpu::Buffer& voxels(uint32_t brick) const { return voxels_[brick]; }
+    const gpu::Buffer& occupancy(uint32_t brick) const { return occupancy_[brick]; }
+    // Marks the macro cells whose samples all have zero opacity under this frame's
+    // transfer function and window (empty_space.h).
+    void updateOccupancy(const MarchFrame& frame, std::span<const glm::vec4> table);
     VkDeviceSize residentBytes() const;
 
 private:
+    gpu::Context& context_;
     std::vector<GridBrick> bricks_;
     std::vector<gpu::Buffer> voxels_;
+    std::vector<MacroCellGrid> macroCells_;
+    std::vector<gpu::Buffer> occupancy_;
 };
 
 // The pipelines, created once and shared by every frame.

@@ -10,6 +10,7 @@
 //   binding 1  storage buffer  float voxels[], readonly, x fastest, bricks at resolution.w
 //   binding 2  storage buffer  vec4 transfer_table[], readonly
 //   binding 3  storage image   rgba32f accumulation, read and written
+//   binding 4  storage buffer  uint occupancy[]: macro-cell header and flags (engine/volume/empty_space.h)
 //   push constants             MarchBrick (std430, 64 bytes)
 // Local size 8x8x1; dispatch ceil(width / 8) x ceil(height / 8) x 1.
 //
@@ -29,6 +30,14 @@ layout(std430, set = 0, binding = VOXEL_BINDING) readonly buffer Voxels {
 };
 
 layout(set = 0, binding = ACCUMULATION_BINDING, rgba32f) uniform image2D accumulation_image;
+
+// Header: macro cells per axis, voxel cells per macro cell, world size of one voxel (float
+// bits); then one flag per macro cell, 0 where every sample has zero opacity.
+layout(std430, set = 0, binding = 4) readonly buffer Occupancy {
+    uvec4 macro_dims;
+    uvec4 voxel_size_bits;
+    uint occupied[];
+};
 
 const float FAR_AWAY = 3.0e38;
 const float MAX_SAMPLES = 1.0e9;      // per ray and brick
@@ -78,6 +87,26 @@ float sampleBrick(vec3 p) {
     return lerpScalar(lerpScalar(x00, x10, f.y), lerpScalar(x01, x11, f.y), f.z);
 }
 
+// The voxel cell holding p, as sampleBrick chooses it.
+uvec3 voxelCell(vec3 p) {
+    const vec3 last = vec3(brick.resolution.xyz - 1u);
+    const vec3 g = clamp((p - brick.bounds_min.xyz) * brick.voxel_scale.xyz, vec3(0.0), last);
+    return uvec3(min(floor(g), last - 1.0));
+}
+
+// Where the ray leaves the macro cell `m` (world-space box from the header).
+float macroCellExit(Ray ray, uvec3 m) {
+    const vec3 voxel = uintBitsToFloat(voxel_size_bits.xyz);
+    const vec3 lo = brick.bounds_min.xyz + vec3(m * macro_dims.w) * voxel;
+    const vec3 hi = min(lo + vec3(macro_dims.w) * voxel, brick.bounds_max.xyz);
+    float t = FAR_AWAY;
+    for (int a = 0; a < 3; ++a) {
+        if (ray.direction[a] > 0.0) t = min(t, (hi[a] - ray.origin[a]) / ray.direction[a]);
+        if (ray.direction[a] < 0.0) t = min(t, (lo[a] - ray.origin[a]) / ray.direction[a]);
+    }
+    return t;
+}
+
 void main() {
     const uvec2 pixel = gl_GlobalInvocationID.xy;
     if (pixel.x >= frame.mode_table_size.z || pixel.y >= frame.mode_table_size.w) return;
@@ -106,6 +135,14 @@ void main() {
         const float t = float(k) * step;
         if (!(t < t_exit)) break;
         const vec3 p = ray.origin + t * ray.direction;
+        const uvec3 m = voxelCell(p) / macro_dims.w;
+        if (occupied[m.x + macro_dims.x * (m.y + macro_dims.y * m.z)] == 0u) {
+            // Every sample up to the macro cell's exit has alpha 0 and changes nothing: resume
+            // at the last sample before the exit (a margin for rounding), at least one on.
+            const float next = firstSampleIndex(macroCellExit(ray, m), step);
+            k = max(k, uint(min(max(next - 2.0, 0.0), MAX_SAMPLE_INDEX)));  // the loop adds one
+            continue;
+        }
         const float s = windowScalar(sampleBrick(p), s_min, inverse_width);
         ++samples;
         if (mip) {

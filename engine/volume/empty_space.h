@@ -1,0 +1,39 @@
+// Empty-space skipping for the structured marcher: each brick is divided into macro cells
+// of kMacroCellVoxels^3 voxel cells with the range of the voxels they touch; for one
+// transfer function a macro cell is empty when every value in that range maps to zero
+// opacity. Samples there add nothing (alpha 0 leaves colour and transparency unchanged), so
+// the shader jumps over them and the image is the same as without skipping.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "volume/march_params.h"
+
+namespace facetray::volume {
+
+inline constexpr uint32_t kMacroCellVoxels = 8;
+
+struct MacroCellGrid {
+    glm::uvec3 dims{0};          // macro cells per axis
+    std::vector<glm::vec2> range;  // per macro cell (x fastest): min and max of its voxels
+};
+
+// Macro cell (i, j, k) covers voxel cells [i*8, (i+1)*8) and so voxels [i*8, (i+1)*8]
+// (clamped to the brick): everything trilinear interpolation inside it reads.
+MacroCellGrid buildMacroCells(std::span<const float> voxels, const glm::uvec3& resolution);
+
+// Whether some value in [lo, hi] may have a non-zero opacity: the table entries that a
+// lookup of any windowed value in that range interpolates between.
+bool rangeMayBeVisible(float lo, float hi, float s_min, float inverse_window_width, std::span<const glm::vec4> table);
+
+// The words the shader reads (binding 4 of march_structured.comp): a header of
+// (dims.x, dims.y, dims.z, kMacroCellVoxels, world size of one voxel x, y, z as float bits, 0)
+// and one word per macro cell, 1 where it may be visible.
+std::vector<uint32_t> occupancyWords(const MacroCellGrid& grid, const MarchBrick& brick, const MarchFrame& frame,
+                                     std::span<const glm::vec4> table);
+
+}  // namespace facetray::volume
