@@ -144,7 +144,7 @@ float meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, float fallback) {
             addMeanValueTriangle(sums, x, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z), f0,
                                  values[tri.y], values[tri.z], orientation, vertexEpsilon);
         }
-        face = nextFace(face, unusedCell);
+        face = nextFace(face, header, unusedCell);
     } while (face.address != start.address && !sums.exact && ++faces < brick.mode_counts.w);
     return meanValueResult(sums, fallback);
 }
@@ -264,7 +264,7 @@ void main() {
                     }
                 }
             }
-            face = nextFace(face, cellIndex);
+            face = nextFace(face, header, cellIndex);
         } while (face.address != cell.address && ++faces < brick.mode_counts.w);
         if (face.address != cell.address) {
             exitDepth = STEP_LIMIT_EXCEEDED;

@@ -21,9 +21,9 @@ struct FaceRef {
     bool cellInFront;
 };
 
-// The face after `face` in its cell's cycle; sets cellIndex when it passes the terminator.
-FaceRef nextFace(FaceRef face, inout uint cellIndex) {
-    const uint header = words[face.address];
+// The face after `face` (whose header word is `header`) in its cell's cycle; sets cellIndex
+// when it passes the terminator.
+FaceRef nextFace(FaceRef face, uint header, inout uint cellIndex) {
     if (!face.cellInFront) return FaceRef(header & TSFSL_LINK_MASK, (header & TSFSL_FLAG_BIT) != 0u);
     const uint after = face.address + 1u + tsfslSize(header);
     if ((header & TSFSL_LAST_BIT) == 0u) return FaceRef(after, true);
