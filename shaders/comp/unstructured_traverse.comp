@@ -66,13 +66,18 @@ const float FAR_AWAY = 3.0e38;
 const float MAX_SUB_STEPS = 1048576.0;
 const float MEAN_VALUE_VERTEX_EPSILON = 1.0e-4;
 
+// A candidate hit, three words to keep the per-lane state small: t (FAR_AWAY or -FAR_AWAY
+// until found: candidates replace one another only by strict comparisons with t), the face
+// address with TSFSL_FLAG_BIT set when the cell lies in front, and the triangle.
 struct FaceHit {
-    bool found;
     float t;
-    uint address;
-    bool cellInFront;
+    uint face;
     uint triangle;
 };
+
+bool hitFound(FaceHit hit) { return abs(hit.t) < FAR_AWAY; }
+uint hitAddress(FaceHit hit) { return hit.face & TSFSL_LINK_MASK; }
+bool hitCellInFront(FaceHit hit) { return (hit.face & TSFSL_FLAG_BIT) != 0u; }
 
 struct Segment {
     float t0, t1, s0, s1;
@@ -121,11 +126,12 @@ float vertexValue(uint address, uint header, uint v) {
 }
 
 float hitValue(ShearedRay sheared, FaceHit hit) {
-    const uint header = words[hit.address];
-    const uvec3 tri = faceTriangle(hit.address, header, hit.triangle);
+    const uint address = hitAddress(hit);
+    const uint header = words[address];
+    const uvec3 tri = faceTriangle(address, header, hit.triangle);
     const vec3 w = triangleWeights(sheared, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z));
-    return w.x * vertexValue(hit.address, header, tri.x) + w.y * vertexValue(hit.address, header, tri.y) +
-           w.z * vertexValue(hit.address, header, tri.z);
+    return w.x * vertexValue(address, header, tri.x) + w.y * vertexValue(address, header, tri.y) +
+           w.z * vertexValue(address, header, tri.z);
 }
 
 float meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, float fallback) {
@@ -226,10 +232,10 @@ void main() {
         }
         // Inner loop: every face of the cell (crossCell in the reference).
         const float tolerance = brick.box_max.w * (abs(tCur) + diagonal);
-        FaceHit exitHit = FaceHit(false, FAR_AWAY, 0u, true, 0u);
-        FaceHit entryHit = FaceHit(false, -FAR_AWAY, 0u, true, 0u);
-        FaceHit behind = FaceHit(false, -FAR_AWAY, 0u, true, 0u);
-        FaceHit behindAny = FaceHit(false, -FAR_AWAY, 0u, true, 0u);
+        FaceHit exitHit = FaceHit(FAR_AWAY, 0u, 0u);
+        FaceHit entryHit = FaceHit(-FAR_AWAY, 0u, 0u);
+        FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
+        FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
         uint cellIndex = 0u, faces = 0u;
         FaceRef face = cell;
         do {
@@ -238,6 +244,7 @@ void main() {
             const bool fan = size > TSFSL_MAX_PLAIN_VERTICES;
             const uint triangles = fan ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
             const uint data = face.address + 1u;
+            const uint faceWord = face.address | (face.cellInFront ? TSFSL_FLAG_BIT : 0u);
             // Triangle i is (apex, ring[i], ring[i + 1]) (faceTriangle); each vertex is sheared
             // once per face. A fan's apex is its centroid, the centre of its bounding sphere.
             const vec3 apexPosition = vertexPosition(words[data]);
@@ -254,13 +261,14 @@ void main() {
                     b = c;
                     float t;
                     if (intersectSheared(apex, q1, q2, t)) {
+                        const FaceHit hit = FaceHit(t, faceWord, i);
                         const bool recentFace = isRecent(face.address);
                         const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
-                        if (ahead && t < exitHit.t) exitHit = FaceHit(true, t, face.address, face.cellInFront, i);
-                        if (!ahead && !recentFace && t > behind.t) behind = FaceHit(true, t, face.address, face.cellInFront, i);
-                        if (!ahead && t > behindAny.t) behindAny = FaceHit(true, t, face.address, face.cellInFront, i);
+                        if (ahead && t < exitHit.t) exitHit = hit;
+                        if (!ahead && !recentFace && t > behind.t) behind = hit;
+                        if (!ahead && t > behindAny.t) behindAny = hit;
                     } else if (first && intersectSheared(apex, q2, q1, t)) {
-                        if (t <= tCur + tolerance && t > entryHit.t) entryHit = FaceHit(true, t, face.address, face.cellInFront, i);
+                        if (t <= tCur + tolerance && t > entryHit.t) entryHit = FaceHit(t, faceWord, i);
                     }
                 }
             }
@@ -270,8 +278,8 @@ void main() {
             exitDepth = STEP_LIMIT_EXCEEDED;
             break;
         }
-        if (!exitHit.found) exitHit = behind.found ? behind : behindAny;
-        if (!exitHit.found) {
+        if (!hitFound(exitHit)) exitHit = hitFound(behind) ? behind : behindAny;
+        if (!hitFound(exitHit)) {
             exitDepth = EXIT_NOT_FOUND;
             break;
         }
@@ -283,8 +291,8 @@ void main() {
         } else {
             s.s1 = hitValue(sheared, exitHit);
             if (first) {
-                s.t0 = entryHit.found ? min(entryHit.t, tCur) : tCur;
-                s0 = entryHit.found ? hitValue(sheared, entryHit) : s.s1;
+                s.t0 = hitFound(entryHit) ? min(entryHit.t, tCur) : tCur;
+                s0 = hitFound(entryHit) ? hitValue(sheared, entryHit) : s.s1;
             }
             s.s0 = s0;
             s.meanValue = mode == SAMPLING_MEAN_VALUE || (mode == SAMPLING_ADAPTIVE && s.t1 - s.t0 > brick.box_min.w);
@@ -299,11 +307,11 @@ void main() {
                              inverseUnitDistance) ||
             s.t1 >= tb1)
             break;
-        if (exitHit.cellInFront && (words[exitHit.address] & TSFSL_LINK_MASK) == TSFSL_NO_LINK) {
+        if (hitCellInFront(exitHit) && (words[hitAddress(exitHit)] & TSFSL_LINK_MASK) == TSFSL_NO_LINK) {
             exitDepth = floatBitsToUint(s.t1);
             break;
         }
-        cell = FaceRef(exitHit.address, !exitHit.cellInFront);
+        cell = FaceRef(hitAddress(exitHit), !hitCellInFront(exitHit));
         addRecent(cell.address);
         tCur = s.t1;
         s0 = s.s1;
