@@ -154,7 +154,7 @@ def vtk_opacity_points(matched):
     return [[float(x), float(-math.log(1 - v))] for x, v in zip(xs, a)]
 
 
-def volume_property(scalar_range, unit_distance, matched):
+def volume_property(scalar_range, unit_distance, matched, colour_points_at_opacity_points=True):
     lo, hi = scalar_range
     opacity_points = vtk_opacity_points(matched)
     colors = vtk.vtkColorTransferFunction()
@@ -163,7 +163,7 @@ def volume_property(scalar_range, unit_distance, matched):
     # only the first opacity control point, so it interpolates opacity linearly between the
     # colour control points alone. Colour points at every opacity abscissa, on the same colour
     # ramp, leave the colour function unchanged and give the integrator every opacity point.
-    xs = sorted({p[0] for p in COLORS} | {p[0] for p in opacity_points})
+    xs = sorted({p[0] for p in COLORS} | ({p[0] for p in opacity_points} if colour_points_at_opacity_points else set()))
     for x in xs:
         colors.AddRGBPoint(lo + x * (hi - lo), *[float(np.interp(x, [p[0] for p in COLORS], [p[k] for p in COLORS]))
                                                  for k in (1, 2, 3)])
@@ -266,6 +266,70 @@ def facetray_scene(vtu_path, scalar_range, unit_distance, step, size):
     }
 
 
+def camera_ray(cam, size, i, j):
+    """Eye and unit direction of the ray through the centre of pixel (i, j), rows top to bottom."""
+    eye = np.array(cam["position"], dtype=float)
+    forward = np.array(cam["focal_point"], dtype=float) - eye
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, cam["up"])
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    half = math.tan(math.radians(cam["fov_deg"]) / 2)
+    d = forward + (2 * (i + 0.5) / size - 1) * half * right + (1 - 2 * (j + 0.5) / size) * half * up
+    return eye, d / np.linalg.norm(d)
+
+
+def ray_segments(grid, eye, direction):
+    """(t_in, t_out, s_in, s_out) of the ray in every tetrahedron it crosses, front to back."""
+    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(np.float64)
+    tets = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    scalars = vtk_to_numpy(grid.GetPointData().GetArray("blobs")).astype(np.float64)
+    v = points[tets]
+    t_in = np.full(len(tets), -np.inf)
+    t_out = np.full(len(tets), np.inf)
+    for a, b, c, opposite in [(1, 2, 3, 0), (0, 2, 3, 1), (0, 1, 3, 2), (0, 1, 2, 3)]:
+        normal = np.cross(v[:, b] - v[:, a], v[:, c] - v[:, a])
+        normal *= np.sign(np.einsum("ij,ij->i", normal, v[:, opposite] - v[:, a]))[:, None]  # inward
+        # Inside this face's half space: normal . (eye + t d - a) >= 0.
+        offset = np.einsum("ij,ij->i", normal, v[:, a] - eye)
+        rate = normal @ direction
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = offset / rate
+        t_in = np.where(rate > 0, np.maximum(t_in, t), t_in)
+        t_out = np.where(rate < 0, np.minimum(t_out, t), t_out)
+        t_out = np.where((rate == 0) & (offset > 0), -np.inf, t_out)
+    segments = []
+    for k in np.nonzero(t_out > t_in)[0]:
+        edges = v[k, 1:] - v[k, 0]
+        gradient = np.linalg.solve(edges, scalars[tets[k, 1:]] - scalars[tets[k, 0]])
+        at = [scalars[tets[k, 0]] + gradient @ (eye + t * direction - v[k, 0]) for t in (t_in[k], t_out[k])]
+        segments.append((t_in[k], t_out[k], at[0], at[1]))
+    return sorted(segments)
+
+
+def reference_pixel(segments, scalar_range, unit_distance, attenuation, step=1e-3):
+    """Emission-absorption integral along the ray, midpoint rule with a fine step.
+
+    attenuation "vtk": extinction a / unit_distance (VTK's unstructured integrators);
+    "power": -ln(1 - a) / unit_distance, i.e. 1 - (1 - a)^(d / unit_distance) (facetray).
+    """
+    lo, hi = scalar_range
+    colour = np.zeros(3)
+    transparency = 1.0
+    for t0, t1, s0, s1 in segments:
+        n = max(1, math.ceil((t1 - t0) / step))
+        f = (np.arange(n) + 0.5) / n
+        x = np.clip((s0 + (s1 - s0) * f - lo) / (hi - lo), 0, 1)
+        rgb = np.stack([np.interp(x, [p[0] for p in COLORS], [p[k] for p in COLORS]) for k in (1, 2, 3)], axis=-1)
+        a = np.interp(x, [p[0] for p in OPACITY], [p[1] for p in OPACITY])
+        extinction = a / unit_distance if attenuation == "vtk" else -np.log1p(-a) / unit_distance
+        alpha = -np.expm1(-extinction * (t1 - t0) / n)
+        before = transparency * np.concatenate([[1.0], np.cumprod(1 - alpha)[:-1]])
+        colour += (rgb * (alpha * before)[:, None]).sum(axis=0)
+        transparency *= np.prod(1 - alpha)
+    return colour
+
+
 def read_png(path):
     reader = vtk.vtkPNGReader()
     reader.SetFileName(path)
@@ -287,6 +351,29 @@ def write_png(rgb, path):
     writer.SetFileName(path)
     writer.SetInputData(image)
     writer.Write()
+
+
+def shift_half_pixel_down_left(rgb):
+    """The image resampled half a pixel left and half a pixel down (bilinear; rows top to bottom)."""
+    left = 0.5 * (rgb + np.roll(rgb, 1, axis=1))
+    left[:, 0] = rgb[:, 0]
+    down = 0.5 * (left + np.roll(left, -1, axis=0))
+    down[-1] = left[-1]
+    return down
+
+
+def half_size(rgb):
+    """2x2 box average, for the small images in the documentation."""
+    h, w = rgb.shape[0] // 2 * 2, rgb.shape[1] // 2 * 2
+    return rgb[:h, :w].reshape(h // 2, 2, w // 2, 2, 3).mean(axis=(1, 3))
+
+
+def write_doc_images(directory, ours, theirs):
+    """VTK's Bunyk image, facetray's and their difference x4, at half size."""
+    os.makedirs(directory, exist_ok=True)
+    write_png(half_size(theirs), os.path.join(directory, "compare_vtk_bunyk.png"))
+    write_png(half_size(ours), os.path.join(directory, "compare_facetray.png"))
+    write_png(half_size(np.clip(4 * np.abs(ours - theirs), 0, 1)), os.path.join(directory, "compare_diff_x4.png"))
 
 
 def difference_stats(a, b):
@@ -334,22 +421,49 @@ def image_comparison(args, out):
                        "mean_edge": mean_edge, "scalar_range": list(scalar_range)},
               "step": step, "unit_distance": unit_distance, "size": args.size,
               "facetray_render_seconds": facetray_seconds, "comparisons": []}
-    cases = [("bunyk", "linear", True), ("bunyk", "linear", False), ("bunyk", "default", True),
-             ("zsweep", "linear", True), ("projected_tetrahedra", "default", True)]
-    for kind, integrator, matched in cases:
-        prop = volume_property(scalar_range, unit_distance, matched)
+    # (mapper, integrator, matched attenuation, colour points at the opacity points)
+    cases = [("bunyk", "linear", True, True), ("bunyk", "linear", False, True), ("bunyk", "default", True, True),
+             ("bunyk", "linear", True, False), ("zsweep", "linear", True, True),
+             ("projected_tetrahedra", "default", True, True)]
+    for kind, integrator, matched, workaround in cases:
+        prop = volume_property(scalar_range, unit_distance, matched, workaround)
         scene_vtk = VtkScene(grid, kind, integrator, prop, args.size)
         scene_vtk.render()
         theirs = scene_vtk.image()
-        name = f"vtk_{kind}_{integrator}_{'matched' if matched else 'as_given'}"
+        name = (f"vtk_{kind}_{integrator}_{'matched' if matched else 'as_given'}"
+                + ("" if workaround else "_colour_points_only"))
         write_png(theirs, os.path.join(out, name + ".png"))
         stats, diff = difference_stats(ours, theirs)
+        if kind == "bunyk":
+            # Bunyk casts its rays through pixel corners (half a pixel left and down of the
+            # centres that facetray and OpenGL rasterisation use): compare once more with
+            # facetray's image resampled there.
+            stats["half_pixel"], _ = difference_stats(shift_half_pixel_down_left(ours), theirs)
         write_png(np.clip(diff * 4, 0, 1), os.path.join(out, f"diff_x4_{name}.png"))
-        stats.update(mapper=kind, integrator=integrator,
+        stats.update(mapper=kind if workaround else f"{kind}, opacity seen at colour points only",
+                     integrator=integrator,
                      opacity="matched attenuation" if matched else "as given", image=name + ".png")
         report["comparisons"].append(stats)
+        if args.doc_images and (kind, integrator, matched, workaround) == ("bunyk", "linear", True, True):
+            write_doc_images(args.doc_images, ours, theirs)
         print(f"{name}: mean {stats['mean_abs']:.4f} max {stats['max_abs']:.4f} "
-              + " ".join(f">{t}/255 {100 * stats[f'frac_over_{t}']:.2f}%" for t in THRESHOLDS), flush=True)
+              + " ".join(f">{t}/255 {100 * stats[f'frac_over_{t}']:.2f}%" for t in THRESHOLDS)
+              + (f" (half-pixel shifted: mean {stats['half_pixel']['mean_abs']:.4f})" if "half_pixel" in stats else ""),
+              flush=True)
+    # Spot check against the integral itself, independent of both renderers.
+    vtk_images = {c["image"]: read_png(os.path.join(out, c["image"])) for c in report["comparisons"]
+                  if c["image"] in ("vtk_bunyk_linear_as_given.png", "vtk_bunyk_linear_matched.png")}
+    report["reference_pixels"] = []
+    for i, j in [(args.size * fx // 8, args.size * fy // 8) for fx, fy in [(4, 4), (3, 3), (5, 4), (3, 5), (4, 6), (2, 2)]]:
+        segments = ray_segments(grid, *camera_ray(CAMERA, args.size, i, j))
+        row = {"pixel": [i, j], "segments": len(segments),
+               "reference_power": reference_pixel(segments, scalar_range, unit_distance, "power").tolist(),
+               "reference_vtk_attenuation": reference_pixel(segments, scalar_range, unit_distance, "vtk").tolist(),
+               "facetray": ours[j, i].tolist()}
+        row.update({name[:-4]: image[j, i].tolist() for name, image in vtk_images.items()})
+        report["reference_pixels"].append(row)
+        print("pixel", (i, j), {k: np.round(v, 3).tolist() for k, v in row.items() if k not in ("pixel", "segments")},
+              flush=True)
     return report
 
 
@@ -380,21 +494,24 @@ def timing(args, out):
               flush=True)
         del scene_vtk
 
-    step = mean_edge / 4
-    scene = facetray_scene(vtu, scalar_range, unit_distance, step, size)
-    scene_path = os.path.join(out, "compare_tets_timing.json")
-    with open(scene_path, "w") as f:
-        json.dump(scene, f, indent=2)
-    bench_json = os.path.join(out, "facetray_bench.json")
-    load = load_average()
-    run_facetray(args.facetray, ["bench", scene_path, "--frames", str(args.facetray_frames),
-                                 "--warmup", "1", "--json", bench_json])
-    with open(bench_json) as f:
-        bench = json.load(f)
-    report["facetray_bench"] = bench
-    report["rows"].append({"renderer": "facetray linear (lavapipe)", "median_ms": bench_frame_ms(bench),
-                           "load": load})
-    print(f"facetray: median {bench_frame_ms(bench):.0f} ms, load {load}", flush=True)
+    # The image scene's step (a quarter edge) and one about the mean edge length.
+    for label, step in [("step = edge / 4", mean_edge / 4), ("step = edge", mean_edge)]:
+        scene = facetray_scene(vtu, scalar_range, unit_distance, step, size)
+        tag = "quarter_edge" if step < mean_edge else "edge"
+        scene_path = os.path.join(out, f"compare_tets_timing_{tag}.json")
+        with open(scene_path, "w") as f:
+            json.dump(scene, f, indent=2)
+        bench_json = os.path.join(out, f"facetray_bench_{tag}.json")
+        load = load_average()
+        run_facetray(args.facetray, ["bench", scene_path, "--frames", str(args.facetray_frames),
+                                     "--warmup", "1", "--json", bench_json])
+        with open(bench_json) as f:
+            bench = json.load(f)
+        row = {"renderer": f"facetray linear, {label} ({bench.get('device', 'unknown device')})",
+               "median_ms": bench_frame_ms(bench), "load": load,
+               "resident_bytes": bench.get("memory", {}).get("resident_bytes")}
+        report["rows"].append(row)
+        print(f"{row['renderer']}: median {row['median_ms']:.0f} ms, load {load}", flush=True)
     return report
 
 
@@ -421,10 +538,26 @@ def markdown(results):
     lines.append("")
     lines.append("| VTK mapper | integrator | VTK opacity | mean abs | max abs | > 2/255 | > 8/255 | > 32/255 |")
     lines.append("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    rows = []
     for c in img["comparisons"]:
-        lines.append(f"| {c['mapper']} | {c['integrator']} | {c['opacity']} | {c['mean_abs']:.4f} | "
+        rows.append((c["mapper"], c))
+        if "half_pixel" in c:
+            rows.append((c["mapper"] + ", facetray shifted half a pixel",
+                         dict(c["half_pixel"], integrator=c["integrator"], opacity=c["opacity"])))
+    for label, c in rows:
+        lines.append(f"| {label} | {c['integrator']} | {c['opacity']} | {c['mean_abs']:.4f} | "
                      f"{c['max_abs']:.4f} | " + " | ".join(f"{100 * c[f'frac_over_{t}']:.2f}%"
                                                           for t in THRESHOLDS) + " |")
+    lines.append("")
+    lines.append("Pixels against the integral computed directly (RGB; 'power' is facetray's opacity "
+                 "correction, 'attenuation' VTK's unstructured one; VTK Bunyk as given, linear integrator):")
+    lines.append("")
+    lines.append("| pixel | segments | integral, power | facetray | integral, attenuation | VTK Bunyk |")
+    lines.append("| --- | --- | --- | --- | --- | --- |")
+    fmt = lambda v: "(" + ", ".join(f"{x:.3f}" for x in v) + ")"
+    for p in img["reference_pixels"]:
+        lines.append(f"| {tuple(p['pixel'])} | {p['segments']} | {fmt(p['reference_power'])} | {fmt(p['facetray'])} | "
+                     f"{fmt(p['reference_vtk_attenuation'])} | {fmt(p.get('vtk_bunyk_linear_as_given', []))} |")
     if "timing" in results:
         t = results["timing"]
         lines.append("")
@@ -450,6 +583,7 @@ def main():
     parser.add_argument("--frames", type=int, default=5, help="VTK orbit views timed per mapper")
     parser.add_argument("--facetray-frames", type=int, default=3, help="facetray bench frames")
     parser.add_argument("--no-timing", action="store_true")
+    parser.add_argument("--doc-images", help="also write half-size VTK/facetray/difference PNGs here")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     results = {"vtk_version": vtk.vtkVersion.GetVTKVersion(), "image": image_comparison(args, args.out)}
