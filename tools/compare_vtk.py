@@ -4,6 +4,7 @@
 Usage (Debian's python3 with python3-vtk9, under a virtual X server):
   xvfb-run -a /usr/bin/python3 tools/compare_vtk.py --out DIR [--facetray build/facetray]
       [--image-tets 20000] [--timing-tets 200000] [--frames 5] [--no-timing]
+      [--doc-images docs/images]
 
 The mesh is made by VTK itself: a jittered point lattice in the box [0,2]x[0,1]x[0,1] with
 points on the walls of two cylindrical bores along z, tetrahedralised by vtkDelaunay3D; the
@@ -20,7 +21,11 @@ exp(-a d / unit_distance) of the light), while facetray, like VTK's GPU and fixe
 volume mappers, uses 1 - (1 - a)^(d / unit_distance). The comparison is made twice: with the
 same opacity control points on both sides ("as given"), and with VTK's opacity points set to
 -ln(1 - a) ("matched attenuation") so that both integrate the same extinction and what is left
-is geometry and sampling.
+is geometry and sampling. VTK 9.1's linear ray integrator knows opacity only at the colour
+control points; colour points are added at every opacity abscissa to work around it (one case
+is rendered without, to show the effect). Bunyk casts rays through pixel corners, so its rows
+are also compared with facetray's image resampled half a pixel left and down. Six pixels are
+checked against the emission-absorption integral computed directly from the mesh.
 
 Timing: each VTK mapper renders an orbit of --frames views after a warm-up frame on the
 larger mesh; `facetray bench` renders the same scene. The median frame time of each is
