@@ -95,15 +95,24 @@ TEST(FrameGraphCompile, ModifyOrdersOtherReadersOfTheOldVersionFirst) {
     EXPECT_EQ(names[2], "composite");
 }
 
-TEST(FrameGraphCompile, TransientsWithDisjointLifetimesShareAnAllocation) {
+// Three equal transient buffers a -> b -> c, each written by its own pass.
+struct TransientChain {
     FrameGraph graph;
-    auto a = graph.createBuffer("a", {256});
-    auto b = graph.createBuffer("b", {256});
-    auto c = graph.createBuffer("c", {256});
-    graph.addPass("pa", [&](PassBuilder& p) { p.write(a); }, noop);
-    graph.addPass("pb", [&](PassBuilder& p) { p.read(a); p.write(b); }, noop);
-    graph.addPass("pc", [&](PassBuilder& p) { p.read(b); p.write(c); }, noop);
-    graph.markOutput(c);
+    ResourceHandle a, b, c;
+    TransientChain() {
+        a = graph.createBuffer("a", {256});
+        b = graph.createBuffer("b", {256});
+        c = graph.createBuffer("c", {256});
+        graph.addPass("pa", [&](PassBuilder& p) { p.write(a); }, noop);
+        graph.addPass("pb", [&](PassBuilder& p) { p.read(a); p.write(b); }, noop);
+        graph.addPass("pc", [&](PassBuilder& p) { p.read(b); p.write(c); }, noop);
+    }
+};
+
+TEST(FrameGraphCompile, TransientsWithDisjointLifetimesShareAnAllocation) {
+    TransientChain chain;
+    FrameGraph& graph = chain.graph;
+    graph.markOutput(chain.c);
     const auto& aliased = graph.compile(true);
     EXPECT_EQ(aliased.transientSlots, 2u);  // a is dead once pb ran, so c takes its memory
     EXPECT_EQ(aliased.physicalSlot[0], aliased.physicalSlot[2]);
@@ -112,15 +121,10 @@ TEST(FrameGraphCompile, TransientsWithDisjointLifetimesShareAnAllocation) {
 }
 
 TEST(FrameGraphCompile, OutputsKeepTheirMemoryToTheEndOfTheFrame) {
-    FrameGraph graph;
-    auto a = graph.createBuffer("a", {256});
-    auto b = graph.createBuffer("b", {256});
-    auto c = graph.createBuffer("c", {256});
-    graph.addPass("pa", [&](PassBuilder& p) { p.write(a); }, noop);
-    graph.addPass("pb", [&](PassBuilder& p) { p.read(a); p.write(b); }, noop);
-    graph.addPass("pc", [&](PassBuilder& p) { p.read(b); p.write(c); }, noop);
-    graph.markOutput(a);  // read back after the frame: c must not overwrite it
-    graph.markOutput(c);
+    TransientChain chain;
+    FrameGraph& graph = chain.graph;
+    graph.markOutput(chain.a);  // read back after the frame: c must not overwrite it
+    graph.markOutput(chain.c);
     const auto& compiled = graph.compile(true);
     EXPECT_EQ(compiled.transientSlots, 3u);
     EXPECT_NE(compiled.physicalSlot[0], compiled.physicalSlot[2]);

@@ -25,6 +25,12 @@ bool runUtility(const fs::path& caseDir, const std::string& utility) {
     return std::system(command.c_str()) == 0;
 }
 
+// A case folder holding only system/ (controlDict and friends), for a mesher to fill.
+void writeCaseSystemFolder(const fs::path& dir) {
+    writeOpenFoamMesh(generateMesh("gen:hexbox?nx=1&ny=1&nz=1"), dir, {});
+    fs::remove_all(dir / "constant");
+}
+
 class OpenFoamTools : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -90,8 +96,7 @@ long checkMeshCount(const std::string& log, const std::string& label) {
 // polyDualMesh; the reader agrees with checkMesh's counts.
 TEST_F(OpenFoamTools, ReadsBlockMeshAndPolyDualMesh) {
     const fs::path dir = testing::scratchFolder("blockMesh");
-    writeOpenFoamMesh(generateMesh("gen:hexbox?nx=1&ny=1&nz=1"), dir, {});  // for system/
-    fs::remove_all(dir / "constant");
+    writeCaseSystemFolder(dir);
     testing::writeText(dir / "system/blockMeshDict",
                        "FoamFile { version 2.0; format ascii; class dictionary; object blockMeshDict; }\n"
                        "convertToMeters 1;\n"
@@ -126,8 +131,7 @@ TEST_F(OpenFoamTools, ReadsBlockMeshAndPolyDualMesh) {
 TEST_F(OpenFoamTools, ReadsGmshTetrahedraAndTheirDual) {
     if (std::system("command -v gmsh >/dev/null 2>&1") != 0) GTEST_SKIP() << "gmsh is not installed (Debian package gmsh)";
     const fs::path dir = testing::scratchFolder("gmshBore");
-    writeOpenFoamMesh(generateMesh("gen:hexbox?nx=1&ny=1&nz=1"), dir, {});  // for system/
-    fs::remove_all(dir / "constant");
+    writeCaseSystemFolder(dir);
     testing::writeText(dir / "bore.geo",
                        "SetFactory(\"OpenCASCADE\");\n"
                        "Box(1) = {0, 0, 0, 2, 1, 1};\n"
