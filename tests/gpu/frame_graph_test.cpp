@@ -161,6 +161,11 @@ protected:
                 pipeline().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(params.count, 64));
             });
     }
+    gpu::Buffer uploaded(const std::vector<float>& values) {
+        gpu::Buffer buffer(context(), values.size() * sizeof(float));
+        buffer.upload<float>(values);
+        return buffer;
+    }
     gpu::ComputePipeline& pipeline() {
         if (!pipeline_)
             pipeline_ = std::make_unique<gpu::ComputePipeline>(
@@ -180,8 +185,7 @@ protected:
 TEST_F(FrameGraphExecute, ChainComputesThroughTransients) {
     std::vector<float> input(kCount);
     std::iota(input.begin(), input.end(), 0.0f);
-    gpu::Buffer source(context(), kCount * sizeof(float));
-    source.upload<float>(input);
+    gpu::Buffer source = uploaded(input);
     gpu::Buffer result(context(), kCount * sizeof(float));
     {
         ResourcePool pool(context());
@@ -205,8 +209,7 @@ TEST_F(FrameGraphExecute, ChainComputesThroughTransients) {
 TEST_F(FrameGraphExecute, DiamondJoinsBothBranches) {
     std::vector<float> input(kCount, 1.0f);
     for (uint32_t i = 0; i < kCount; ++i) input[i] = float(i % 17);
-    gpu::Buffer source(context(), kCount * sizeof(float));
-    source.upload<float>(input);
+    gpu::Buffer source = uploaded(input);
     gpu::Buffer result(context(), kCount * sizeof(float));
     {
         ResourcePool pool(context());

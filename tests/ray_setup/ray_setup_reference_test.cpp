@@ -71,6 +71,19 @@ std::vector<size_t> expectLayersMatchBruteForce(const Brick& brick, const scene:
 
 Bounds boundsOf(const Mesh& m) { return mesh::meshBounds(m); }
 
+// The world position of every entry the layer found.
+std::vector<glm::vec3> entryPoints(const RaySetupLayer& layer, const scene::PackedCamera& camera) {
+    std::vector<glm::vec3> points;
+    for (uint32_t y = 0; y < layer.height; ++y)
+        for (uint32_t x = 0; x < layer.width; ++x) {
+            const float t = layer.entryT[y * layer.width + x];
+            if (!(t < kInfinity)) continue;
+            const scene::Ray ray = scene::packedCameraRay(camera, x, y);
+            points.push_back(ray.origin + t * ray.direction);
+        }
+    return points;
+}
+
 TEST(RaySetupReference, SingleTetrahedronEntersOnItsSurface) {
     const Mesh tet = tsfsl_test::meshFromTets({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2, 3}});
     const Brick brick = wholeMeshBrick(tet);
@@ -80,17 +93,12 @@ TEST(RaySetupReference, SingleTetrahedronEntersOnItsSurface) {
         ASSERT_EQ(counts.size(), 1u) << "a convex cell is entered once";
         EXPECT_GT(counts[0], 300u);
         const RaySetupLayer layer = referenceRaySetup(brick, camera, N, N, startAtZero());
-        for (uint32_t y = 0; y < N; ++y)
-            for (uint32_t x = 0; x < N; ++x) {
-                const float t = layer.entryT[y * N + x];
-                if (!(t < kInfinity)) continue;
-                const scene::Ray ray = scene::packedCameraRay(camera, x, y);
-                const glm::vec3 q = ray.origin + t * ray.direction;
-                // On the surface of the tetrahedron x, y, z >= 0, x + y + z <= 1.
-                EXPECT_GE(std::min({q.x, q.y, q.z}), -1e-5f);
-                EXPECT_LE(q.x + q.y + q.z, 1.0f + 1e-5f);
-                EXPECT_LT(std::min({q.x, q.y, q.z, 1.0f - q.x - q.y - q.z}), 1e-5f);
-            }
+        for (const glm::vec3& q : entryPoints(layer, camera)) {
+            // On the surface of the tetrahedron x, y, z >= 0, x + y + z <= 1.
+            EXPECT_GE(std::min({q.x, q.y, q.z}), -1e-5f);
+            EXPECT_LE(q.x + q.y + q.z, 1.0f + 1e-5f);
+            EXPECT_LT(std::min({q.x, q.y, q.z, 1.0f - q.x - q.y - q.z}), 1e-5f);
+        }
     }
 }
 
@@ -163,13 +171,7 @@ TEST(RaySetupReference, AnEyeInsideTheMeshSeesTheNextPartBehindTheNotch) {
     ASSERT_FALSE(counts.empty());
     EXPECT_GT(counts[0], 100u);  // the slab z in [0, 1] is a band across the wide view
     const RaySetupLayer layer = referenceRaySetup(brick, camera, N, N, startAtZero());
-    for (uint32_t y = 0; y < N; ++y)
-        for (uint32_t x = 0; x < N; ++x) {
-            const float t = layer.entryT[y * N + x];
-            if (!(t < kInfinity)) continue;
-            const scene::Ray ray = scene::packedCameraRay(camera, x, y);
-            EXPECT_GT((ray.origin + t * ray.direction).x, 2.0f - 1e-4f) << "entries lie on the right arm";
-        }
+    for (const glm::vec3& q : entryPoints(layer, camera)) EXPECT_GT(q.x, 2.0f - 1e-4f) << "entries lie on the right arm";
 }
 
 // Watertightness: a convex box seen head-on with pixel centres exactly on its grid lines
