@@ -102,6 +102,16 @@ void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides) {
     if (overrides.height) scene.render.height = *overrides.height;
 }
 
+volume::MarchSettings marchSettings(const scene::Scene& scene, float defaultStep) {
+    volume::MarchSettings settings;
+    settings.step = scene.render.step > 0.0f ? scene.render.step : defaultStep;
+    settings.mode = scene.render.mode == scene::CompositeMode::MaximumIntensity ? volume::MarchMode::MaximumIntensity
+                                                                                : volume::MarchMode::EmissionAbsorption;
+    settings.termination_transmittance = scene.render.termination_transparency;
+    settings.background = scene.render.background;
+    return settings;
+}
+
 std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scene) {
     if (isVolumeSource(scene.data.path)) {
         volume::ScalarGrid grid = [&] {

@@ -12,6 +12,7 @@
 #include "graph/frame_graph.h"
 #include "io/image_file.h"
 #include "scene/scene.h"
+#include "volume/march_params.h"
 
 namespace facetray::gpu {
 class Context;
@@ -48,6 +49,10 @@ struct SceneOverrides {
 };
 
 void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides);
+
+// What the scene asks of a volume frame (mode, termination, background, step); a scene
+// without a step gets `defaultStep`, which each renderer derives from its data.
+volume::MarchSettings marchSettings(const scene::Scene& scene, float defaultStep);
 
 // Loads the scene's data and builds the renderer that fits it. Fills in what the scene
 // left to the data (camera framing, transfer-function range, sample step).

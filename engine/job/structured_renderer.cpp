@@ -8,15 +8,8 @@
 
 namespace facetray::job {
 
-volume::MarchSettings marchSettings(const scene::Scene& scene, const volume::ScalarGrid& grid) {
-    volume::MarchSettings settings;
-    const float spacing = std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
-    settings.step = scene.render.step > 0.0f ? scene.render.step : 0.5f * spacing;
-    settings.mode = scene.render.mode == scene::CompositeMode::MaximumIntensity ? volume::MarchMode::MaximumIntensity
-                                                                                : volume::MarchMode::EmissionAbsorption;
-    settings.termination_transmittance = scene.render.termination_transparency;
-    settings.background = scene.render.background;
-    return settings;
+float defaultGridStep(const volume::ScalarGrid& grid) {
+    return 0.5f * std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
 }
 
 StructuredRenderer::StructuredRenderer(gpu::Context& context, const scene::Scene& scene, volume::ScalarGrid grid,
@@ -31,7 +24,7 @@ StructuredRenderer::StructuredRenderer(gpu::Context& context, const scene::Scene
       table_(scene.transfer.sampleTable()),
       color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
       pool_(context) {
-    frame_ = volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, grid_), table_.size(), width_, height_);
+    frame_ = volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultGridStep(grid_)), table_.size(), width_, height_);
     frameResources_.update(frame_, table_);
     volume_.updateOccupancy(frame_, table_);
     order_ = volume::frontToBack(volume_.bricks(), scene.camera);

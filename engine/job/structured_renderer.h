@@ -33,7 +33,7 @@ private:
     graph::ResourcePool pool_;
 };
 
-// The settings a scene asks of the marcher; a zero step becomes half the voxel spacing.
-volume::MarchSettings marchSettings(const scene::Scene& scene, const volume::ScalarGrid& grid);
+// The sample step a scene without one gets: half the smallest voxel spacing.
+float defaultGridStep(const volume::ScalarGrid& grid);
 
 }  // namespace facetray::job

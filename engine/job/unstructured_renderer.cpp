@@ -21,16 +21,6 @@ volume::SamplingMode samplingMode(scene::Sampling sampling) {
     return volume::SamplingMode::Linear;
 }
 
-volume::MarchSettings unstructuredSettings(const scene::Scene& scene, const mesh::Mesh& mesh) {
-    volume::MarchSettings settings;
-    settings.step = scene.render.step > 0.0f ? scene.render.step : defaultUnstructuredStep(mesh);
-    settings.mode = scene.render.mode == scene::CompositeMode::MaximumIntensity ? volume::MarchMode::MaximumIntensity
-                                                                                : volume::MarchMode::EmissionAbsorption;
-    settings.termination_transmittance = scene.render.termination_transparency;
-    settings.background = scene.render.background;
-    return settings;
-}
-
 // Per brick: constant sampling where its cells are at most a pixel wide and cell values
 // exist, the scene's mode elsewhere.
 std::vector<volume::UnstructuredSampling> brickSampling(const mesh::bricks::BrickedMesh& bricked, const SceneField& field,
@@ -69,7 +59,7 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       maxLayers_(scene.render.depth_layers),
       bricked_(mesh::bricks::buildBricks(mesh)),
       table_(scene.transfer.sampleTable()),
-      frame_(volume::makeMarchFrame(scene.camera, scene.transfer, unstructuredSettings(scene, mesh), table_.size(),
+      frame_(volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultUnstructuredStep(mesh)), table_.size(),
                                     width_, height_)),
       sampling_(brickSampling(bricked_, field,
                               {samplingMode(scene.render.sampling), 2.0f * defaultUnstructuredStep(mesh)}, frame_.camera)),

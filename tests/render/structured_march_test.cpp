@@ -39,7 +39,7 @@ protected:
     }
 
     io::RgbaImage referenceImage(const scene::Scene& s, const volume::ScalarGrid& grid) {
-        auto pixels = volume::renderGridReference(grid, s.camera, s.transfer, marchSettings(s, grid), s.render.width,
+        auto pixels = volume::renderGridReference(grid, s.camera, s.transfer, marchSettings(s, defaultGridStep(grid)), s.render.width,
                                                   s.render.height, 2);
         io::RgbaImage image{s.render.width, s.render.height, {}};
         for (const glm::vec4& p : pixels) image.pixels.insert(image.pixels.end(), {p.r, p.g, p.b, p.a});
