@@ -250,6 +250,13 @@ void Image::recordClear(VkCommandBuffer cmd, const float rgba[4]) const {
     vkCmdClearColorImage(cmd, image_, VK_IMAGE_LAYOUT_GENERAL, &value, 1, &range);
 }
 
+void Image::recordClear(VkCommandBuffer cmd, const uint32_t texel[4]) const {
+    VkClearColorValue value{};
+    for (int i = 0; i < 4; ++i) value.uint32[i] = texel[i];
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdClearColorImage(cmd, image_, VK_IMAGE_LAYOUT_GENERAL, &value, 1, &range);
+}
+
 std::vector<std::byte> Image::download() const {
     Buffer staging(*context_, bytes());
     context_->submitAndWait([&](VkCommandBuffer cmd) {

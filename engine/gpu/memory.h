@@ -73,6 +73,8 @@ public:
 
     // Records a clear to the given value (as floats; integer formats take them converted).
     void recordClear(VkCommandBuffer cmd, const float rgba[4]) const;
+    // Integer formats: the texel bits as given (clear values above 2^24 do not survive a float).
+    void recordClear(VkCommandBuffer cmd, const uint32_t texel[4]) const;
     // Copies the whole image to host memory, rows top to bottom, texels as stored.
     std::vector<std::byte> download() const;
     void upload(std::span<const std::byte> texels);

@@ -9,6 +9,7 @@
 #include "job/mesh_source.h"
 #include "job/progress.h"
 #include "job/scene_doi.h"
+#include "job/scene_surfaces.h"
 #include "job/structured_renderer.h"
 #include "job/unstructured_renderer.h"
 #include "mesh/point_interpolation.h"
@@ -141,6 +142,8 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
             throw std::runtime_error(scene.data.path + ": render.boundary draws a mesh boundary, and a regular volume has none");
         if (!scene.doi.empty())
             throw std::runtime_error(scene.data.path + ": a doi tree needs a mesh; regular volumes render without one yet");
+        if (!scene.slices.empty())
+            throw std::runtime_error(scene.data.path + ": slices cut the cells of a mesh, and a regular volume has none");
         volume::ScalarGrid grid = [&] {
             ProgressStep step("loading volume " + scene.data.path);
             return loadVolume(scene.data.path);
@@ -164,8 +167,13 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
     const mesh::Bounds bounds = mesh::meshBounds(mesh);
     fitSceneToData(scene, glm::vec3(bounds.lo), glm::vec3(bounds.hi),
                    finiteRange(field.cell ? field.cell->values : field.point->values));
+    volume::SurfaceMesh surfaces;
+    if (!scene.slices.empty()) {
+        ProgressStep slicing("cutting " + std::to_string(scene.slices.size()) + " slice plane(s)");
+        surfaces = sceneSurfaces(mesh, scene, field);
+    }
     ProgressStep step("building bricks and TSFSL, uploading (" + std::to_string(mesh.cellCount) + " cells)");
-    return std::make_unique<UnstructuredRenderer>(context, scene, mesh, field);
+    return std::make_unique<UnstructuredRenderer>(context, scene, mesh, field, std::move(surfaces));
 }
 
 }  // namespace facetray::job

@@ -69,11 +69,12 @@ float defaultUnstructuredStep(const mesh::Mesh& mesh) {
 }
 
 UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
-                                           const SceneField& field)
+                                           const SceneField& field, volume::SurfaceMesh surfaces)
     : context_(context),
       width_(scene.render.width),
       height_(scene.render.height),
       maxLayers_(scene.render.depth_layers),
+      maxSurfaceLayers_(scene.render.surface_layers),
       bricked_(mesh::bricks::buildBricks(mesh, scene.render.max_cells_per_brick)),
       table_(scene.transfer.sampleTable()),
       frame_(volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultUnstructuredStep(mesh)), table_.size(),
@@ -88,18 +89,26 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       frameResources_(context),
       volume_(context, bricked_, brickValues_, sampling_),
       order_(drawnBricks(volume::brickOrder(bricked_.tree, frame_.camera), brickValues_, frame_)),
+      surfaces_(std::move(surfaces)),
+      surfacePipelines_(context),
+      deviceSurfaces_(context, surfaces_),
       color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
       traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * maxLayers_ * sizeof(uint32_t)),
       pool_(context) {
+    if (!surfaces_.empty() && scene.render.mode == scene::CompositeMode::MaximumIntensity)
+        throw std::runtime_error(scene.data.path + ": slices need render.mode emission_absorption or iso_surface; "
+                                 "maximum intensity has no visibility order to place them in");
     frameResources_.update(frame_, table_);
 }
 
-FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
-    graph::FrameGraph graph;
-    auto accumulation = graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT});
-    auto color = graph.importImage("color", color_);
-    auto failures = volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", traversalFailures_));
-    accumulation = volume::addClearAccumulation(graph, accumulation);
+uint32_t UnstructuredRenderer::surfaceLayerCount() const {
+    if (surfaces_.empty()) return 0;
+    return surfaces_.opaque() ? 1u : maxSurfaceLayers_;
+}
+
+graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
+                                                      graph::ResourceHandle interval,
+                                                      graph::ResourceHandle& failures) const {
     for (uint32_t b : order_) {
         const volume::PixelRect rect = volume::projectedBoxRect(frame_.camera, width_, height_, bricked_.bricks[b].box);
         if (rect.empty()) continue;  // behind the eye or off screen
@@ -110,11 +119,42 @@ FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpIma
                 volume::addRaySetup(graph, setupPipelines_, volume_.raySetupBrick(b), view, previousExit);
             volume::TraversalImages out = volume::addUnstructuredTraversal(
                 graph, traversalPipelines_, frameResources_, volume_, b, entry.entryFace, entry.entryDepth,
-                accumulation, width_, height_, rect);
+                accumulation, interval, width_, height_, rect);
             accumulation = out.accumulation;
             previousExit = out.exitDepth;
             failures = volume::addTraversalCheck(graph, checkPipeline_, out.exitDepth, failures, b * maxLayers_ + layer,
                                                  rect);
+        }
+    }
+    return accumulation;
+}
+
+FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
+    graph::FrameGraph graph;
+    auto accumulation = graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT});
+    auto color = graph.importImage("color", color_);
+    auto failures = volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", traversalFailures_));
+    accumulation = volume::addClearAccumulation(graph, accumulation);
+    const uint32_t surfaceLayers = surfaceLayerCount();
+    if (surfaceLayers == 0) {
+        accumulation = addBricks(graph, accumulation, volume::addClearRayInterval(graph, width_, height_), failures);
+    } else {
+        std::vector<volume::SurfaceLayerImages> layers;
+        for (uint32_t k = 0; k < surfaceLayers; ++k)
+            layers.push_back(volume::addSurfaceLayer(graph, surfacePipelines_, frameResources_, deviceSurfaces_,
+                                                     frame_.camera, width_, height_,
+                                                     k == 0 ? graph::ResourceHandle{} : layers[k - 1].depth));
+        // The volume before each layer, then the layer; behind the last layer only where
+        // the surfaces let light through (rays past an opaque one have terminated).
+        const uint32_t segments = surfaces_.opaque() ? surfaceLayers : surfaceLayers + 1;
+        for (uint32_t k = 0; k < segments; ++k) {
+            const graph::ResourceHandle interval =
+                volume::addRayInterval(graph, surfacePipelines_, k == 0 ? graph::ResourceHandle{} : layers[k - 1].depth,
+                                       k < surfaceLayers ? layers[k].depth : graph::ResourceHandle{}, width_, height_);
+            accumulation = addBricks(graph, accumulation, interval, failures);
+            if (k < surfaceLayers)
+                accumulation = volume::addSurfaceComposite(graph, surfacePipelines_, accumulation, layers[k].color,
+                                                           width_, height_);
         }
     }
     volume::addFinishComposite(graph, volumePipelines_, frameResources_, accumulation, color, width_, height_);
@@ -125,8 +165,10 @@ FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpIma
 }
 
 void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned threads) const {
-    const auto result =
-        volume::renderUnstructuredReference(bricked_, brickValues_, frame_, table_, sampling_, maxLayers_, threads);
+    const std::vector<volume::SurfaceLayer> layers =
+        volume::renderSurfaceLayersReference(surfaces_, frame_, table_, surfaceLayerCount());
+    const auto result = volume::renderUnstructuredReference(bricked_, brickValues_, frame_, table_, sampling_,
+                                                            maxLayers_, threads, layers);
     image.width = width_;
     image.height = height_;
     image.pixels.resize(result.image.size() * 4);
@@ -136,7 +178,7 @@ void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned thread
 MemoryReport UnstructuredRenderer::memory() const {
     BrickCounts counts;
     for (const volume::BrickValues& values : brickValues_) ++(hasInterest(values) ? counts.unstructured : counts.empty);
-    return {0, volume_.residentBytes() + frameResources_.tableBuffer().size(), counts};
+    return {0, volume_.residentBytes() + deviceSurfaces_.residentBytes() + frameResources_.tableBuffer().size(), counts};
 }
 
 }  // namespace facetray::job

@@ -10,6 +10,7 @@
 #include "mesh/fields.h"
 #include "volume/ray_setup_pass.h"
 #include "volume/structured_march_pass.h"
+#include "volume/surface_pass.h"
 #include "volume/traversal_check_pass.h"
 #include "volume/unstructured_traversal_pass.h"
 
@@ -27,16 +28,23 @@ struct SceneField {
 class UnstructuredRenderer : public Renderer {
 public:
     // Bricks whose cells project to one pixel or less sample constant (thesis §2.4.2.3)
-    // where the field has cell values; the others use the scene's sampling mode.
+    // where the field has cell values; the others use the scene's sampling mode. Surfaces
+    // (scene_surfaces.h) are composited with the volume in visibility order.
     UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
-                         const SceneField& field);
+                         const SceneField& field, volume::SurfaceMesh surfaces = {});
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
 
 private:
+    // Every brick's ray setup and traversal, each ray limited to `interval`.
+    graph::ResourceHandle addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
+                                    graph::ResourceHandle interval, graph::ResourceHandle& failures) const;
+    // How many surface layers a frame peels: one suffices where every surface is opaque.
+    uint32_t surfaceLayerCount() const;
+
     gpu::Context& context_;
-    uint32_t width_, height_, maxLayers_;
+    uint32_t width_, height_, maxLayers_, maxSurfaceLayers_;
     mesh::bricks::BrickedMesh bricked_;
     std::vector<glm::vec4> table_;
     volume::MarchFrame frame_;
@@ -49,6 +57,9 @@ private:
     volume::VolumeFrameResources frameResources_;
     volume::UnstructuredVolume volume_;
     std::vector<uint32_t> order_;
+    volume::SurfaceMesh surfaces_;
+    volume::SurfacePipelines surfacePipelines_;
+    volume::DeviceSurfaces deviceSurfaces_;
     gpu::Image color_;
     gpu::Buffer traversalFailures_;  // one counter per brick and depth layer
     graph::ResourcePool pool_;

@@ -248,8 +248,33 @@ RenderSettings readRender(ObjectReader render) {
             render.fail("must be a whole number from 16 to 1048576", "max_cells_per_brick");
         r.max_cells_per_brick = uint32_t(cells);
     }
+    if (render.has("surface_layers")) {
+        const double layers = render.number("surface_layers");
+        if (layers < 1 || layers > 16 || layers != std::floor(layers))
+            render.fail("must be a whole number from 1 to 16", "surface_layers");
+        r.surface_layers = uint32_t(layers);
+    }
     render.rejectUnknownKeys();
     return r;
+}
+
+std::vector<SliceSpec> readSlices(ObjectReader& root) {
+    std::vector<SliceSpec> slices;
+    for (ObjectReader slice : root.objects("slices")) {
+        SliceSpec spec;
+        const auto origin = slice.numbers<3>("origin");
+        const auto normal = slice.numbers<3>("normal");
+        spec.origin = {origin[0], origin[1], origin[2]};
+        spec.normal = {normal[0], normal[1], normal[2]};
+        if (glm::dot(spec.normal, spec.normal) == 0.0) slice.fail("must not be zero", "normal");
+        if (slice.has("opacity")) {
+            spec.opacity = float(slice.number("opacity"));
+            if (!(spec.opacity > 0.0f && spec.opacity <= 1.0f)) slice.fail("must lie in (0, 1]", "opacity");
+        }
+        slice.rejectUnknownKeys();
+        slices.push_back(spec);
+    }
+    return slices;
 }
 
 }  // namespace
@@ -288,6 +313,7 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
     if (root.has("render")) scene.render = readRender(root.child("render"));
     if (root.has("doi")) scene.doi = readDoi(root.child("doi"));
     if (root.has("lines")) scene.lines = readLinePlot(root.child("lines"));
+    if (root.has("slices")) scene.slices = readSlices(root);
     root.rejectUnknownKeys();
     return scene;
 }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -64,6 +65,16 @@ struct RenderSettings {
     uint32_t depth_layers = 4;
     // Meshes: the most cells a kD-tree brick owns (thesis §2.3.1.1: 64K keeps indices small).
     uint32_t max_cells_per_brick = 65536;
+    // Semi-transparent surfaces (slices): how many are peeled per pixel, front to back.
+    uint32_t surface_layers = 4;
+};
+
+// A slice plane through the mesh (thesis §3.2, §4.2.1): the exact section of its cells,
+// coloured by the scene's field through the transfer function and composited with the volume.
+struct SliceSpec {
+    glm::dvec3 origin{0.0};
+    glm::dvec3 normal{0.0, 0.0, 1.0};
+    float opacity = 1.0f;
 };
 
 struct Scene {
@@ -76,6 +87,7 @@ struct Scene {
     bool transferRangeGiven = false;  // false: the field's range
     RenderSettings render;
     doi::FeatureSet doi;  // empty: every item of full interest
+    std::vector<SliceSpec> slices;
     std::optional<LinePlotSpec> lines;  // a line plot of the data instead of a volume
 };
 

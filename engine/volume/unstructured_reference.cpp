@@ -51,29 +51,16 @@ void checkExitDepths(std::span<const uint32_t> exitDepth, uint32_t width, uint32
     }
 }
 
-UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::BrickedMesh& bricked,
-                                                        const std::vector<BrickValues>& brickValues,
-                                                        const MarchFrame& frame, std::span<const glm::vec4> table,
-                                                        const UnstructuredSampling& sampling, uint32_t maxLayers,
-                                                        unsigned threads) {
-    return renderUnstructuredReference(bricked, brickValues, frame, table,
-                                       std::vector<UnstructuredSampling>(bricked.bricks.size(), sampling), maxLayers,
-                                       threads);
-}
+namespace {
 
-UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::BrickedMesh& bricked,
-                                                        const std::vector<BrickValues>& brickValues,
-                                                        const MarchFrame& frame, std::span<const glm::vec4> table,
-                                                        const std::vector<UnstructuredSampling>& sampling,
-                                                        uint32_t maxLayers, unsigned threads) {
-    if (brickValues.size() != bricked.bricks.size() || sampling.size() != bricked.bricks.size())
-        throw std::invalid_argument("renderUnstructuredReference needs one value array and sampling per brick (" +
-                                    std::to_string(bricked.bricks.size()) + "), got " +
-                                    std::to_string(brickValues.size()) + " and " + std::to_string(sampling.size()));
+// Every brick front to back, each ray limited to its interval (empty: the whole ray).
+void renderBricks(const mesh::bricks::BrickedMesh& bricked, const std::vector<BrickValues>& brickValues,
+                  const MarchFrame& frame, std::span<const glm::vec4> table,
+                  const std::vector<UnstructuredSampling>& sampling, uint32_t maxLayers, unsigned threads,
+                  std::span<const glm::vec2> intervals, UnstructuredReferenceResult& result) {
     const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
     const size_t pixels = size_t(width) * height;
     const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
-    UnstructuredReferenceResult result{AccumulationImage(width, height), {}, 0};
     std::vector<float> tMin(pixels);
     std::vector<uint32_t> entryDepth(pixels), exitDepth;
     for (uint32_t b : brickOrder(bricked.tree, frame.camera)) {
@@ -94,7 +81,8 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
         for (uint32_t layer = 0; layer < maxLayers; ++layer) {
             const RaySetupLayer setup = referenceRaySetup(brick, frame.camera, width, height, tMin);
             for (size_t i = 0; i < pixels; ++i) entryDepth[i] = std::bit_cast<uint32_t>(setup.entryT[i]);
-            traverseLayer(frame, table, view, setup.entryFace, entryDepth, result.accumulation, exitDepth, threads);
+            traverseLayer(frame, table, view, setup.entryFace, entryDepth, result.accumulation, exitDepth, threads,
+                          intervals);
             ++result.layers;
             checkExitDepths(exitDepth, width, b, layer);
             bool more = false;
@@ -105,6 +93,40 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
             }
             if (!more) break;
         }
+    }
+}
+
+}  // namespace
+
+UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::BrickedMesh& bricked,
+                                                        const std::vector<BrickValues>& brickValues,
+                                                        const MarchFrame& frame, std::span<const glm::vec4> table,
+                                                        const UnstructuredSampling& sampling, uint32_t maxLayers,
+                                                        unsigned threads) {
+    return renderUnstructuredReference(bricked, brickValues, frame, table,
+                                       std::vector<UnstructuredSampling>(bricked.bricks.size(), sampling), maxLayers,
+                                       threads);
+}
+
+UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::BrickedMesh& bricked,
+                                                        const std::vector<BrickValues>& brickValues,
+                                                        const MarchFrame& frame, std::span<const glm::vec4> table,
+                                                        const std::vector<UnstructuredSampling>& sampling,
+                                                        uint32_t maxLayers, unsigned threads,
+                                                        std::span<const SurfaceLayer> surfaces) {
+    if (brickValues.size() != bricked.bricks.size() || sampling.size() != bricked.bricks.size())
+        throw std::invalid_argument("renderUnstructuredReference needs one value array and sampling per brick (" +
+                                    std::to_string(bricked.bricks.size()) + "), got " +
+                                    std::to_string(brickValues.size()) + " and " + std::to_string(sampling.size()));
+    const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
+    const size_t pixels = size_t(width) * height;
+    UnstructuredReferenceResult result{AccumulationImage(width, height), {}, 0};
+    // The volume in front of each surface layer, that layer, and the volume behind the last.
+    for (size_t segment = 0; segment <= surfaces.size(); ++segment) {
+        const std::vector<glm::vec2> intervals =
+            surfaces.empty() ? std::vector<glm::vec2>{} : rayIntervals(surfaces, segment, pixels);
+        renderBricks(bricked, brickValues, frame, table, sampling, maxLayers, threads, intervals, result);
+        if (segment < surfaces.size()) compositeSurfaceLayer(result.accumulation, surfaces[segment]);
     }
     result.image = finishImage(frame, table, result.accumulation);
     return result;

@@ -15,6 +15,7 @@
 #include "mesh/fields.h"
 #include "volume/march_params.h"
 #include "volume/reference_marcher.h"
+#include "volume/surface_layers.h"
 #include "volume/unstructured_mean_value.h"
 #include "volume/unstructured_params.h"
 
@@ -58,11 +59,13 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
                                                         const MarchFrame& frame, std::span<const glm::vec4> table,
                                                         const UnstructuredSampling& sampling, uint32_t maxLayers,
                                                         unsigned threads = 1);
-// The same with a sampling per brick (projectedCellPixels <= 1: Constant with cell values).
+// The same with a sampling per brick (projectedCellPixels <= 1: Constant with cell values),
+// and surface layers (surface_layers.h) composited in visibility order.
 UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::BrickedMesh& bricked,
                                                         const std::vector<BrickValues>& brickValues,
                                                         const MarchFrame& frame, std::span<const glm::vec4> table,
                                                         const std::vector<UnstructuredSampling>& sampling,
-                                                        uint32_t maxLayers, unsigned threads = 1);
+                                                        uint32_t maxLayers, unsigned threads = 1,
+                                                        std::span<const SurfaceLayer> surfaces = {});
 
 }  // namespace facetray::volume

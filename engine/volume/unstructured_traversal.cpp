@@ -213,7 +213,7 @@ CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray
 
 LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
                            const scene::Ray& ray, uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation,
-                           std::vector<CellSegment>* segments) {
+                           glm::vec2 interval, std::vector<CellSegment>* segments) {
     LayerRayResult result{accumulation, kNoFurtherLayer};
     if (entryFace == kNoFace) return result;
     const float tEntry = std::bit_cast<float>(entryDepth);
@@ -223,7 +223,10 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
     box.bounds_min = p.box_min;
     box.bounds_max = p.box_max;
     float tb0, tb1;
-    if (!intersectBrick(ray, box, tb0, tb1) || tEntry >= tb1) return result;
+    if (!intersectBrick(ray, box, tb0, tb1)) return result;
+    tb0 = std::max(tb0, interval.x);
+    tb1 = std::min(tb1, interval.y);
+    if (tEntry >= tb1) return result;
 
     const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
     Compositing state{glm::vec3(accumulation), 1.0f - accumulation.a, accumulation.r, false};
@@ -310,19 +313,22 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
 
 void traverseLayer(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
                    std::span<const uint32_t> entryFace, std::span<const uint32_t> entryDepth, AccumulationImage& image,
-                   std::vector<uint32_t>& exitDepth, unsigned threads) {
+                   std::vector<uint32_t>& exitDepth, unsigned threads, std::span<const glm::vec2> intervals) {
     const size_t pixels = size_t(image.width) * image.height;
     if (image.width != frame.mode_table_size.z || image.height != frame.mode_table_size.w)
         throw std::invalid_argument("accumulation image size differs from the march frame's");
     if (entryFace.size() != pixels || entryDepth.size() != pixels)
         throw std::invalid_argument("ray-setup images differ in size from the accumulation image");
+    if (!intervals.empty() && intervals.size() != pixels)
+        throw std::invalid_argument("the ray interval image differs in size from the accumulation image");
     exitDepth.assign(pixels, kNoFurtherLayer);
     auto rows = [&](uint32_t firstRow, uint32_t stride) {
         for (uint32_t y = firstRow; y < image.height; y += stride)
             for (uint32_t x = 0; x < image.width; ++x) {
                 const size_t i = size_t(y) * image.width + x;
                 const scene::Ray ray = scene::packedCameraRay(frame.camera, x, y);
-                const LayerRayResult r = traverseRay(frame, table, brick, ray, entryFace[i], entryDepth[i], image.at(x, y));
+                const LayerRayResult r = traverseRay(frame, table, brick, ray, entryFace[i], entryDepth[i], image.at(x, y),
+                                                         intervals.empty() ? kWholeRay : intervals[i]);
                 image.at(x, y) = r.accumulation;
                 exitDepth[i] = r.exitDepth;
             }

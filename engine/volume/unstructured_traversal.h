@@ -45,6 +45,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -112,16 +113,21 @@ inline uint32_t faceReference(uint32_t address, bool cellInFront) {
     return address | (cellInFront ? (1u << 30) : 0u);
 }
 
+inline constexpr glm::vec2 kWholeRay{0.0f, std::numeric_limits<float>::infinity()};
+
 // One ray through one depth layer of one brick, continuing from `accumulation`. entryDepth
-// is floatBitsToUint(t_entry). When `segments` is given, every cell segment is appended.
+// is floatBitsToUint(t_entry). Samples and boundary only inside `interval` (near, far): the
+// volume between two surface layers (surface_layers.h). When `segments` is given, every cell
+// segment is appended.
 LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
                            const scene::Ray& ray, uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation,
-                           std::vector<CellSegment>* segments = nullptr);
+                           glm::vec2 interval = kWholeRay, std::vector<CellSegment>* segments = nullptr);
 
 // Every pixel of one depth layer: entry images in, accumulation updated, exit depths out
-// (row-major like the images). Rows are split over `threads`; the result does not depend on it.
+// (row-major like the images), each ray limited to its interval (empty: the whole ray). Rows
+// are split over `threads`; the result does not depend on it.
 void traverseLayer(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
                    std::span<const uint32_t> entryFace, std::span<const uint32_t> entryDepth, AccumulationImage& image,
-                   std::vector<uint32_t>& exitDepth, unsigned threads = 1);
+                   std::vector<uint32_t>& exitDepth, unsigned threads = 1, std::span<const glm::vec2> intervals = {});
 
 }  // namespace facetray::volume

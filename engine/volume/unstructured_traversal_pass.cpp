@@ -96,14 +96,14 @@ UnstructuredPipelines::UnstructuredPipelines(gpu::Context& context)
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
-                           gpu::BindingType::StorageImage},
+                           gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
                           sizeof(UnstructuredBrickParams)}) {}
 
 TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPipelines& pipelines,
                                          const VolumeFrameResources& frame, const UnstructuredVolume& volume,
                                          uint32_t brick, ResourceHandle entryFace, ResourceHandle entryDepth,
-                                         ResourceHandle accumulation, uint32_t width, uint32_t height,
-                                         const PixelRect& rect) {
+                                         ResourceHandle accumulation, ResourceHandle rayInterval, uint32_t width,
+                                         uint32_t height, const PixelRect& rect) {
     TraversalImages out{accumulation, graph.createImage("exit_depth", {width, height, VK_FORMAT_R32_UINT})};
     UnstructuredBrickParams params = volume.params(brick);
     params.pixel_rect = glm::ivec4(rect.x0, rect.y0, rect.x1, rect.y1);
@@ -112,14 +112,16 @@ TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPi
         [&](PassBuilder& b) {
             b.read(entryFace);
             b.read(entryDepth);
+            b.read(rayInterval);
             out.accumulation = b.modify(accumulation);
             out.exitDepth = b.write(out.exitDepth);
         },
-        [&pipelines, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth, params,
-         rect](PassContext& ctx) {
-            gpu::BoundResource resources[] = {frame.frameBuffer(),  volume.words(brick),   volume.vertices(brick),
-                                              volume.values(brick), frame.tableBuffer(),   ctx.image(entryFace),
-                                              ctx.image(entryDepth), ctx.image(acc),       ctx.image(exit)};
+        [&pipelines, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth,
+         rayInterval, params, rect](PassContext& ctx) {
+            gpu::BoundResource resources[] = {frame.frameBuffer(),   volume.words(brick), volume.vertices(brick),
+                                              volume.values(brick),  frame.tableBuffer(), ctx.image(entryFace),
+                                              ctx.image(entryDepth), ctx.image(acc),      ctx.image(exit),
+                                              ctx.image(rayInterval)};
             pipelines.traverse().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(rect.width(), 8),
                                           gpu::groupCount(rect.height(), 8));
         });

@@ -8,7 +8,7 @@
 //   RaySetupImages entry = addRaySetup(graph, setupPipelines, volume.raySetupBrick(b), view, previousExit);
 //   TraversalImages out = addUnstructuredTraversal(graph, pipelines, frameResources, volume, b,
 //                                                  entry.entryFace, entry.entryDepth, accumulation,
-//                                                  width, height, rect);
+//                                                  rayInterval, width, height, rect);
 //   accumulation = out.accumulation; previousExit = out.exitDepth;
 // between addClearAccumulation and addFinishComposite (structured_march_pass.h).
 #pragma once
@@ -77,7 +77,8 @@ struct TraversalImages {
     graph::ResourceHandle exitDepth;     // r32ui, for the next layer's ray setup
 };
 
-// Adds "tsfsl_traverse" for one brick and depth layer: reads the ray-setup images, modifies
+// Adds "tsfsl_traverse" for one brick and depth layer: reads the ray-setup images and the
+// rg32f ray interval (surface_pass.h: addRayInterval, addClearRayInterval), modifies
 // the accumulation image and writes a new exit_depth image (a transient of the graph), for
 // the pixels of `rect` only (the brick's projectedBoxRect, the one its ray setup used; pixels
 // outside it keep their accumulation and have no exit depth). exit_depth may hold
@@ -86,6 +87,7 @@ TraversalImages addUnstructuredTraversal(graph::FrameGraph& graph, const Unstruc
                                          const VolumeFrameResources& frame, const UnstructuredVolume& volume,
                                          uint32_t brick, graph::ResourceHandle entryFace,
                                          graph::ResourceHandle entryDepth, graph::ResourceHandle accumulation,
-                                         uint32_t width, uint32_t height, const PixelRect& rect);
+                                         graph::ResourceHandle rayInterval, uint32_t width, uint32_t height,
+                                         const PixelRect& rect);
 
 }  // namespace facetray::volume

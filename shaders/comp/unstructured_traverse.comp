@@ -17,6 +17,7 @@
 //   binding 6  storage image   r32ui entry_depth    (readonly)
 //   binding 7  storage image   rgba32f accumulation (read and written)
 //   binding 8  storage image   r32ui exit_depth     (written for every pixel)
+//   binding 9  storage image   rg32f ray_interval   (readonly) (near, far): samples only there
 //   push constants             UnstructuredBrickParams (std430, 64 bytes)
 // Local size 8x8x1; dispatch ceil(rect width / 8) x ceil(rect height / 8) x 1 over pixel_rect:
 // exit_depth outside it is left unwritten (the next layer and the check read only the rect).
@@ -36,6 +37,7 @@ layout(set = 0, binding = 5, r32ui) uniform readonly uimage2D entry_face_image;
 layout(set = 0, binding = 6, r32ui) uniform readonly uimage2D entry_depth_image;
 layout(set = 0, binding = 7, rgba32f) uniform image2D accumulation_image;
 layout(set = 0, binding = 8, r32ui) uniform writeonly uimage2D exit_depth_image;
+layout(set = 0, binding = 9, rg32f) uniform readonly image2D ray_interval_image;
 
 layout(push_constant, std430) uniform UnstructuredBrickParams {
     vec4 box_min;      // xyz: brick box; w: adaptive threshold
@@ -218,7 +220,12 @@ void main() {
     if (isnan(tEntry) || isinf(tEntry)) return;
     const Ray ray = cameraRay(frame.camera, pixel);
     float tb0, tb1;
-    if (!intersectBox(ray, tb0, tb1) || tEntry >= tb1) return;
+    if (!intersectBox(ray, tb0, tb1)) return;
+    // Only the part of the ray before the next surface layer and behind the last one.
+    const vec2 interval = imageLoad(ray_interval_image, texel).xy;
+    tb0 = max(tb0, interval.x);
+    tb1 = min(tb1, interval.y);
+    if (tEntry >= tb1) return;
 
     const vec4 accumulation = imageLoad(accumulation_image, texel);
     const bool mip = frame.mode_table_size.x == MARCH_MODE_MAXIMUM_INTENSITY;

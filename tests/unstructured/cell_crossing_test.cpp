@@ -34,7 +34,7 @@ Traced trace(const mesh::bricks::Brick& brick, const scene::Ray& ray,
     Traced traced;
     traced.result = volume::traverseRay(setup.frame, setup.table,
                                         {brick.tsfsl.words, brick.tsfsl.vertices, values, params}, ray, entry.face,
-                                        entry.depth, glm::vec4(0.0f), &traced.segments);
+                                        entry.depth, glm::vec4(0.0f), volume::kWholeRay, &traced.segments);
     return traced;
 }
 

@@ -68,7 +68,7 @@ TEST(ReferenceTraversal, SegmentsAddUpToTheChordOfTheBoxShapedDomain) {
                         std::vector<volume::CellSegment> segments;
                         const volume::LayerRayResult r = volume::traverseRay(
                             setup.frame, setup.table, view, ray, layer.entryFace[i],
-                            std::bit_cast<uint32_t>(layer.entryT[i]), glm::vec4(0.0f), &segments);
+                            std::bit_cast<uint32_t>(layer.entryT[i]), glm::vec4(0.0f), volume::kWholeRay, &segments);
                         ASSERT_FALSE(volume::isTraversalFailure(r.exitDepth))
                             << m.name << " pixel " << i << " layer " << layers;
                         if (layer.entryFace[i] != volume::kNoFace) ++entered;

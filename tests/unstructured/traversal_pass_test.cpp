@@ -18,6 +18,7 @@
 #include "support/image_compare.h"
 #include "unstructured/unstructured_support.h"
 #include "volume/ray_setup_pass.h"
+#include "volume/surface_pass.h"
 #include "volume/structured_march_pass.h"
 #include "volume/unstructured_reference.h"
 #include "volume/unstructured_traversal_pass.h"
@@ -72,14 +73,15 @@ protected:
         graph::FrameGraph graph;
         graph::ResourceHandle accumulation =
             volume::addClearAccumulation(graph, graph.createImage("accumulation", {kSize, kSize, VK_FORMAT_R32G32B32A32_SFLOAT}));
+        const graph::ResourceHandle interval = volume::addClearRayInterval(graph, kSize, kSize);
         for (uint32_t b : volume::brickOrder(s.bricked->tree, setup.frame.camera)) {
             graph::ResourceHandle previousExit;
             for (uint32_t layer = 0; layer < kMaxLayers; ++layer) {
                 const volume::RaySetupImages entry = volume::addRaySetup(
                     graph, *setup_, device.raySetupBrick(b), {setup.frame.camera, kSize, kSize, std::nullopt}, previousExit);
                 const volume::TraversalImages out = volume::addUnstructuredTraversal(
-                    graph, *traverse_, frame, device, b, entry.entryFace, entry.entryDepth, accumulation, kSize, kSize,
-                    volume::wholeImage(kSize, kSize));
+                    graph, *traverse_, frame, device, b, entry.entryFace, entry.entryDepth, accumulation, interval, kSize,
+                    kSize, volume::wholeImage(kSize, kSize));
                 accumulation = out.accumulation;
                 previousExit = out.exitDepth;
                 graph.markOutput(out.exitDepth);
