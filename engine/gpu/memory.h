@@ -52,6 +52,18 @@ private:
     bool hostVisible_ = false;
 };
 
+// A storage buffer holding `values` (at least one element: empty buffers cannot be bound).
+template <typename T>
+Buffer deviceArray(Context& context, std::span<const T> values) {
+    Buffer buffer(context, (values.empty() ? 1 : values.size()) * sizeof(T));
+    if (!values.empty()) buffer.upload(values);
+    return buffer;
+}
+template <typename T>
+Buffer deviceArray(Context& context, const std::vector<T>& values) {
+    return deviceArray(context, std::span<const T>(values));
+}
+
 // A 2D storage image, always in VK_IMAGE_LAYOUT_GENERAL (compute reads and writes it).
 class Image {
 public:

@@ -5,6 +5,13 @@
 
 namespace facetray::job {
 
+void copyPixels(const std::vector<glm::vec4>& pixels, uint32_t width, uint32_t height, io::RgbaImage& image) {
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(pixels.size() * 4);
+    std::memcpy(image.pixels.data(), pixels.data(), image.pixels.size() * sizeof(float));
+}
+
 FrameReport runFrameGraph(graph::FrameGraph& graph, gpu::Context& context, graph::ResourcePool& pool,
                           const gpu::Image& color, bool dumpImages, io::RgbaImage& image) {
     FrameReport report;

@@ -10,6 +10,7 @@
 #include "job/progress.h"
 #include "job/scene_doi.h"
 #include "job/scene_surfaces.h"
+#include "job/splat_renderer.h"
 #include "job/structured_renderer.h"
 #include "job/unstructured_renderer.h"
 #include "mesh/point_interpolation.h"
@@ -144,6 +145,8 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
             throw std::runtime_error(scene.data.path + ": a doi tree needs a mesh; regular volumes render without one yet");
         if (!scene.slices.empty())
             throw std::runtime_error(scene.data.path + ": slices cut the cells of a mesh, and a regular volume has none");
+        if (scene.render.method == scene::RenderMethod::Splats)
+            throw std::runtime_error(scene.data.path + ": the splat overview draws the cells of a mesh, and a regular volume has none");
         volume::ScalarGrid grid = [&] {
             ProgressStep step("loading volume " + scene.data.path);
             return loadVolume(scene.data.path);
@@ -167,6 +170,10 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
     const mesh::Bounds bounds = mesh::meshBounds(mesh);
     fitSceneToData(scene, glm::vec3(bounds.lo), glm::vec3(bounds.hi),
                    finiteRange(field.cell ? field.cell->values : field.point->values));
+    if (scene.render.method == scene::RenderMethod::Splats) {
+        ProgressStep step("sorting " + std::to_string(mesh.cellCount) + " cell splats for the camera");
+        return std::make_unique<SplatRenderer>(context, scene, mesh, field);
+    }
     volume::SurfaceMesh surfaces;
     if (!scene.slices.empty()) {
         ProgressStep slicing("cutting " + std::to_string(scene.slices.size()) + " slice plane(s)");

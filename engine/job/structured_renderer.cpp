@@ -1,7 +1,6 @@
 #include "job/structured_renderer.h"
 
 #include <algorithm>
-#include <cstring>
 
 #include "gpu/context.h"
 #include "job/frame_runner.h"
@@ -47,11 +46,7 @@ void StructuredRenderer::renderReference(io::RgbaImage& image, unsigned threads)
         const volume::GridBrick& brick = volume_.bricks()[b];
         volume::marchBrick(frame_, brick.params, volume::brickVoxels(grid_, brick), table_, accumulation, threads);
     }
-    const std::vector<glm::vec4> pixels = volume::finishImage(frame_, table_, accumulation);
-    image.width = width_;
-    image.height = height_;
-    image.pixels.resize(pixels.size() * 4);
-    std::memcpy(image.pixels.data(), pixels.data(), image.pixels.size() * sizeof(float));
+    copyPixels(volume::finishImage(frame_, table_, accumulation), width_, height_, image);
 }
 
 MemoryReport StructuredRenderer::memory() const {

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <algorithm>
-#include <cstring>
 
 #include "gpu/context.h"
 #include "job/frame_runner.h"
@@ -169,10 +168,7 @@ void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned thread
         volume::renderSurfaceLayersReference(surfaces_, frame_, table_, surfaceLayerCount());
     const auto result = volume::renderUnstructuredReference(bricked_, brickValues_, frame_, table_, sampling_,
                                                             maxLayers_, threads, layers);
-    image.width = width_;
-    image.height = height_;
-    image.pixels.resize(result.image.size() * 4);
-    std::memcpy(image.pixels.data(), result.image.data(), image.pixels.size() * sizeof(float));
+    copyPixels(result.image, width_, height_, image);
 }
 
 MemoryReport UnstructuredRenderer::memory() const {

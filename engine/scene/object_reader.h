@@ -5,7 +5,9 @@
 #include <array>
 #include <cmath>
 #include <set>
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -87,6 +89,18 @@ public:
     glm::vec3 vec3(const char* key) {
         auto a = numbers<3>(key);
         return glm::vec3(float(a[0]), float(a[1]), float(a[2]));
+    }
+
+    // A string naming one of `options`; anything else is an error listing them.
+    template <typename E>
+    E choice(const char* key, std::initializer_list<std::pair<const char*, E>> options) {
+        const std::string value = string(key);
+        std::string names;
+        for (const auto& [name, option] : options) {
+            if (value == name) return option;
+            names += std::string(names.empty() ? "" : ", ") + name;
+        }
+        fail("must be one of " + names, key);
     }
 
     // Rows of numbers, each `width` long (transfer function control points).

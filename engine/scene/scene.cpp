@@ -46,15 +46,9 @@ Camera readCamera(ObjectReader camera) {
     if (camera.has("focal_point")) c.focal_point = camera.vec3("focal_point");
     if (camera.has("up")) c.view_up = camera.vec3("up");
     if (camera.has("fov_deg")) c.view_angle_deg = float(camera.number("fov_deg"));
-    if (camera.has("projection")) {
-        std::string p = camera.string("projection");
-        if (p == "perspective")
-            c.projection = Projection::Perspective;
-        else if (p == "orthographic")
-            c.projection = Projection::Orthographic;
-        else
-            camera.fail("must be \"perspective\" or \"orthographic\"", "projection");
-    }
+    if (camera.has("projection"))
+        c.projection = camera.choice<Projection>(
+            "projection", {{"perspective", Projection::Perspective}, {"orthographic", Projection::Orthographic}});
     if (camera.has("parallel_scale")) c.parallel_scale = float(camera.number("parallel_scale"));
     camera.rejectUnknownKeys();
     try {
@@ -111,19 +105,11 @@ float unitNumber(ObjectReader& object, const char* key) {
 
 BoundarySettings readBoundary(ObjectReader boundary) {
     BoundarySettings b;
-    if (boundary.has("style")) {
-        const std::string s = boundary.string("style");
-        if (s == "none")
-            b.style = BoundaryStyle::None;
-        else if (s == "silhouette")
-            b.style = BoundaryStyle::Silhouette;
-        else if (s == "shaded")
-            b.style = BoundaryStyle::Shaded;
-        else if (s == "shaded_back_silhouette_front")
-            b.style = BoundaryStyle::ShadedBackSilhouetteFront;
-        else
-            boundary.fail("must be one of none, silhouette, shaded, shaded_back_silhouette_front", "style");
-    }
+    if (boundary.has("style"))
+        b.style = boundary.choice<BoundaryStyle>("style", {{"none", BoundaryStyle::None},
+                                                           {"silhouette", BoundaryStyle::Silhouette},
+                                                           {"shaded", BoundaryStyle::Shaded},
+                                                           {"shaded_back_silhouette_front", BoundaryStyle::ShadedBackSilhouetteFront}});
     if (boundary.has("color")) {
         b.color = boundary.vec3("color");
         if (glm::any(glm::lessThan(b.color, glm::vec3(0.0f))) || glm::any(glm::greaterThan(b.color, glm::vec3(1.0f))))
@@ -186,6 +172,22 @@ doi::FeatureSet readDoi(ObjectReader d) {
     return set;
 }
 
+SplatSettings readSplats(ObjectReader splats) {
+    SplatSettings s;
+    if (splats.has("radius_scale")) {
+        s.radius_scale = float(splats.number("radius_scale"));
+        if (!(s.radius_scale > 0.0f && s.radius_scale <= 10.0f)) splats.fail("must lie in (0, 10]", "radius_scale");
+    }
+    if (splats.has("context_color")) {
+        s.context_color = splats.vec3("context_color");
+        if (glm::any(glm::lessThan(s.context_color, glm::vec3(0.0f))) || glm::any(glm::greaterThan(s.context_color, glm::vec3(1.0f))))
+            splats.fail("must have components in [0, 1]", "context_color");
+    }
+    if (splats.has("context_opacity")) s.context_opacity = unitNumber(splats, "context_opacity");
+    splats.rejectUnknownKeys();
+    return s;
+}
+
 RenderSettings readRender(ObjectReader render) {
     RenderSettings r;
     if (render.has("size")) {
@@ -196,30 +198,18 @@ RenderSettings readRender(ObjectReader render) {
         r.height = uint32_t(s[1]);
     }
     if (render.has("background")) r.background = render.vec3("background");
-    if (render.has("sampling")) {
-        std::string s = render.string("sampling");
-        if (s == "constant")
-            r.sampling = Sampling::Constant;
-        else if (s == "linear")
-            r.sampling = Sampling::Linear;
-        else if (s == "mean_value")
-            r.sampling = Sampling::MeanValue;
-        else if (s == "adaptive")
-            r.sampling = Sampling::Adaptive;
-        else
-            render.fail("must be one of constant, linear, mean_value, adaptive", "sampling");
-    }
-    if (render.has("mode")) {
-        std::string m = render.string("mode");
-        if (m == "emission_absorption")
-            r.mode = CompositeMode::EmissionAbsorption;
-        else if (m == "iso_surface")
-            r.mode = CompositeMode::IsoSurface;
-        else if (m == "mip")
-            r.mode = CompositeMode::MaximumIntensity;
-        else
-            render.fail("must be one of emission_absorption, iso_surface, mip", "mode");
-    }
+    if (render.has("sampling"))
+        r.sampling = render.choice<Sampling>("sampling", {{"constant", Sampling::Constant},
+                                                          {"linear", Sampling::Linear},
+                                                          {"mean_value", Sampling::MeanValue},
+                                                          {"adaptive", Sampling::Adaptive}});
+    if (render.has("mode"))
+        r.mode = render.choice<CompositeMode>("mode", {{"emission_absorption", CompositeMode::EmissionAbsorption},
+                                                       {"iso_surface", CompositeMode::IsoSurface},
+                                                       {"mip", CompositeMode::MaximumIntensity}});
+    if (render.has("method"))
+        r.method = render.choice<RenderMethod>("method", {{"ray_cast", RenderMethod::RayCast}, {"splats", RenderMethod::Splats}});
+    if (render.has("splats")) r.splats = readSplats(render.child("splats"));
     if (render.has("focus_opacity")) r.focus_opacity = unitNumber(render, "focus_opacity");
     if (render.has("context_luminance")) r.context_luminance = unitNumber(render, "context_luminance");
     if (render.has("boundary")) {

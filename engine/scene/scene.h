@@ -40,6 +40,16 @@ struct BoundarySettings {
     float exponent = 4.0f;  // p of the silhouette term
 };
 
+// How a mesh is drawn: ray cast through its cells (thesis §2.4), or the splat overview of
+// §4.2.2.2 (every cell a Gaussian splat) for browsing time steps quickly.
+enum class RenderMethod { RayCast, Splats };
+
+struct SplatSettings {
+    float radius_scale = 1.0f;       // times the radius of a ball of the cell's volume
+    glm::vec3 context_color{0.6f};   // cells of DOI 0: grey ...
+    float context_opacity = 0.02f;   // ... and faint
+};
+
 struct DataSpec {
     // A file or directory (resolved against the scene file's folder), or "gen:NAME?...".
     std::string path;
@@ -52,6 +62,8 @@ struct RenderSettings {
     uint32_t width = 512;
     uint32_t height = 512;
     glm::vec3 background{0.0f};
+    RenderMethod method = RenderMethod::RayCast;
+    SplatSettings splats;
     Sampling sampling = Sampling::Linear;
     CompositeMode mode = CompositeMode::EmissionAbsorption;
     float focus_opacity = 1.0f;      // f_alpha, scales the transfer function's opacity

@@ -13,13 +13,6 @@ namespace {
 
 constexpr uint32_t kPickMode = 1u, kHasPrevious = 2u;
 
-template <typename T>
-gpu::Buffer deviceArray(gpu::Context& context, const std::vector<T>& values) {
-    gpu::Buffer buffer(context, std::max<VkDeviceSize>(values.size(), 1) * sizeof(T));
-    if (!values.empty()) buffer.upload(values.data(), values.size() * sizeof(T));
-    return buffer;
-}
-
 struct RasterParams {
     scene::PackedCamera camera;
     glm::uvec4 sizes;
@@ -68,9 +61,9 @@ SurfacePipelines::SurfacePipelines(gpu::Context& context)
 
 DeviceSurfaces::DeviceSurfaces(gpu::Context& context, const SurfaceMesh& surfaces)
     : triangles_(uint32_t(surfaces.triangleCount())),
-      vertices_(deviceArray(context, surfaces.vertices)),
-      materialOf_(deviceArray(context, surfaces.materialOf)),
-      materials_(deviceArray(context, surfaces.materials)) {}
+      vertices_(gpu::deviceArray(context, surfaces.vertices)),
+      materialOf_(gpu::deviceArray(context, surfaces.materialOf)),
+      materials_(gpu::deviceArray(context, surfaces.materials)) {}
 
 SurfaceLayerImages addSurfaceLayer(FrameGraph& graph, const SurfacePipelines& pipelines, const VolumeFrameResources& frame,
                                    const DeviceSurfaces& surfaces, const scene::PackedCamera& camera, uint32_t width,
