@@ -143,8 +143,9 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
             throw std::runtime_error(scene.data.path + ": render.boundary draws a mesh boundary, and a regular volume has none");
         if (!scene.doi.empty())
             throw std::runtime_error(scene.data.path + ": a doi tree needs a mesh; regular volumes render without one yet");
-        if (!scene.slices.empty())
-            throw std::runtime_error(scene.data.path + ": slices cut the cells of a mesh, and a regular volume has none");
+        if (!scene.slices.empty() || !scene.context.empty())
+            throw std::runtime_error(scene.data.path + ": slices and context geometry are composited with meshes; "
+                                     "regular volumes take neither yet");
         if (scene.render.method == scene::RenderMethod::Splats)
             throw std::runtime_error(scene.data.path + ": the splat overview draws the cells of a mesh, and a regular volume has none");
         volume::ScalarGrid grid = [&] {
@@ -175,8 +176,8 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
         return std::make_unique<SplatRenderer>(context, scene, mesh, field);
     }
     volume::SurfaceMesh surfaces;
-    if (!scene.slices.empty()) {
-        ProgressStep slicing("cutting " + std::to_string(scene.slices.size()) + " slice plane(s)");
+    if (!scene.slices.empty() || !scene.context.empty()) {
+        ProgressStep slicing("cutting slice planes, reading context geometry");
         surfaces = sceneSurfaces(mesh, scene, field);
     }
     ProgressStep step("building bricks and TSFSL, uploading (" + std::to_string(mesh.cellCount) + " cells)");

@@ -1,5 +1,5 @@
 // The surfaces a scene adds to the volume of a mesh: its slice planes, cut exactly through
-// the cells (mesh/slice.h) and coloured by the scene's field.
+// the cells (mesh/slice.h) and coloured by the scene's field, and its glTF context geometry.
 #pragma once
 
 #include "job/unstructured_renderer.h"

@@ -76,8 +76,8 @@ SplatRenderer::SplatRenderer(gpu::Context& context, const scene::Scene& scene, c
     if (scene.render.mode != scene::CompositeMode::EmissionAbsorption)
         throw std::runtime_error(scene.data.path + ": the splat overview blends emission and absorption; "
                                  "render.mode must be emission_absorption");
-    if (scene.render.boundary.style != scene::BoundaryStyle::None || !scene.slices.empty())
-        throw std::runtime_error(scene.data.path + ": the splat overview draws cells only (no boundary, no slices)");
+    if (scene.render.boundary.style != scene::BoundaryStyle::None || !scene.slices.empty() || !scene.context.empty())
+        throw std::runtime_error(scene.data.path + ": the splat overview draws cells only (no boundary, slices or context geometry)");
     frameResources_.update(frame_, table_);
 }
 

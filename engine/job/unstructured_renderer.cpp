@@ -95,7 +95,7 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * maxLayers_ * sizeof(uint32_t)),
       pool_(context) {
     if (!surfaces_.empty() && scene.render.mode == scene::CompositeMode::MaximumIntensity)
-        throw std::runtime_error(scene.data.path + ": slices need render.mode emission_absorption or iso_surface; "
+        throw std::runtime_error(scene.data.path + ": slices and context geometry need render.mode emission_absorption or iso_surface; "
                                  "maximum intensity has no visibility order to place them in");
     frameResources_.update(frame_, table_);
 }

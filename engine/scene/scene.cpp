@@ -267,6 +267,31 @@ std::vector<SliceSpec> readSlices(ObjectReader& root) {
     return slices;
 }
 
+std::vector<ContextGeometry> readContext(ObjectReader& root, const std::filesystem::path& origin) {
+    std::vector<ContextGeometry> context;
+    for (ObjectReader entry : root.objects("context")) {
+        ContextGeometry geometry;
+        if (!entry.has("path")) entry.fail("must name a glTF file in 'path'");
+        geometry.path = entry.string("path");
+        if (geometry.path.is_relative() && origin.has_parent_path()) geometry.path = origin.parent_path() / geometry.path;
+        const std::string extension = geometry.path.extension().string();
+        if (extension != ".gltf" && extension != ".glb") entry.fail("must name a .gltf or .glb file", "path");
+        if (entry.has("color")) {
+            geometry.color = entry.vec3("color");
+            if (glm::any(glm::lessThan(*geometry.color, glm::vec3(0.0f))) || glm::any(glm::greaterThan(*geometry.color, glm::vec3(1.0f))))
+                entry.fail("must have components in [0, 1]", "color");
+        }
+        if (entry.has("opacity")) {
+            geometry.opacity = float(entry.number("opacity"));
+            if (!(*geometry.opacity > 0.0f && *geometry.opacity <= 1.0f)) entry.fail("must lie in (0, 1]", "opacity");
+        }
+        if (entry.has("shaded")) geometry.shaded = entry.boolean("shaded");
+        entry.rejectUnknownKeys();
+        context.push_back(std::move(geometry));
+    }
+    return context;
+}
+
 }  // namespace
 
 const char* samplingName(Sampling sampling) {
@@ -304,6 +329,7 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
     if (root.has("doi")) scene.doi = readDoi(root.child("doi"));
     if (root.has("lines")) scene.lines = readLinePlot(root.child("lines"));
     if (root.has("slices")) scene.slices = readSlices(root);
+    if (root.has("context")) scene.context = readContext(root, origin);
     root.rejectUnknownKeys();
     return scene;
 }

@@ -89,6 +89,15 @@ struct SliceSpec {
     float opacity = 1.0f;
 };
 
+// Context geometry from a glTF file (thesis §2.3: the solid part beside the flow), opaque or
+// semi-transparent, composited with the volume in visibility order.
+struct ContextGeometry {
+    std::filesystem::path path;      // resolved against the scene file's folder
+    std::optional<glm::vec3> color;  // absent: the materials' base colours
+    std::optional<float> opacity;    // absent: the materials' alpha
+    bool shaded = true;              // lit by a headlight
+};
+
 struct Scene {
     std::filesystem::path file;  // where it was read from (empty for built-in scenes)
     DataSpec data;
@@ -100,6 +109,7 @@ struct Scene {
     RenderSettings render;
     doi::FeatureSet doi;  // empty: every item of full interest
     std::vector<SliceSpec> slices;
+    std::vector<ContextGeometry> context;
     std::optional<LinePlotSpec> lines;  // a line plot of the data instead of a volume
 };
 

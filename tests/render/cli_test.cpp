@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/image_compare.h"
 #include "support/run_facetray.h"
@@ -108,6 +109,14 @@ TEST_F(CommandLineTest, InfoReportsTheKeysOfDesign) {
                             "\"max_faces_per_cell\"", "\"max_vertices_per_face\"", "\"tet_equivalent\"", "\"bricks\"",
                             "\"tsfsl_bytes\"", "\"bytes_per_cell\"", "\"bytes_per_tet_equivalent\""})
         EXPECT_NE(run.output.find(key), std::string::npos) << key;
+    // Derived fields are listed with the stored ones.
+    const nlohmann::json info = nlohmann::json::parse(run.output.substr(run.output.find('{'), run.output.rfind('}') - run.output.find('{') + 1));
+    bool lambda2 = false, stored = false;
+    for (const auto& field : info["fields"]) {
+        lambda2 = lambda2 || (field["name"] == "lambda2(velocity)" && field["derived"] == true);
+        stored = stored || (field["name"] == "velocity" && field["derived"] == false);
+    }
+    EXPECT_TRUE(lambda2 && stored) << info["fields"].dump();
 }
 
 TEST_F(CommandLineTest, InfoOnAMissingMesh) {

@@ -4,7 +4,11 @@
 // the volume on both of its sides; bad slices are refused by key.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "io/gltf_export.h"
 #include "job/renderer.h"
+#include "mesh/generators/generate.h"
 #include "support/gpu_test.h"
 #include "support/image_compare.h"
 
@@ -94,6 +98,23 @@ TEST_F(SurfaceRenderTest, SemiTransparentSliceShowsTheVolumeOnBothSides) {
     EXPECT_GT(covered, kSize * kSize / 8);
 }
 
+TEST_F(SurfaceRenderTest, ContextGeometryRendersAsTheReference) {
+    // A small box inside the unit-cube mesh, written as glTF by the boundary export.
+    const std::filesystem::path glb = std::filesystem::path(::testing::TempDir()) / "context_box.glb";
+    io::exportBoundaryGlb(mesh::generateMesh("gen:hexbox?nx=1&ny=1&nz=1&sx=0.45&sy=0.45&sz=0.45&perturbation=0"), nullptr,
+                          glb);
+    const std::string data = R"({"path": "gen:poly?cells=2000"})";
+    auto scene = [&](const std::string& context) {
+        return R"({"data": )" + data +
+               R"(, "transfer_function": {"opacity": [[0, 0.05], [1, 0.6]], "unit_distance": 0.5},
+                   "render": {"background": [0.1, 0.1, 0.15]}, "context": )" + context + "}";
+    };
+    const io::RgbaImage half = render(scene(R"([{"path": ")" + glb.string() + R"(", "opacity": 0.4, "color": [0.9, 0.8, 0.2]}])"),
+                                      "context_half");
+    const io::RgbaImage opaque = render(scene(R"([{"path": ")" + glb.string() + R"(", "shaded": false}])"), "context_opaque");
+    EXPECT_GT(difference(half, opaque), 1.0);
+}
+
 TEST(SliceScenes, BadSlicesAreRefusedByKey) {
     auto error = [](const std::string& slices) {
         try {
@@ -109,6 +130,12 @@ TEST(SliceScenes, BadSlicesAreRefusedByKey) {
     EXPECT_NE(error(R"([{"origin": [0, 0], "normal": [0, 0, 1]}])").find("slices[0].origin"), std::string::npos);
     EXPECT_NE(error(R"([{"origin": [0, 0, 0], "normal": [0, 0, 1], "colour": 1}])").find("colour"), std::string::npos);
     EXPECT_NE(error(R"([])").find("slices"), std::string::npos);
+    try {
+        scene::parseScene(R"({"data": {"path": "gen:hexbox"}, "context": [{"path": "part.stl"}]})", "s.json");
+        ADD_FAILURE() << "an STL file is not glTF";
+    } catch (const scene::SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("context[0].path"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

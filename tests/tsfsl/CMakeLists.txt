@@ -9,4 +9,5 @@ facetray_add_test(real_meshes_test SOURCES real_meshes_test.cpp LIBS facetray_ts
 if(TARGET facetray_io_gltf)
   find_package(TinyGLTF REQUIRED)  # the test reads the file back
   facetray_add_test(gltf_export_test SOURCES gltf_export_test.cpp LIBS facetray_io_gltf facetray_tsfsl_test_support TinyGLTF::TinyGLTF)
+  facetray_add_test(gltf_import_test SOURCES gltf_import_test.cpp LIBS facetray_io_gltf facetray_tsfsl_test_support)
 endif()

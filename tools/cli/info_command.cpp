@@ -22,14 +22,17 @@ nlohmann::json statisticsJson(const mesh::Mesh& m, const mesh::stats::MeshStatis
     nlohmann::json types = nlohmann::json::object();
     for (size_t t = 0; t < mesh::kCellTypeCount; ++t)
         types[std::string(mesh::cellTypeName(mesh::CellType(t)))] = s.cellTypes[t];
-    auto describe = [](const std::vector<mesh::FieldInfo>& list) {
-        nlohmann::json out = nlohmann::json::array();
+    // Stored fields, then examples of what may be derived from them (docs/derived-fields.md).
+    nlohmann::json fields = nlohmann::json::array();
+    auto describe = [&](const std::vector<mesh::FieldInfo>& list, bool derived) {
         for (const auto& f : list)
-            out.push_back({{"name", f.name},
-                           {"location", f.location == mesh::FieldLocation::Cell ? "cell" : "point"},
-                           {"components", f.components}});
-        return out;
+            fields.push_back({{"name", f.name},
+                              {"location", f.location == mesh::FieldLocation::Cell ? "cell" : "point"},
+                              {"components", f.components},
+                              {"derived", derived}});
     };
+    describe(m.fields.fields, false);
+    describe(mesh::derived::offeredDerivedFields(m.fields), true);
     return {{"source", m.sourceName},
             {"cells", s.cells},
             {"faces", s.faces},
@@ -44,8 +47,7 @@ nlohmann::json statisticsJson(const mesh::Mesh& m, const mesh::stats::MeshStatis
             {"tsfsl_bytes", s.tsfslBytes},
             {"bytes_per_cell", s.bytesPerCell},
             {"bytes_per_tet_equivalent", s.bytesPerTetEquivalent},
-            {"fields", describe(m.fields.fields)},
-            {"derived_fields", describe(mesh::derived::offeredDerivedFields(m.fields))},
+            {"fields", fields},
             {"time_steps", m.fields.timeSteps}};
 }
 
@@ -68,10 +70,11 @@ void runInfo(const InfoOptions& options) {
                             "tet_equivalent", "bricks", "tsfsl_bytes", "bytes_per_cell", "bytes_per_tet_equivalent"})
         std::cout << "  " << std::left << std::setw(26) << key << info[key] << "\n";
     std::cout << "  cell_types                 " << info["cell_types"].dump() << "\n";
-    std::cout << "  fields                    ";
-    for (const auto& f : info["fields"]) std::cout << " " << f["name"].get<std::string>();
-    std::cout << "\n  derived fields, e.g.      ";
-    for (const auto& f : info["derived_fields"]) std::cout << " " << f["name"].get<std::string>();
+    for (bool derived : {false, true}) {
+        std::cout << (derived ? "\n  derived fields, e.g.      " : "  fields                    ");
+        for (const auto& f : info["fields"])
+            if (f["derived"].get<bool>() == derived) std::cout << " " << f["name"].get<std::string>();
+    }
     std::cout << "\n  time_steps                 " << info["time_steps"].size() << "\n";
 }
 
