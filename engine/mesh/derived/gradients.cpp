@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "mesh/geometry.h"
+#include "mesh/parallel_for.h"
 
 namespace facetray::mesh::derived {
 
@@ -18,60 +19,77 @@ struct FaceData {
 FaceData geometryOf(const Mesh& mesh) {
     FaceData g;
     g.faces.resize(mesh.faceCount());
-    for (uint32_t f = 0; f < mesh.faceCount(); ++f) g.faces[f] = faceGeometry(mesh, f);
+    parallelFor(mesh.faceCount(), [&](size_t begin, size_t end, size_t) {
+        for (size_t f = begin; f < end; ++f) g.faces[f] = faceGeometry(mesh, uint32_t(f));
+    });
     g.cells = computeCellGeometry(mesh);
     return g;
 }
 
-// The least-squares gradient of each cell from the cells in `stencil` (per cell, its list).
-std::vector<glm::dvec3> leastSquaresOver(const FaceData& g, std::span<const float> phi,
-                                         const std::vector<std::vector<uint32_t>>& stencil, std::vector<bool>& degenerate) {
-    const size_t n = stencil.size();
-    std::vector<glm::dvec3> gradient(n, glm::dvec3(0.0));
-    degenerate.assign(n, false);
-    for (size_t c = 0; c < n; ++c) {
-        glm::dmat3 a(0.0);
-        glm::dvec3 b(0.0);
-        for (uint32_t m : stencil[c]) {
-            const glm::dvec3 d = g.cells.centroids[m] - g.cells.centroids[c];
-            const double w = 1.0 / glm::dot(d, d);
-            a += w * glm::outerProduct(d, d);
-            b += w * (double(phi[m]) - double(phi[c])) * d;
-        }
-        const double scale = a[0][0] + a[1][1] + a[2][2];
-        degenerate[c] = !(std::abs(glm::determinant(a)) > 1e-9 * scale * scale * scale);
-        if (!degenerate[c]) gradient[c] = glm::inverse(a) * b;
+// Per cell, the cells its least-squares gradient fits to and the inverse of the fit's normal
+// matrix: built once per mesh, then each field's gradient is one cheap pass.
+struct LeastSquaresStencil {
+    std::vector<uint32_t> offsets{0}, cells;
+    std::vector<glm::dmat3> inverse;  // zero where even the widened stencil spans no volume
+};
+
+// The normal matrix sum w d d^T (w = 1 / |d|^2) of cell c over `stencil`, inverted; false
+// when the stencil spans fewer than three directions.
+bool invertedNormalMatrix(const FaceData& g, uint32_t c, const std::vector<uint32_t>& stencil, glm::dmat3& inverse) {
+    glm::dmat3 a(0.0);
+    for (uint32_t m : stencil) {
+        const glm::dvec3 d = g.cells.centroids[m] - g.cells.centroids[c];
+        a += (1.0 / glm::dot(d, d)) * glm::outerProduct(d, d);
     }
-    return gradient;
+    const double scale = a[0][0] + a[1][1] + a[2][2];
+    if (!(std::abs(glm::determinant(a)) > 1e-9 * scale * scale * scale)) return false;
+    inverse = glm::inverse(a);
+    return true;
 }
 
 // Face neighbours per cell; where they span fewer than three directions, their neighbours
 // too (a corner tetrahedron has one face neighbour). Linear fields stay exact either way.
-std::vector<glm::dvec3> leastSquares(const Mesh& mesh, const FaceData& g, std::span<const float> phi) {
+LeastSquaresStencil leastSquaresStencil(const Mesh& mesh, const FaceData& g) {
     std::vector<std::vector<uint32_t>> neighbours(mesh.cellCount);
     for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
         if (mesh.isBoundaryFace(f)) continue;
         neighbours[uint32_t(mesh.owner[f])].push_back(uint32_t(mesh.neighbour[f]));
         neighbours[uint32_t(mesh.neighbour[f])].push_back(uint32_t(mesh.owner[f]));
     }
-    std::vector<bool> degenerate;
-    std::vector<glm::dvec3> gradient = leastSquaresOver(g, phi, neighbours, degenerate);
-    std::vector<std::vector<uint32_t>> widened(mesh.cellCount);
-    bool any = false;
+    LeastSquaresStencil stencil;
+    stencil.inverse.assign(mesh.cellCount, glm::dmat3(0.0));
+    std::vector<uint32_t> widened;
     for (uint32_t c = 0; c < mesh.cellCount; ++c) {
-        if (!degenerate[c]) continue;
-        any = true;
-        for (uint32_t m : neighbours[c])
-            for (uint32_t k : neighbours[m])
-                if (k != c && std::find(widened[c].begin(), widened[c].end(), k) == widened[c].end()) widened[c].push_back(k);
-        for (uint32_t m : neighbours[c])
-            if (std::find(widened[c].begin(), widened[c].end(), m) == widened[c].end()) widened[c].push_back(m);
+        const std::vector<uint32_t>* cells = &neighbours[c];
+        if (!invertedNormalMatrix(g, c, neighbours[c], stencil.inverse[c])) {
+            widened.clear();
+            for (uint32_t m : neighbours[c])
+                for (uint32_t k : neighbours[m])
+                    if (k != c && std::find(widened.begin(), widened.end(), k) == widened.end()) widened.push_back(k);
+            for (uint32_t m : neighbours[c])
+                if (std::find(widened.begin(), widened.end(), m) == widened.end()) widened.push_back(m);
+            invertedNormalMatrix(g, c, widened, stencil.inverse[c]);  // zero where even two rings span no volume
+            cells = &widened;
+        }
+        stencil.cells.insert(stencil.cells.end(), cells->begin(), cells->end());
+        stencil.offsets.push_back(uint32_t(stencil.cells.size()));
     }
-    if (!any) return gradient;
-    std::vector<bool> stillDegenerate;
-    const std::vector<glm::dvec3> wide = leastSquaresOver(g, phi, widened, stillDegenerate);
-    for (uint32_t c = 0; c < mesh.cellCount; ++c)
-        if (degenerate[c]) gradient[c] = wide[c];  // zero where even two rings span no volume
+    return stencil;
+}
+
+std::vector<glm::dvec3> leastSquares(const LeastSquaresStencil& stencil, const FaceData& g, std::span<const float> phi) {
+    std::vector<glm::dvec3> gradient(phi.size());
+    parallelFor(phi.size(), [&](size_t begin, size_t end, size_t) {
+        for (size_t c = begin; c < end; ++c) {
+            glm::dvec3 b(0.0);
+            for (uint32_t k = stencil.offsets[c]; k < stencil.offsets[c + 1]; ++k) {
+                const uint32_t m = stencil.cells[k];
+                const glm::dvec3 d = g.cells.centroids[m] - g.cells.centroids[c];
+                b += (1.0 / glm::dot(d, d)) * (double(phi[m]) - double(phi[c])) * d;
+            }
+            gradient[c] = stencil.inverse[c] * b;
+        }
+    });
     return gradient;
 }
 
@@ -91,30 +109,37 @@ glm::dvec3 faceFlux(const Mesh& mesh, uint32_t f, const glm::dvec3& centre, doub
     return flux;
 }
 
-std::vector<glm::dvec3> greenGauss(const Mesh& mesh, const FaceData& g, std::span<const float> phi) {
-    const std::vector<glm::dvec3> ls = leastSquares(mesh, g, phi);
+std::vector<glm::dvec3> greenGauss(const Mesh& mesh, const FaceData& g, const LeastSquaresStencil& stencil,
+                                   std::span<const float> phi) {
+    const std::vector<glm::dvec3> ls = leastSquares(stencil, g, phi);
+    // Each face's flux out of its owner (in parallel), then summed into both cells.
+    std::vector<glm::dvec3> flux(mesh.faceCount());
+    parallelFor(mesh.faceCount(), [&](size_t begin, size_t end, size_t) {
+        for (uint32_t f = uint32_t(begin); f < end; ++f) {
+            const FaceGeometry& face = g.faces[f];
+            const uint32_t o = uint32_t(mesh.owner[f]);
+            const glm::dvec3& xo = g.cells.centroids[o];
+            if (mesh.isBoundaryFace(f)) {
+                flux[f] = faceFlux(mesh, f, face.centroid, double(phi[o]) + glm::dot(ls[o], face.centroid - xo), ls[o]);
+                continue;
+            }
+            const uint32_t nb = uint32_t(mesh.neighbour[f]);
+            const glm::dvec3& xn = g.cells.centroids[nb];
+            // The fraction of the way from the owner's centre to the neighbour's at the face plane,
+            // and the skewness correction from that point to the face centre.
+            const double toFace = glm::dot(face.areaVector, face.centroid - xo);
+            const double toNeighbour = glm::dot(face.areaVector, xn - xo);
+            const double w = toNeighbour != 0.0 ? std::clamp(toFace / toNeighbour, 0.0, 1.0) : 0.5;
+            const glm::dvec3 crossing = xo + w * (xn - xo);
+            const glm::dvec3 gradient = (1.0 - w) * ls[o] + w * ls[nb];
+            const double value = (1.0 - w) * double(phi[o]) + w * double(phi[nb]) + glm::dot(gradient, face.centroid - crossing);
+            flux[f] = faceFlux(mesh, f, face.centroid, value, gradient);
+        }
+    });
     std::vector<glm::dvec3> sum(mesh.cellCount, glm::dvec3(0.0));
     for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
-        const FaceGeometry& face = g.faces[f];
-        const uint32_t o = uint32_t(mesh.owner[f]);
-        const glm::dvec3& xo = g.cells.centroids[o];
-        if (mesh.isBoundaryFace(f)) {
-            sum[o] += faceFlux(mesh, f, face.centroid, double(phi[o]) + glm::dot(ls[o], face.centroid - xo), ls[o]);
-            continue;
-        }
-        const uint32_t nb = uint32_t(mesh.neighbour[f]);
-        const glm::dvec3& xn = g.cells.centroids[nb];
-        // The fraction of the way from the owner's centre to the neighbour's at the face plane,
-        // and the skewness correction from that point to the face centre.
-        const double toFace = glm::dot(face.areaVector, face.centroid - xo);
-        const double toNeighbour = glm::dot(face.areaVector, xn - xo);
-        const double w = toNeighbour != 0.0 ? std::clamp(toFace / toNeighbour, 0.0, 1.0) : 0.5;
-        const glm::dvec3 crossing = xo + w * (xn - xo);
-        const glm::dvec3 gradient = (1.0 - w) * ls[o] + w * ls[nb];
-        const double value = (1.0 - w) * double(phi[o]) + w * double(phi[nb]) + glm::dot(gradient, face.centroid - crossing);
-        const glm::dvec3 flux = faceFlux(mesh, f, face.centroid, value, gradient);
-        sum[o] += flux;
-        sum[nb] -= flux;
+        sum[uint32_t(mesh.owner[f])] += flux[f];
+        if (!mesh.isBoundaryFace(f)) sum[uint32_t(mesh.neighbour[f])] -= flux[f];
     }
     for (uint32_t c = 0; c < mesh.cellCount; ++c) sum[c] /= g.cells.volumes[c];
     return sum;
@@ -124,17 +149,20 @@ std::vector<glm::dvec3> greenGauss(const Mesh& mesh, const FaceData& g, std::spa
 
 std::vector<glm::dvec3> cellGradient(const Mesh& mesh, std::span<const float> cellValues, GradientMethod method) {
     const FaceData g = geometryOf(mesh);
-    return method == GradientMethod::GreenGauss ? greenGauss(mesh, g, cellValues) : leastSquares(mesh, g, cellValues);
+    const LeastSquaresStencil stencil = leastSquaresStencil(mesh, g);
+    return method == GradientMethod::GreenGauss ? greenGauss(mesh, g, stencil, cellValues)
+                                                : leastSquares(stencil, g, cellValues);
 }
 
 std::vector<glm::dmat3> cellVelocityGradient(const Mesh& mesh, std::span<const float> cellVectors, GradientMethod method) {
     const FaceData g = geometryOf(mesh);
+    const LeastSquaresStencil stencil = leastSquaresStencil(mesh, g);
     std::vector<glm::dmat3> J(mesh.cellCount, glm::dmat3(0.0));
     std::vector<float> component(mesh.cellCount);
     for (int i = 0; i < 3; ++i) {
         for (uint32_t c = 0; c < mesh.cellCount; ++c) component[c] = cellVectors[3 * size_t(c) + size_t(i)];
         const std::vector<glm::dvec3> grad =
-            method == GradientMethod::GreenGauss ? greenGauss(mesh, g, component) : leastSquares(mesh, g, component);
+            method == GradientMethod::GreenGauss ? greenGauss(mesh, g, stencil, component) : leastSquares(stencil, g, component);
         for (uint32_t c = 0; c < mesh.cellCount; ++c)
             for (int j = 0; j < 3; ++j) J[c][j][i] = grad[c][j];
     }
