@@ -5,7 +5,7 @@ For each time step, `facetray render` of a tiny constant-sampling scene whose fi
 lambda2(VELOCITY); the "loading field" step it reports on stderr is the time to read the
 velocity and derive lambda-2 from its Green-Gauss gradient (the render itself is 16x16).
 
-    tools/time_lambda2.py [--facetray build/facetray] [--times T ...] MESH VELOCITY
+    tools/time_lambda2.py [--facetray build/facetray] [--time T ...] MESH VELOCITY
     tools/time_lambda2.py ../shared/data/hotRoomDual U
     tools/time_lambda2.py "gen:poly?cells=1000000" velocity
 """
@@ -24,7 +24,7 @@ def main():
     parser.add_argument("mesh")
     parser.add_argument("velocity")
     parser.add_argument("--facetray", default="build/facetray")
-    parser.add_argument("--times", nargs="+", help="only these time steps (default: every one)")
+    parser.add_argument("--time", action="append", help="only this time step (repeatable; default: every one)")
     args = parser.parse_args()
     mesh = args.mesh if args.mesh.startswith("gen:") else str(Path(args.mesh).resolve())
     info = json.loads(subprocess.run([args.facetray, "info", mesh, "--json"], check=True, capture_output=True,
@@ -33,7 +33,7 @@ def main():
     times = []
     with tempfile.TemporaryDirectory() as work:
         scene = Path(work) / "scene.json"
-        for step in args.times or info["time_steps"]:
+        for step in args.time or info["time_steps"]:
             scene.write_text(json.dumps({"data": {"path": mesh, "field": f"lambda2({args.velocity})", "time": step},
                                          "render": {"size": [16, 16], "sampling": "constant"}}))
             run = subprocess.run([args.facetray, "render", str(scene), "-o", str(Path(work) / "out.png")],
