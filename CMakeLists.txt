@@ -35,6 +35,14 @@ find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+# Rendering one mesh on several processes with mpirun (engine/parallel, docs/architecture.md):
+# on when MPI (Debian's OpenMPI) is found; without it `render` runs in one process as ever.
+find_package(MPI QUIET COMPONENTS CXX)
+option(FACETRAY_MPI "Build rendering on several processes (mpirun -np K facetray render)" ${MPI_CXX_FOUND})
+if(FACETRAY_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec REQUIRED)
+endif()
 
 add_subdirectory(shaders)
 add_subdirectory(engine)

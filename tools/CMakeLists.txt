@@ -5,3 +5,7 @@ target_link_libraries(facetray PRIVATE facetray_job facetray_io_gltf CLI11::CLI1
 # build/facetray, as the README and DESIGN.md name it.
 target_include_directories(facetray PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(facetray PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(FACETRAY_MPI)
+  target_link_libraries(facetray PRIVATE facetray_parallel)
+  target_compile_definitions(facetray PRIVATE FACETRAY_MPI=1)
+endif()

@@ -20,6 +20,7 @@ packages=(
   libglm-dev libglfw3-dev libopenexr-dev libtinygltf-dev libstb-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libpng-dev zlib1g-dev libtinyxml2-dev
   python3-vtk9 python3-numpy xvfb
+  libopenmpi-dev openmpi-bin
   "${test_tools[@]}"
 )
 missing=()

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "job/line_renderer.h"
+#include "job/mesh_scene.h"
 #include "job/mesh_source.h"
 #include "job/progress.h"
 #include "job/scene_doi.h"
@@ -149,23 +150,29 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
         fitSceneToData(scene, grid.boundsMin(), grid.boundsMax(), grid.valueRange());
         return std::make_unique<StructuredRenderer>(context, scene, std::move(grid));
     }
-    mesh::Mesh mesh = [&] {
+    MeshScene data = loadMeshScene(context, scene);
+    ProgressStep step("building bricks and TSFSL, uploading (" + std::to_string(data.mesh.cellCount) + " cells)");
+    return std::make_unique<UnstructuredRenderer>(context, scene, data.mesh, data.field);
+}
+
+MeshScene loadMeshScene(gpu::Context& context, scene::Scene& scene) {
+    MeshScene data;
+    {
         ProgressStep step("reading mesh " + scene.data.path);
-        return loadMesh(scene.data.path);
-    }();
-    SceneField field = [&] {
+        data.mesh = loadMesh(scene.data.path);
+    }
+    {
         ProgressStep step("loading field");
-        return loadSceneField(mesh, scene);
-    }();
+        data.field = loadSceneField(data.mesh, scene);
+    }
     if (!scene.doi.empty()) {
         ProgressStep step("evaluating the degree of interest");
-        attachDoi(context, mesh, scene, field);
+        attachDoi(context, data.mesh, scene, data.field);
     }
-    const mesh::Bounds bounds = mesh::meshBounds(mesh);
+    const mesh::Bounds bounds = mesh::meshBounds(data.mesh);
     fitSceneToData(scene, glm::vec3(bounds.lo), glm::vec3(bounds.hi),
-                   finiteRange(field.cell ? field.cell->values : field.point->values));
-    ProgressStep step("building bricks and TSFSL, uploading (" + std::to_string(mesh.cellCount) + " cells)");
-    return std::make_unique<UnstructuredRenderer>(context, scene, mesh, field);
+                   finiteRange(data.field.cell ? data.field.cell->values : data.field.point->values));
+    return data;
 }
 
 }  // namespace facetray::job

@@ -70,16 +70,20 @@ float defaultUnstructuredStep(const mesh::Mesh& mesh) {
 
 UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
                                            const SceneField& field)
+    : UnstructuredRenderer(context, scene, mesh::bricks::buildBricks(mesh, scene.render.max_cells_per_brick), field,
+                           defaultUnstructuredStep(mesh)) {}
+
+UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene,
+                                           mesh::bricks::BrickedMesh bricked, const SceneField& field, float defaultStep)
     : context_(context),
       width_(scene.render.width),
       height_(scene.render.height),
       maxLayers_(scene.render.depth_layers),
-      bricked_(mesh::bricks::buildBricks(mesh, scene.render.max_cells_per_brick)),
+      bricked_(std::move(bricked)),
       table_(scene.transfer.sampleTable()),
-      frame_(volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultUnstructuredStep(mesh)), table_.size(),
+      frame_(volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultStep), table_.size(),
                                     width_, height_)),
-      sampling_(brickSampling(bricked_, field,
-                              {samplingMode(scene.render.sampling), 2.0f * defaultUnstructuredStep(mesh)}, frame_.camera)),
+      sampling_(brickSampling(bricked_, field, {samplingMode(scene.render.sampling), 2.0f * defaultStep}, frame_.camera)),
       brickValues_(brickValues(bricked_, field, sampling_)),
       volumePipelines_(context),
       setupPipelines_(context),
@@ -94,10 +98,7 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
     frameResources_.update(frame_, table_);
 }
 
-FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
-    graph::FrameGraph graph;
-    auto accumulation = graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT});
-    auto color = graph.importImage("color", color_);
+graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation) {
     auto failures = volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", traversalFailures_));
     accumulation = volume::addClearAccumulation(graph, accumulation);
     for (uint32_t b : order_) {
@@ -117,11 +118,30 @@ FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpIma
                                                  rect);
         }
     }
-    volume::addFinishComposite(graph, volumePipelines_, frameResources_, accumulation, color, width_, height_);
+    return accumulation;
+}
 
+FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
+    graph::FrameGraph graph;
+    auto accumulation = addBricks(graph, graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT}));
+    volume::addFinishComposite(graph, volumePipelines_, frameResources_, accumulation, graph.importImage("color", color_),
+                               width_, height_);
     FrameReport report = runFrameGraph(graph, context_, pool_, color_, dumpImages, image);
     volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
     return report;
+}
+
+FrameReport UnstructuredRenderer::renderAccumulation(io::RgbaImage& accumulation) {
+    graph::FrameGraph graph;
+    addBricks(graph, graph.importImage("accumulation", color_));  // color_ holds the accumulation here
+    FrameReport report = runFrameGraph(graph, context_, pool_, color_, false, accumulation);
+    volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
+    return report;
+}
+
+void UnstructuredRenderer::finishOnHost(io::RgbaImage& accumulation) const {
+    auto* pixels = reinterpret_cast<glm::vec4*>(accumulation.pixels.data());
+    for (size_t p = 0; p < accumulation.pixels.size() / 4; ++p) pixels[p] = volume::finishPixel(frame_, table_, pixels[p]);
 }
 
 void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned threads) const {

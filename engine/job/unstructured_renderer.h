@@ -30,11 +30,24 @@ public:
     // where the field has cell values; the others use the scene's sampling mode.
     UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
                          const SceneField& field);
+    // Bricks built already (one process's part of a mesh, parallel/), and the sample step of
+    // the whole mesh (defaultUnstructuredStep), so that every part samples alike.
+    UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, mesh::bricks::BrickedMesh bricked,
+                         const SceneField& field, float defaultStep);
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
+    // The frame up to the accumulation image (premultiplied colour, a = 1 - T), before the
+    // background: what sort-last compositing combines (parallel/over_compositing.h).
+    FrameReport renderAccumulation(io::RgbaImage& accumulation);
+    // finish_composite on the host (finishPixel): a composited accumulation image over the background.
+    void finishOnHost(io::RgbaImage& accumulation) const;
+    const scene::PackedCamera& camera() const { return frame_.camera; }
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
 
 private:
+    // Every brick's depth layers, front to back, composited into `accumulation`.
+    graph::ResourceHandle addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation);
+
     gpu::Context& context_;
     uint32_t width_, height_, maxLayers_;
     mesh::bricks::BrickedMesh bricked_;

@@ -1,5 +1,5 @@
-// Runs the built facetray command line (FACETRAY_BINARY) with arguments, capturing its exit
-// status and its output (stdout and stderr together), for the command-line tests.
+// Runs the built facetray command line (FACETRAY_BINARY) with arguments, or any command,
+// capturing its exit status and its output (stdout and stderr together), for the command-line tests.
 #pragma once
 
 #include <array>
@@ -15,14 +15,19 @@ struct CommandResult {
     std::string output;
 };
 
-inline CommandResult runFacetray(const std::string& arguments) {
-    std::string command = std::string(FACETRAY_BINARY) + " " + arguments + " 2>&1";
+// Any shell command line, stdout and stderr together.
+inline CommandResult runCommand(const std::string& commandLine) {
+    std::string command = commandLine + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     std::string output;
     std::array<char, 4096> buffer{};
     while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
     int status = pclose(pipe);
     return {WEXITSTATUS(status), output};
+}
+
+inline CommandResult runFacetray(const std::string& arguments) {
+    return runCommand(std::string(FACETRAY_BINARY) + " " + arguments);
 }
 
 }  // namespace facetray::testing

@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
         for (auto& [command, run] : commands)
             if (command->parsed()) run();
     } catch (const std::exception& e) {
-        std::cerr << "facetray: " << e.what() << "\n";
+        // Under mpirun an error is printed once, by rank 0; the other ranks' errors are empty.
+        if (*e.what()) std::cerr << "facetray: " << e.what() << "\n";
         return 1;
     }
     return 0;

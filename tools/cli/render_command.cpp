@@ -8,6 +8,9 @@
 #include "io/image_file.h"
 #include "job/default_scene.h"
 #include "job/timing_report.h"
+#ifdef FACETRAY_MPI
+#include "parallel/distributed_render.h"
+#endif
 
 namespace facetray::cli {
 
@@ -63,10 +66,15 @@ void writeDumps(const std::filesystem::path& directory, const std::vector<graph:
     }
 }
 
-void runRender(const RenderOptions& options) {
+scene::Scene loadRenderScene(const RenderOptions& options) {
     io::formatForPath(options.output);  // refuse a bad extension before any work
     scene::Scene scene = options.scene.empty() ? job::defaultScene() : scene::loadScene(options.scene);
     job::applyOverrides(scene, options.overrides);
+    return scene;
+}
+
+void renderInOneProcess(const RenderOptions& options) {
+    scene::Scene scene = loadRenderScene(options);
     gpu::Context context;
     auto renderer = job::makeRenderer(context, scene);
     io::RgbaImage image;
@@ -78,6 +86,34 @@ void runRender(const RenderOptions& options) {
     if (!options.dump.empty()) writeDumps(options.dump, frame.dumps);
     std::cout << "wrote " << std::filesystem::absolute(options.output).string() << " (" << image.width << "x"
               << image.height << ", " << frame.frameMs << " ms on " << context.deviceName() << ")\n";
+}
+
+#ifdef FACETRAY_MPI
+// Every rank renders its part of the mesh; rank 0 writes the composited image and the report.
+void renderOnRanks(const parallel::MpiSession& session, const RenderOptions& options) {
+    parallel::DistributedFrame frame = parallel::renderDistributed(session, [&] {
+        if (!options.dump.empty())
+            throw std::runtime_error("--dump writes one process's frame graph; run it without mpirun or with -np 1");
+        return loadRenderScene(options);
+    });
+    if (session.rank() != 0) return;
+    io::writeImage(options.output, frame.image);
+    if (!options.timing.empty()) writeJsonFile(options.timing, frame.report);
+    std::cout << "wrote " << std::filesystem::absolute(options.output).string() << " (" << frame.image.width << "x"
+              << frame.image.height << ", " << frame.frameMs << " ms on " << session.size() << " ranks, "
+              << frame.device << ")\n";
+}
+#endif
+
+void runRender(const RenderOptions& options) {
+#ifdef FACETRAY_MPI
+    if (parallel::launchedByMpi()) {
+        parallel::MpiSession session;
+        if (session.size() > 1) return renderOnRanks(session, options);
+        return renderInOneProcess(options);
+    }
+#endif
+    renderInOneProcess(options);
 }
 
 }  // namespace

@@ -9,8 +9,12 @@
 namespace facetray::mesh::bricks {
 namespace {
 
+bool onMeshBoundary(const Mesh& mesh, const PartRegion* part, uint32_t face) {
+    return part ? part->onMeshBoundary[face] : mesh.isBoundaryFace(face);
+}
+
 Brick makeBrick(const Mesh& mesh, const CellFaces& cellFaces, const std::vector<Bounds>& cellBoxes, const Bounds& box,
-                const std::vector<uint32_t>& cells, uint32_t brickIndex) {
+                const std::vector<uint32_t>& cells, uint32_t brickIndex, const PartRegion* part) {
     Submesh sub = extractSubmesh(mesh, cellFaces, cells);
     sub.mesh.sourceName = mesh.sourceName + " (brick " + std::to_string(brickIndex) + ")";
     Brick brick;
@@ -23,7 +27,7 @@ Brick makeBrick(const Mesh& mesh, const CellFaces& cellFaces, const std::vector<
         // Face sequence generation turns every boundary face toward its one cell, so a ray
         // entering there starts in front of it.
         brick.boundaryFaces.push_back(
-            tsfsl::encodeBoundaryEntry(brick.tsfsl.faceAddress[f], true, mesh.isBoundaryFace(sub.globalFaces[f])));
+            tsfsl::encodeBoundaryEntry(brick.tsfsl.faceAddress[f], true, onMeshBoundary(mesh, part, sub.globalFaces[f])));
     }
     brick.globalCells = std::move(sub.globalCells);
     brick.globalPoints = std::move(sub.globalPoints);
@@ -45,15 +49,16 @@ uint64_t BrickedMesh::cellsStored() const {
     return cells;
 }
 
-BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick) {
+BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick, const PartRegion* part) {
     BrickedMesh result;
     const std::vector<Bounds> cellBoxes = cellBounds(mesh);
-    KdPartition partition = buildKdTree(mesh, cellBoxes, maxCellsPerBrick);
+    KdPartition partition =
+        buildKdTree(mesh, cellBoxes, maxCellsPerBrick, part ? std::optional<Bounds>(part->box) : std::nullopt);
     const CellFaces cellFaces = CellFaces::build(mesh);
     result.tree = std::move(partition.tree);
     for (uint32_t leaf = 0; leaf < result.tree.leafCount(); ++leaf) {
         result.bricks.push_back(
-            makeBrick(mesh, cellFaces, cellBoxes, result.tree.leafBox(leaf), partition.leafCells[leaf], leaf));
+            makeBrick(mesh, cellFaces, cellBoxes, result.tree.leafBox(leaf), partition.leafCells[leaf], leaf, part));
         partition.leafCells[leaf] = {};
     }
     return result;

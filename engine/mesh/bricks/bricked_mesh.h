@@ -39,6 +39,15 @@ struct BrickedMesh {
     uint64_t cellsStored() const;  // sum of submesh sizes: cells near brick walls count twice
 };
 
-BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick = kDefaultMaxCellsPerBrick);
+// Where the mesh is one process's part of a larger mesh (mesh/bricks/rank_partition.h): the
+// box its bricks tile, and per face of the part whether it lies on the whole mesh's boundary
+// (a face where the part ends inside the mesh is no boundary to draw).
+struct PartRegion {
+    Bounds box;
+    std::vector<bool> onMeshBoundary;
+};
+
+BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick = kDefaultMaxCellsPerBrick,
+                        const PartRegion* part = nullptr);
 
 }  // namespace facetray::mesh::bricks

@@ -10,12 +10,6 @@ namespace {
 
 constexpr double kRootMargin = 1.0e-4;  // relative to the mesh's bounding-box diagonal
 
-bool overlaps(const Bounds& a, const Bounds& b) {
-    for (int i = 0; i < 3; ++i)
-        if (a.hi[i] <= b.lo[i] || a.lo[i] >= b.hi[i]) return false;
-    return true;
-}
-
 // The mesh bounds widened by a small margin, so that boundary faces on the mesh's bounding
 // box lie strictly inside the leaf boxes: a ray leaving the mesh there is still inside its
 // brick, which draws that boundary.
@@ -31,10 +25,17 @@ public:
     Builder(const Mesh& mesh, const std::vector<Bounds>& boxes, uint32_t maxCells)
         : mesh_(mesh), boxes_(boxes), maxCells_(maxCells) {}
 
-    KdPartition run() {
+    KdPartition run(const std::optional<Bounds>& root) {
         std::vector<uint32_t> all(mesh_.cellCount);
         for (uint32_t c = 0; c < mesh_.cellCount; ++c) all[c] = c;
-        build(paddedBounds(meshBounds(mesh_)), all, all);
+        if (!root) {
+            build(kdRootBox(mesh_), all, all);
+            return std::move(result_);
+        }
+        std::vector<uint32_t> owned;
+        for (uint32_t c : all)
+            if (centreInside(boxes_[c].center(), *root)) owned.push_back(c);
+        build(*root, std::move(owned), std::move(all));
         return std::move(result_);
     }
 
@@ -61,8 +62,8 @@ private:
         above.lo[axis] = split;
         std::vector<uint32_t> overlapBelow, overlapAbove;
         for (uint32_t c : overlapping) {
-            if (overlaps(boxes_[c], below)) overlapBelow.push_back(c);
-            if (overlaps(boxes_[c], above)) overlapAbove.push_back(c);
+            if (boxesOverlap(boxes_[c], below)) overlapBelow.push_back(c);
+            if (boxesOverlap(boxes_[c], above)) overlapAbove.push_back(c);
         }
         overlapping = {};
         const uint32_t first = build(below, std::move(ownedBelow), std::move(overlapBelow));
@@ -144,8 +145,23 @@ std::vector<Bounds> cellBounds(const Mesh& mesh) {
     return boxes;
 }
 
-KdPartition buildKdTree(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, uint32_t maxCellsPerBrick) {
-    return Builder(mesh, cellBoxes, maxCellsPerBrick).run();
+Bounds kdRootBox(const Mesh& mesh) { return paddedBounds(meshBounds(mesh)); }
+
+bool boxesOverlap(const Bounds& a, const Bounds& b) {
+    for (int i = 0; i < 3; ++i)
+        if (a.hi[i] <= b.lo[i] || a.lo[i] >= b.hi[i]) return false;
+    return true;
+}
+
+bool centreInside(const glm::dvec3& centre, const Bounds& box) {
+    for (int i = 0; i < 3; ++i)
+        if (centre[i] < box.lo[i] || centre[i] >= box.hi[i]) return false;
+    return true;
+}
+
+KdPartition buildKdTree(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, uint32_t maxCellsPerBrick,
+                        const std::optional<Bounds>& root) {
+    return Builder(mesh, cellBoxes, maxCellsPerBrick).run(root);
 }
 
 }  // namespace facetray::mesh::bricks

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -37,12 +38,26 @@ struct KdTree {
 // Bounding box of every cell, from its faces' vertices.
 std::vector<Bounds> cellBounds(const Mesh& mesh);
 
+// The root box of a mesh's tree: its bounds with a small margin, so that faces on the bounds
+// lie strictly inside a leaf box.
+Bounds kdRootBox(const Mesh& mesh);
+
+// Open boxes overlap (touching is not overlapping): the rule that puts a cell in a submesh.
+bool boxesOverlap(const Bounds& a, const Bounds& b);
+
+// A cell centre lies in a node box when lo <= c < hi on every axis: the rule of the splits.
+bool centreInside(const glm::dvec3& centre, const Bounds& box);
+
 struct KdPartition {
     KdTree tree;
     std::vector<std::vector<uint32_t>> leafCells;  // per leaf: its submesh cells, increasing
 };
 
 // Throws MeshError when maxCellsPerBrick is too small for a single cell's neighbourhood.
-KdPartition buildKdTree(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, uint32_t maxCellsPerBrick);
+// root: the box the leaves tile (default kdRootBox(mesh)). Where the mesh is a part of a
+// larger one (parallel/), its cells centred outside root reach in from a neighbouring part:
+// they join the leaves they overlap but place no split.
+KdPartition buildKdTree(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, uint32_t maxCellsPerBrick,
+                        const std::optional<Bounds>& root = std::nullopt);
 
 }  // namespace facetray::mesh::bricks

@@ -1,0 +1,24 @@
+// A mesh scene's data as makeRenderer loads it: the mesh, the field the scene asks for (with
+// its degree of interest), and the scene fitted to them (camera framing, transfer range).
+// The parallel renderer (parallel/) starts from it to cut the mesh into per-rank parts.
+#pragma once
+
+#include "job/unstructured_renderer.h"
+#include "mesh/mesh.h"
+#include "scene/scene.h"
+
+namespace facetray::gpu {
+class Context;
+}
+
+namespace facetray::job {
+
+struct MeshScene {
+    mesh::Mesh mesh;
+    SceneField field;
+};
+
+// scene.data.path must name a mesh (not a regular volume, not a line plot).
+MeshScene loadMeshScene(gpu::Context& context, scene::Scene& scene);
+
+}  // namespace facetray::job

@@ -1,0 +1,176 @@
+#include "parallel/distributed_render.h"
+
+#include <algorithm>
+#include <chrono>
+#include <initializer_list>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include <fstream>
+
+#include <malloc.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "gpu/context.h"
+#include "job/timing_report.h"
+#include "job/unstructured_renderer.h"
+#include "job/volume_source.h"
+#include "parallel/rank_agreement.h"
+#include "parallel/rank_part.h"
+#include "parallel/sort_last_compositing.h"
+#include "volume/unstructured_reference.h"
+
+namespace facetray::parallel {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// What sort-last compositing of accumulation images can combine: a mesh rendered with
+// "over" (maximum intensity would need a maximum, not over).
+void requireDistributable(const scene::Scene& scene) {
+    if (scene.lines || job::isVolumeSource(scene.data.path))
+        throw std::runtime_error(scene.data.path + ": only meshes render on several ranks; run it with one process");
+    if (scene.render.mode == scene::CompositeMode::MaximumIntensity)
+        throw std::runtime_error("render.mode \"maximum_intensity\" is not composited across ranks; run it with one process");
+}
+
+uint64_t residentBytes() {
+    std::ifstream statm("/proc/self/statm");
+    uint64_t size = 0, resident = 0;
+    statm >> size >> resident;
+    return resident * uint64_t(sysconf(_SC_PAGESIZE));
+}
+
+uint64_t peakResidentBytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return uint64_t(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+// Rank 0 receives every rank's document, in rank order.
+std::vector<nlohmann::json> gatherJson(MPI_Comm comm, const nlohmann::json& mine) {
+    int rank = 0, size = 1;
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &size);
+    const std::string text = mine.dump();
+    int length = int(text.size());
+    std::vector<int> lengths(size), offsets(size);
+    MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, comm);
+    int total = 0;
+    for (int r = 0; r < size; ++r) offsets[r] = std::exchange(total, total + lengths[r]);
+    std::string all(rank == 0 ? size_t(total) : 0, '\0');
+    MPI_Gatherv(text.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, comm);
+    std::vector<nlohmann::json> documents;
+    if (rank == 0)
+        for (int r = 0; r < size; ++r) documents.push_back(nlohmann::json::parse(all.substr(offsets[r], lengths[r])));
+    return documents;
+}
+
+// Every pass's GPU time and invocations summed over the ranks, in the first rank's order.
+nlohmann::json summedPasses(const std::vector<nlohmann::json>& ranks) {
+    nlohmann::json passes = nlohmann::json::array();
+    for (const auto& rank : ranks)
+        for (const auto& pass : rank["passes"]) {
+            auto same = std::find_if(passes.begin(), passes.end(), [&](const auto& p) { return p["name"] == pass["name"]; });
+            if (same == passes.end()) {
+                passes.push_back(pass);
+                continue;
+            }
+            for (const char* stat : {"min", "median", "max"})
+                (*same)["gpu_ms"][stat] = (*same)["gpu_ms"][stat].get<double>() + pass["gpu_ms"][stat].get<double>();
+            (*same)["invocations"] = (*same)["invocations"].get<size_t>() + pass["invocations"].get<size_t>();
+        }
+    return passes;
+}
+
+nlohmann::json summedMemory(const std::vector<nlohmann::json>& ranks) {
+    nlohmann::json memory = ranks.front()["memory"];
+    for (size_t r = 1; r < ranks.size(); ++r) {
+        const auto& other = ranks[r]["memory"];
+        memory["resident_bytes"] = memory["resident_bytes"].get<uint64_t>() + other["resident_bytes"].get<uint64_t>();
+        for (const char* kind : {"unstructured", "structured", "empty"})
+            memory["bricks"][kind] = memory["bricks"][kind].get<uint32_t>() + other["bricks"][kind].get<uint32_t>();
+    }
+    return memory;
+}
+
+}  // namespace
+
+DistributedFrame renderDistributed(const MpiSession& session, const std::function<scene::Scene()>& loadScene) {
+    const MPI_Comm world = MPI_COMM_WORLD;
+    const int rank = session.rank(), ranks = session.size();
+    if (rank != 0) setenv("FACETRAY_QUIET", "1", 1);  // the progress lines once, from rank 0
+
+    std::optional<gpu::Context> context;
+    std::unique_ptr<job::UnstructuredRenderer> renderer;
+    mesh::bricks::KdTree rankTree;
+    uint64_t ownedCells = 0, partCells = 0;
+    size_t bricks = 0;
+    const Clock::time_point loadStart = Clock::now();
+    runOnEveryRank(world, [&] {
+        scene::Scene scene = loadScene();
+        requireDistributable(scene);
+        context.emplace();
+        RankPart part = cutRankPart(job::loadMeshScene(*context, scene), uint32_t(rank), uint32_t(ranks),
+                                    scene.render.max_cells_per_brick);
+        rankTree = std::move(part.rankTree);
+        ownedCells = part.ownedCells;
+        partCells = part.partCells;
+        bricks = part.bricked.bricks.size();
+        renderer = std::make_unique<job::UnstructuredRenderer>(*context, scene, std::move(part.bricked), part.field,
+                                                               part.defaultStep);
+    });
+    malloc_trim(0);  // the whole mesh's pages back to the system: a rank holds its part from here
+    const double loadMs = millisecondsSince(loadStart);
+
+    const Clock::time_point frameStart = Clock::now();
+    io::RgbaImage image;
+    job::FrameReport frame;
+    runOnEveryRank(world, [&] { frame = renderer->renderAccumulation(image); });
+    MPI_Barrier(world);  // compositing time without the wait for the slowest rank
+    const Clock::time_point compositeStart = Clock::now();
+    const std::vector<uint32_t> order = volume::brickOrder(rankTree, renderer->camera());
+    compositeRanks(world, order, 0, image);
+    const double compositingMs = millisecondsSince(compositeStart);
+
+    nlohmann::json mine = job::timingReport(context->deviceName(), image.width, image.height, {frame}, renderer->memory());
+    mine = {{"rank", rank},
+            {"view_position", std::find(order.begin(), order.end(), uint32_t(rank)) - order.begin()},
+            {"cells_owned", ownedCells},
+            {"cells_held", partCells},
+            {"bricks", bricks},
+            {"load_ms", loadMs},
+            {"render_ms", frame.frameMs},
+            {"compositing_ms", compositingMs},
+            {"peak_rss_bytes", peakResidentBytes()},
+            {"rss_bytes", residentBytes()},
+            {"passes", mine["passes"]},
+            {"memory", mine["memory"]}};
+    const std::vector<nlohmann::json> all = gatherJson(world, mine);
+
+    DistributedFrame result;
+    result.device = context->deviceName();
+    result.frameMs = millisecondsSince(frameStart);
+    if (rank != 0) return result;
+    renderer->finishOnHost(image);
+    result.report = job::timingReport(result.device, image.width, image.height, {}, {});
+    result.report["frames"] = 1;
+    result.report["frame_ms"] = {{"min", result.frameMs}, {"median", result.frameMs}, {"max", result.frameMs}};
+    result.report["passes"] = summedPasses(all);
+    result.report["memory"] = summedMemory(all);
+    result.report["compositing_ms"] = compositingMs;
+    result.report["ranks"] = all;
+    result.image = std::move(image);
+    return result;
+}
+
+}  // namespace facetray::parallel
