@@ -45,21 +45,17 @@ private:
     uint32_t build(const Bounds& box, std::vector<uint32_t> owned, std::vector<uint32_t> overlapping) {
         const uint32_t index = static_cast<uint32_t>(result_.tree.nodes.size());
         result_.tree.nodes.push_back({box});
-        Bounds centres;
-        for (uint32_t c : owned) centres.extend(boxes_[c].center());
-        const glm::dvec3 extent = centres.empty() ? glm::dvec3(0.0) : centres.extent();
-        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-        if (overlapping.size() <= maxCells_ || extent[axis] <= 0.0) {
+        const CentreSpread spread = centreSpread(boxes_, owned);
+        const int axis = spread.axis;
+        if (overlapping.size() <= maxCells_ || spread.extent() <= 0.0) {
             makeLeaf(index, std::move(overlapping));
             return index;
         }
-        const double split = medianSplit(owned, axis, centres);
+        const double split = medianSplit(owned, axis, spread.centres);
         std::vector<uint32_t> ownedBelow, ownedAbove;
         for (uint32_t c : owned) (boxes_[c].center()[axis] < split ? ownedBelow : ownedAbove).push_back(c);
         owned = {};
-        Bounds below = box, above = box;
-        below.hi[axis] = split;
-        above.lo[axis] = split;
+        const auto [below, above] = splitBox(box, axis, split);
         std::vector<uint32_t> overlapBelow, overlapAbove;
         for (uint32_t c : overlapping) {
             if (boxesOverlap(boxes_[c], below)) overlapBelow.push_back(c);
@@ -157,6 +153,22 @@ bool centreInside(const glm::dvec3& centre, const Bounds& box) {
     for (int i = 0; i < 3; ++i)
         if (centre[i] < box.lo[i] || centre[i] >= box.hi[i]) return false;
     return true;
+}
+
+CentreSpread centreSpread(const std::vector<Bounds>& cellBoxes, const std::vector<uint32_t>& cells) {
+    CentreSpread spread;
+    for (uint32_t c : cells) spread.centres.extend(cellBoxes[c].center());
+    if (spread.centres.empty()) return spread;
+    const glm::dvec3 e = spread.centres.extent();
+    spread.axis = e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);
+    return spread;
+}
+
+std::pair<Bounds, Bounds> splitBox(const Bounds& box, int axis, double at) {
+    Bounds below = box, above = box;
+    below.hi[axis] = at;
+    above.lo[axis] = at;
+    return {below, above};
 }
 
 KdPartition buildKdTree(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, uint32_t maxCellsPerBrick,

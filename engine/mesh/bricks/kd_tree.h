@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -47,6 +48,18 @@ bool boxesOverlap(const Bounds& a, const Bounds& b);
 
 // A cell centre lies in a node box when lo <= c < hi on every axis: the rule of the splits.
 bool centreInside(const glm::dvec3& centre, const Bounds& box);
+
+// The bounds of the cells' centres and the axis along which they spread most (the axis a
+// node splits; 0 for no cells or no spread).
+struct CentreSpread {
+    Bounds centres;
+    int axis = 0;
+    double extent() const { return centres.empty() ? 0.0 : centres.extent()[axis]; }
+};
+CentreSpread centreSpread(const std::vector<Bounds>& cellBoxes, const std::vector<uint32_t>& cells);
+
+// A node box cut at `at` on `axis`: the part below, then the part above.
+std::pair<Bounds, Bounds> splitBox(const Bounds& box, int axis, double at);
 
 struct KdPartition {
     KdTree tree;

@@ -30,18 +30,14 @@ private:
             result_.ownedCells[firstRank] = owned.size();
             return index;
         }
-        Bounds centres;
-        for (uint32_t c : owned) centres.extend(boxes_[c].center());
-        const glm::dvec3 extent = centres.empty() ? box.extent() : centres.extent();
-        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+        const CentreSpread spread = centreSpread(boxes_, owned);
+        const int axis = spread.axis;
         const uint32_t ranksBelow = ranks / 2;
-        const double at = quantileSplit(owned, axis, centres, box, double(ranksBelow) / ranks);
+        const double at = quantileSplit(owned, axis, spread.centres, box, double(ranksBelow) / ranks);
         std::vector<uint32_t> below, above;
         for (uint32_t c : owned) (boxes_[c].center()[axis] < at ? below : above).push_back(c);
         owned = {};
-        Bounds belowBox = box, aboveBox = box;
-        belowBox.hi[axis] = at;
-        aboveBox.lo[axis] = at;
+        const auto [belowBox, aboveBox] = splitBox(box, axis, at);
         const uint32_t first = split(belowBox, std::move(below), firstRank, ranksBelow);
         const uint32_t second = split(aboveBox, std::move(above), firstRank + ranksBelow, ranks - ranksBelow);
         KdNode& node = result_.tree.nodes[index];
