@@ -40,7 +40,7 @@ void requireDistributable(const scene::Scene& scene) {
     if (scene.lines || job::isVolumeSource(scene.data.path))
         throw std::runtime_error(scene.data.path + ": only meshes render on several ranks; run it with one process");
     if (scene.render.mode == scene::CompositeMode::MaximumIntensity)
-        throw std::runtime_error("render.mode \"maximum_intensity\" is not composited across ranks; run it with one process");
+        throw std::runtime_error("render.mode \"mip\" (maximum intensity) is not composited across ranks; run it with one process");
 }
 
 uint64_t residentBytes() {

@@ -24,7 +24,8 @@ struct DistributedFrame {
 };
 
 // loadScene runs on every rank inside the first agreed step, so its errors (a bad scene file,
-// a refused option) stop every rank like a failed load. Throws RankFailure (rank_agreement.h).
+// a refused option) stop every rank like a failed load. Throws RankFailure (rank_agreement.h),
+// its error printed.
 DistributedFrame renderDistributed(const MpiSession& session, const std::function<scene::Scene()>& loadScene);
 
 }  // namespace facetray::parallel

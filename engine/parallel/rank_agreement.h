@@ -7,21 +7,28 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <mpi.h>
 
 namespace facetray::parallel {
 
-// On rank 0 the message names every failing rank and its error ("rank 1: a.vtu: ..."); on the
-// other ranks it is empty, so the error is printed once (tools/cli/main.cpp prints a
-// non-empty one).
+// Thrown on every rank once the failure has been printed: what() is empty, so the command
+// line prints nothing more (tools/cli/main.cpp); message() holds what rank 0 printed.
 class RankFailure : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit RankFailure(std::string message) : std::runtime_error(""), message_(std::move(message)) {}
+    const std::string& message() const { return message_; }
+
+private:
+    std::string message_;
 };
 
-// Runs step; throws RankFailure on every rank when it threw on any. Every rank must call it
-// the same number of times (it is a collective).
+// Runs step; when it threw on any rank, rank 0 prints each distinct error once on stderr with
+// the ranks that failed with it ("facetray: rank 2 of 4: case: no such file or directory",
+// "facetray: ranks 0-3 of 4: ...") before any rank goes on (mpirun ends the whole job at the
+// first nonzero exit, which could cut off a message printed later), and every rank throws
+// RankFailure. Every rank must call it the same number of times (it is a collective).
 void runOnEveryRank(MPI_Comm comm, const std::function<void()>& step);
 
 }  // namespace facetray::parallel

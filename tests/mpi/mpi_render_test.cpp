@@ -18,7 +18,7 @@ namespace {
 using facetray::testing::CommandResult;
 
 constexpr const char* kPolyScene =
-    R"({"data": {"path": "gen:poly?cells=6000&seed=3"}, "render": {"size": [64, 64], "max_cells_per_brick": 800}})";
+    R"({"data": {"path": "gen:poly?cells=3000&seed=3"}, "render": {"size": [48, 48], "max_cells_per_brick": 400}})";
 
 // Bricks of other boxes than the one-process run's (each rank bricks its own part) change where
 // float rounding falls; no pixel may move by a step of the 8-bit image.
@@ -114,6 +114,20 @@ TEST_F(MpiRenderTest, ARankThatCannotLoadItsPartStopsEveryRankWithItsErrorOnce) 
     EXPECT_NE(run.status, 124) << "the ranks hung: " << run.output;
     const std::string expected = "facetray: rank 2 of 4: " + (dir_ / "missing_case").string() + ": no such file or directory";
     const size_t first = run.output.find(expected);
+    EXPECT_NE(first, std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("facetray:", first + 1), std::string::npos) << "printed more than once: " << run.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST_F(MpiRenderTest, AnErrorOfEveryRankIsPrintedOnceWithTheRanks) {
+    // Maximum intensity is a maximum, not "over": refused on several ranks, by every rank.
+    const std::string scene = writeScene(
+        R"({"data": {"path": "gen:poly?cells=2000"}, "render": {"size": [16, 16], "mode": "mip"}})");
+    const auto out = dir_ / "out.png";
+    CommandResult run = mpirun(ranks(2, "render " + scene + " -o " + out.string()));
+    EXPECT_NE(run.status, 0) << run.output;
+    EXPECT_NE(run.status, 124) << "the ranks hung: " << run.output;
+    const size_t first = run.output.find("facetray: ranks 0-1 of 2: render.mode \"mip\" (maximum intensity) is not composited");
     EXPECT_NE(first, std::string::npos) << run.output;
     EXPECT_EQ(run.output.find("facetray:", first + 1), std::string::npos) << "printed more than once: " << run.output;
     EXPECT_FALSE(std::filesystem::exists(out));

@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
         for (auto& [command, run] : commands)
             if (command->parsed()) run();
     } catch (const std::exception& e) {
-        // Under mpirun an error is printed once, by rank 0; the other ranks' errors are empty.
+        // Under mpirun a rank's error has been printed once, by rank 0 (parallel/rank_agreement.h).
         if (*e.what()) std::cerr << "facetray: " << e.what() << "\n";
         return 1;
     }
