@@ -64,11 +64,7 @@ private:
         overlapping = {};
         const uint32_t first = build(below, std::move(ownedBelow), std::move(overlapBelow));
         const uint32_t second = build(above, std::move(ownedAbove), std::move(overlapAbove));
-        KdNode& node = result_.tree.nodes[index];
-        node.axis = axis;
-        node.split = split;
-        node.children[0] = first;
-        node.children[1] = second;
+        result_.tree.nodes[index].setSplit(axis, split, first, second);
         return index;
     }
 

@@ -21,6 +21,14 @@ struct KdNode {
     double split = 0.0;  // children[0] holds coordinates below split on axis
     uint32_t children[2] = {0, 0};
     uint32_t leaf = 0;  // leaf index (brick) when axis == -1
+
+    // An inner node: cut at `at` on `axis`, with the nodes below and above the cut.
+    void setSplit(int splitAxis, double at, uint32_t below, uint32_t above) {
+        axis = splitAxis;
+        split = at;
+        children[0] = below;
+        children[1] = above;
+    }
 };
 
 struct KdTree {

@@ -40,11 +40,7 @@ private:
         const auto [belowBox, aboveBox] = splitBox(box, axis, at);
         const uint32_t first = split(belowBox, std::move(below), firstRank, ranksBelow);
         const uint32_t second = split(aboveBox, std::move(above), firstRank + ranksBelow, ranks - ranksBelow);
-        KdNode& node = result_.tree.nodes[index];
-        node.axis = axis;
-        node.split = at;
-        node.children[0] = first;
-        node.children[1] = second;
+        result_.tree.nodes[index].setSplit(axis, at, first, second);
         return index;
     }
 
