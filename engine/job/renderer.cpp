@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "job/line_renderer.h"
+#include "job/mesh_scene.h"
 #include "job/mesh_source.h"
 #include "job/progress.h"
 #include "job/scene_doi.h"
@@ -156,32 +157,38 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
         fitSceneToData(scene, grid.boundsMin(), grid.boundsMax(), grid.valueRange());
         return std::make_unique<StructuredRenderer>(context, scene, std::move(grid));
     }
-    mesh::Mesh mesh = [&] {
-        ProgressStep step("reading mesh " + scene.data.path);
-        return loadMesh(scene.data.path);
-    }();
-    SceneField field = [&] {
-        ProgressStep step("loading field");
-        return loadSceneField(mesh, scene);
-    }();
-    if (!scene.doi.empty()) {
-        ProgressStep step("evaluating the degree of interest");
-        attachDoi(context, mesh, scene, field);
-    }
-    const mesh::Bounds bounds = mesh::meshBounds(mesh);
-    fitSceneToData(scene, glm::vec3(bounds.lo), glm::vec3(bounds.hi),
-                   finiteRange(field.cell ? field.cell->values : field.point->values));
+    MeshScene data = loadMeshScene(context, scene);
     if (scene.render.method == scene::RenderMethod::Splats) {
-        ProgressStep step("sorting " + std::to_string(mesh.cellCount) + " cell splats for the camera");
-        return std::make_unique<SplatRenderer>(context, scene, mesh, field);
+        ProgressStep step("sorting " + std::to_string(data.mesh.cellCount) + " cell splats for the camera");
+        return std::make_unique<SplatRenderer>(context, scene, data.mesh, data.field);
     }
     volume::SurfaceMesh surfaces;
     if (!scene.slices.empty() || !scene.context.empty()) {
         ProgressStep slicing("cutting slice planes, reading context geometry");
-        surfaces = sceneSurfaces(mesh, scene, field);
+        surfaces = sceneSurfaces(data.mesh, scene, data.field);
     }
-    ProgressStep step("building bricks and TSFSL, uploading (" + std::to_string(mesh.cellCount) + " cells)");
-    return std::make_unique<UnstructuredRenderer>(context, scene, mesh, field, std::move(surfaces));
+    ProgressStep step("building bricks and TSFSL, uploading (" + std::to_string(data.mesh.cellCount) + " cells)");
+    return std::make_unique<UnstructuredRenderer>(context, scene, data.mesh, data.field, std::move(surfaces));
+}
+
+MeshScene loadMeshScene(gpu::Context& context, scene::Scene& scene) {
+    MeshScene data;
+    {
+        ProgressStep step("reading mesh " + scene.data.path);
+        data.mesh = loadMesh(scene.data.path);
+    }
+    {
+        ProgressStep step("loading field");
+        data.field = loadSceneField(data.mesh, scene);
+    }
+    if (!scene.doi.empty()) {
+        ProgressStep step("evaluating the degree of interest");
+        attachDoi(context, data.mesh, scene, data.field);
+    }
+    const mesh::Bounds bounds = mesh::meshBounds(data.mesh);
+    fitSceneToData(scene, glm::vec3(bounds.lo), glm::vec3(bounds.hi),
+                   finiteRange(data.field.cell ? data.field.cell->values : data.field.point->values));
+    return data;
 }
 
 }  // namespace facetray::job

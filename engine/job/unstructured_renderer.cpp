@@ -69,17 +69,22 @@ float defaultUnstructuredStep(const mesh::Mesh& mesh) {
 
 UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
                                            const SceneField& field, volume::SurfaceMesh surfaces)
+    : UnstructuredRenderer(context, scene, mesh::bricks::buildBricks(mesh, scene.render.max_cells_per_brick), field,
+                           defaultUnstructuredStep(mesh), std::move(surfaces)) {}
+
+UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene,
+                                           mesh::bricks::BrickedMesh bricked, const SceneField& field, float defaultStep,
+                                           volume::SurfaceMesh surfaces)
     : context_(context),
       width_(scene.render.width),
       height_(scene.render.height),
       maxLayers_(scene.render.depth_layers),
       maxSurfaceLayers_(scene.render.surface_layers),
-      bricked_(mesh::bricks::buildBricks(mesh, scene.render.max_cells_per_brick)),
+      bricked_(std::move(bricked)),
       table_(scene.transfer.sampleTable()),
-      frame_(volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultUnstructuredStep(mesh)), table_.size(),
+      frame_(volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultStep), table_.size(),
                                     width_, height_)),
-      sampling_(brickSampling(bricked_, field,
-                              {samplingMode(scene.render.sampling), 2.0f * defaultUnstructuredStep(mesh)}, frame_.camera)),
+      sampling_(brickSampling(bricked_, field, {samplingMode(scene.render.sampling), 2.0f * defaultStep}, frame_.camera)),
       brickValues_(brickValues(bricked_, field, sampling_)),
       volumePipelines_(context),
       setupPipelines_(context),
@@ -128,39 +133,52 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
     return accumulation;
 }
 
-FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
-    graph::FrameGraph graph;
-    auto accumulation = graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT});
-    auto color = graph.importImage("color", color_);
+graph::ResourceHandle UnstructuredRenderer::addVolume(graph::FrameGraph& graph, graph::ResourceHandle accumulation) const {
     auto failures = volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", traversalFailures_));
     accumulation = volume::addClearAccumulation(graph, accumulation);
     const uint32_t surfaceLayers = surfaceLayerCount();
-    if (surfaceLayers == 0) {
-        accumulation = addBricks(graph, accumulation, volume::addClearRayInterval(graph, width_, height_), failures);
-    } else {
-        std::vector<volume::SurfaceLayerImages> layers;
-        for (uint32_t k = 0; k < surfaceLayers; ++k)
-            layers.push_back(volume::addSurfaceLayer(graph, surfacePipelines_, frameResources_, deviceSurfaces_,
-                                                     frame_.camera, width_, height_,
-                                                     k == 0 ? graph::ResourceHandle{} : layers[k - 1].depth));
-        // The volume before each layer, then the layer; behind the last layer only where
-        // the surfaces let light through (rays past an opaque one have terminated).
-        const uint32_t segments = surfaces_.opaque() ? surfaceLayers : surfaceLayers + 1;
-        for (uint32_t k = 0; k < segments; ++k) {
-            const graph::ResourceHandle interval =
-                volume::addRayInterval(graph, surfacePipelines_, k == 0 ? graph::ResourceHandle{} : layers[k - 1].depth,
-                                       k < surfaceLayers ? layers[k].depth : graph::ResourceHandle{}, width_, height_);
-            accumulation = addBricks(graph, accumulation, interval, failures);
-            if (k < surfaceLayers)
-                accumulation = volume::addSurfaceComposite(graph, surfacePipelines_, accumulation, layers[k].color,
-                                                           width_, height_);
-        }
+    if (surfaceLayers == 0)
+        return addBricks(graph, accumulation, volume::addClearRayInterval(graph, width_, height_), failures);
+    std::vector<volume::SurfaceLayerImages> layers;
+    for (uint32_t k = 0; k < surfaceLayers; ++k)
+        layers.push_back(volume::addSurfaceLayer(graph, surfacePipelines_, frameResources_, deviceSurfaces_, frame_.camera,
+                                                 width_, height_, k == 0 ? graph::ResourceHandle{} : layers[k - 1].depth));
+    // The volume before each layer, then the layer; behind the last layer only where the
+    // surfaces let light through (rays past an opaque one have terminated).
+    const uint32_t segments = surfaces_.opaque() ? surfaceLayers : surfaceLayers + 1;
+    for (uint32_t k = 0; k < segments; ++k) {
+        const graph::ResourceHandle interval =
+            volume::addRayInterval(graph, surfacePipelines_, k == 0 ? graph::ResourceHandle{} : layers[k - 1].depth,
+                                   k < surfaceLayers ? layers[k].depth : graph::ResourceHandle{}, width_, height_);
+        accumulation = addBricks(graph, accumulation, interval, failures);
+        if (k < surfaceLayers)
+            accumulation =
+                volume::addSurfaceComposite(graph, surfacePipelines_, accumulation, layers[k].color, width_, height_);
     }
-    volume::addFinishComposite(graph, volumePipelines_, frameResources_, accumulation, color, width_, height_);
+    return accumulation;
+}
 
+FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
+    graph::FrameGraph graph;
+    auto accumulation = addVolume(graph, graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT}));
+    volume::addFinishComposite(graph, volumePipelines_, frameResources_, accumulation, graph.importImage("color", color_),
+                               width_, height_);
     FrameReport report = runFrameGraph(graph, context_, pool_, color_, dumpImages, image);
     volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
     return report;
+}
+
+FrameReport UnstructuredRenderer::renderAccumulation(io::RgbaImage& accumulation) {
+    graph::FrameGraph graph;
+    addVolume(graph, graph.importImage("accumulation", color_));  // color_ holds the accumulation here
+    FrameReport report = runFrameGraph(graph, context_, pool_, color_, false, accumulation);
+    volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
+    return report;
+}
+
+void UnstructuredRenderer::finishOnHost(io::RgbaImage& accumulation) const {
+    auto* pixels = reinterpret_cast<glm::vec4*>(accumulation.pixels.data());
+    for (size_t p = 0; p < accumulation.pixels.size() / 4; ++p) pixels[p] = volume::finishPixel(frame_, table_, pixels[p]);
 }
 
 void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned threads) const {

@@ -32,11 +32,23 @@ public:
     // (scene_surfaces.h) are composited with the volume in visibility order.
     UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
                          const SceneField& field, volume::SurfaceMesh surfaces = {});
+    // Bricks built already (one process's part of a mesh, parallel/), and the sample step of
+    // the whole mesh (defaultUnstructuredStep), so that every part samples alike.
+    UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, mesh::bricks::BrickedMesh bricked,
+                         const SceneField& field, float defaultStep, volume::SurfaceMesh surfaces = {});
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
+    // The frame up to the accumulation image (premultiplied colour, a = 1 - T), before the
+    // background: what sort-last compositing combines (parallel/over_compositing.h).
+    FrameReport renderAccumulation(io::RgbaImage& accumulation);
+    // finish_composite on the host (finishPixel): a composited accumulation image over the background.
+    void finishOnHost(io::RgbaImage& accumulation) const;
+    const scene::PackedCamera& camera() const { return frame_.camera; }
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
 
 private:
+    // The whole volume with its surfaces, front to back, into `accumulation` (cleared first).
+    graph::ResourceHandle addVolume(graph::FrameGraph& graph, graph::ResourceHandle accumulation) const;
     // Every brick's ray setup and traversal, each ray limited to `interval`.
     graph::ResourceHandle addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
                                     graph::ResourceHandle interval, graph::ResourceHandle& failures) const;

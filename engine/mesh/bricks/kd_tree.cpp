@@ -10,12 +10,6 @@ namespace {
 
 constexpr double kRootMargin = 1.0e-4;  // relative to the mesh's bounding-box diagonal
 
-bool overlaps(const Bounds& a, const Bounds& b) {
-    for (int i = 0; i < 3; ++i)
-        if (a.hi[i] <= b.lo[i] || a.lo[i] >= b.hi[i]) return false;
-    return true;
-}
-
 // The mesh bounds widened by a small margin, so that boundary faces on the mesh's bounding
 // box lie strictly inside the leaf boxes: a ray leaving the mesh there is still inside its
 // brick, which draws that boundary.
@@ -31,10 +25,17 @@ public:
     Builder(const Mesh& mesh, const std::vector<Bounds>& boxes, uint32_t maxCells)
         : mesh_(mesh), boxes_(boxes), maxCells_(maxCells) {}
 
-    KdPartition run() {
+    KdPartition run(const std::optional<Bounds>& root) {
         std::vector<uint32_t> all(mesh_.cellCount);
         for (uint32_t c = 0; c < mesh_.cellCount; ++c) all[c] = c;
-        build(paddedBounds(meshBounds(mesh_)), all, all);
+        if (!root) {
+            build(kdRootBox(mesh_), all, all);
+            return std::move(result_);
+        }
+        std::vector<uint32_t> owned;
+        for (uint32_t c : all)
+            if (centreInside(boxes_[c].center(), *root)) owned.push_back(c);
+        build(*root, std::move(owned), std::move(all));
         return std::move(result_);
     }
 
@@ -44,34 +45,26 @@ private:
     uint32_t build(const Bounds& box, std::vector<uint32_t> owned, std::vector<uint32_t> overlapping) {
         const uint32_t index = static_cast<uint32_t>(result_.tree.nodes.size());
         result_.tree.nodes.push_back({box});
-        Bounds centres;
-        for (uint32_t c : owned) centres.extend(boxes_[c].center());
-        const glm::dvec3 extent = centres.empty() ? glm::dvec3(0.0) : centres.extent();
-        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-        if (overlapping.size() <= maxCells_ || extent[axis] <= 0.0) {
+        const CentreSpread spread = centreSpread(boxes_, owned);
+        const int axis = spread.axis;
+        if (overlapping.size() <= maxCells_ || spread.extent() <= 0.0) {
             makeLeaf(index, std::move(overlapping));
             return index;
         }
-        const double split = medianSplit(owned, axis, centres);
+        const double split = medianSplit(owned, axis, spread.centres);
         std::vector<uint32_t> ownedBelow, ownedAbove;
         for (uint32_t c : owned) (boxes_[c].center()[axis] < split ? ownedBelow : ownedAbove).push_back(c);
         owned = {};
-        Bounds below = box, above = box;
-        below.hi[axis] = split;
-        above.lo[axis] = split;
+        const auto [below, above] = splitBox(box, axis, split);
         std::vector<uint32_t> overlapBelow, overlapAbove;
         for (uint32_t c : overlapping) {
-            if (overlaps(boxes_[c], below)) overlapBelow.push_back(c);
-            if (overlaps(boxes_[c], above)) overlapAbove.push_back(c);
+            if (boxesOverlap(boxes_[c], below)) overlapBelow.push_back(c);
+            if (boxesOverlap(boxes_[c], above)) overlapAbove.push_back(c);
         }
         overlapping = {};
         const uint32_t first = build(below, std::move(ownedBelow), std::move(overlapBelow));
         const uint32_t second = build(above, std::move(ownedAbove), std::move(overlapAbove));
-        KdNode& node = result_.tree.nodes[index];
-        node.axis = axis;
-        node.split = split;
-        node.children[0] = first;
-        node.children[1] = second;
+        result_.tree.nodes[index].setSplit(axis, split, first, second);
         return index;
     }
 
@@ -144,8 +137,39 @@ std::vector<Bounds> cellBounds(const Mesh& mesh) {
     return boxes;
 }
 
-KdPartition buildKdTree(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, uint32_t maxCellsPerBrick) {
-    return Builder(mesh, cellBoxes, maxCellsPerBrick).run();
+Bounds kdRootBox(const Mesh& mesh) { return paddedBounds(meshBounds(mesh)); }
+
+bool boxesOverlap(const Bounds& a, const Bounds& b) {
+    for (int i = 0; i < 3; ++i)
+        if (a.hi[i] <= b.lo[i] || a.lo[i] >= b.hi[i]) return false;
+    return true;
+}
+
+bool centreInside(const glm::dvec3& centre, const Bounds& box) {
+    for (int i = 0; i < 3; ++i)
+        if (centre[i] < box.lo[i] || centre[i] >= box.hi[i]) return false;
+    return true;
+}
+
+CentreSpread centreSpread(const std::vector<Bounds>& cellBoxes, const std::vector<uint32_t>& cells) {
+    CentreSpread spread;
+    for (uint32_t c : cells) spread.centres.extend(cellBoxes[c].center());
+    if (spread.centres.empty()) return spread;
+    const glm::dvec3 e = spread.centres.extent();
+    spread.axis = e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);
+    return spread;
+}
+
+std::pair<Bounds, Bounds> splitBox(const Bounds& box, int axis, double at) {
+    Bounds below = box, above = box;
+    below.hi[axis] = at;
+    above.lo[axis] = at;
+    return {below, above};
+}
+
+KdPartition buildKdTree(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, uint32_t maxCellsPerBrick,
+                        const std::optional<Bounds>& root) {
+    return Builder(mesh, cellBoxes, maxCellsPerBrick).run(root);
 }
 
 }  // namespace facetray::mesh::bricks
