@@ -5,45 +5,21 @@
 #include <stdexcept>
 
 #include "job/frame_runner.h"
-#include "job/mesh_source.h"
-#include "job/mesh_table.h"
+#include "job/plot_data.h"
 #include "job/progress.h"
 #include "lines/line_sources.h"
-#include "lines/table_source.h"
 
 namespace facetray::job {
 
 namespace {
 
-lines::ViewKind viewKind(const std::string& view) {
-    if (view == "time_series") return lines::ViewKind::TimeSeries;
-    if (view == "phase_space") return lines::ViewKind::PhaseSpace;
-    return lines::ViewKind::ParallelCoordinates;
-}
-
 // The table binned (or kept exact) into pixel-space segments.
-std::vector<lines::WeightedSegment> plotSegments(const scene::Scene& scene, lines::BinningStats& stats, double& binningMs) {
+std::vector<lines::WeightedSegment> plotSegments(gpu::Context& context, const scene::Scene& scene, lines::BinningStats& stats,
+                                                 double& binningMs) {
     const scene::LinePlotSpec& spec = *scene.lines;
-    // A table (CSV, gen:filter), or the cell fields of a mesh over its time steps.
-    const lines::Table table = [&] {
-        if (lines::isTableSource(scene.data.path)) {
-            ProgressStep step("reading table " + scene.data.path);
-            return lines::loadTable(scene.data.path);
-        }
-        const mesh::Mesh mesh = [&] {
-            ProgressStep step("reading mesh " + scene.data.path);
-            return loadMesh(scene.data.path);
-        }();
-        std::vector<std::string> columns = spec.axes;
-        if (!spec.focusColumn.empty()) columns.push_back(spec.focusColumn);
-        ProgressStep step("reading fields over " + std::to_string(mesh.fields.timeSteps.size()) + " time steps");
-        return meshTable(mesh, scene.data.path, columns);
-    }();
-    const std::vector<float> doi =
-        spec.focusColumn.empty() ? std::vector<float>()
-                                 : lines::columnRangeDoi(table, spec.focusColumn, spec.focusRange.first, spec.focusRange.second);
-    const lines::LineView view{viewKind(spec.view), spec.axes, spec.ranges};
-    const auto groups = lines::segmentGroups(table, view, doi);
+    const PlotData data = loadPlotData(context, scene);
+    const lines::LineView view = lineView(spec);
+    const auto groups = lines::segmentGroups(data.table, view, data.doi);
     ProgressStep step(spec.exact ? "collecting segments" : "binning segments");
     const auto start = std::chrono::steady_clock::now();
     std::vector<lines::WeightedSegment> segments;
@@ -72,7 +48,7 @@ lines::LinePlotParams linePlotParams(const scene::Scene& scene) {
     params.diffusion = {spec.iterations, spec.dt, spec.contrast, spec.seed};
     params.compositing = {spec.levels, spec.d};
     params.gamma = spec.gamma;
-    params.hasFocus = !spec.focusColumn.empty();
+    params.hasFocus = !spec.focusColumn.empty() || !scene.doi.empty();
     params.focusContext = !params.hasFocus || spec.focusNoise == "context" ? lines::FocusContext::ContextOnly
                           : spec.focusNoise == "blend"                      ? lines::FocusContext::Blend
                                                                             : lines::FocusContext::Separate;
@@ -84,7 +60,7 @@ LineRenderer::LineRenderer(gpu::Context& context, const scene::Scene& scene)
     : context_(context),
       params_(linePlotParams(scene)),
       bandwidthProbe_(scene.lines->bandwidthProbe),
-      segments_(plotSegments(scene, stats_, binningMs_)),
+      segments_(plotSegments(context, scene, stats_, binningMs_)),
       buffer_(context, segments_),
       accumulation_(context),
       pyramid_(context),
@@ -116,7 +92,7 @@ FrameReport LineRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
     const uint32_t width = params_.width, height = params_.height;
     graph::FrameGraph graph;
     const lines::TensorHandles tensors = lines::addTensorAccumulation(graph, accumulation_, buffer_, width, height);
-    lines::LineImageInputs inputs{tensors.context, tensors.focus, tensors.maxCount, {}, {}, 0.0f, params_.hasFocus};
+    lines::LineImageInputs inputs{tensors.context, tensors.doi, tensors.maxCount, {}, {}, 0.0f, params_.hasFocus};
     switch (params_.focusContext) {
         case lines::FocusContext::ContextOnly: inputs.coherentNoise = addCoherentNoise(graph, tensors.context, ""); break;
         case lines::FocusContext::Blend:

@@ -8,6 +8,7 @@
 #include "job/line_renderer.h"
 #include "job/mesh_source.h"
 #include "job/progress.h"
+#include "job/point_view_renderer.h"
 #include "job/scene_doi.h"
 #include "job/structured_renderer.h"
 #include "job/unstructured_renderer.h"
@@ -135,7 +136,11 @@ volume::MarchSettings marchSettings(const scene::Scene& scene, float defaultStep
 }
 
 std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scene) {
-    if (scene.lines) return std::make_unique<LineRenderer>(context, scene);
+    if (scene.lines) {
+        if (scene.lines->view == "scatterplot" || scene.lines->view == "histogram")
+            return std::make_unique<PointViewRenderer>(context, scene);
+        return std::make_unique<LineRenderer>(context, scene);
+    }
     if (isVolumeSource(scene.data.path)) {
         if (scene.render.boundary.style != scene::BoundaryStyle::None)
             throw std::runtime_error(scene.data.path + ": render.boundary draws a mesh boundary, and a regular volume has none");

@@ -17,7 +17,7 @@ inline uint32_t binOf(float u, uint32_t bins) {
 
 inline float binCentre(uint32_t bin, uint32_t bins) { return (float(bin) + 0.5f) / float(bins); }
 
-inline float doiAt(const float* doi, size_t item) { return doi ? doi[item] : 0.0f; }
+inline DoiTriple doiAt(const DoiTriple* doi, size_t item) { return doi ? doi[item] : DoiTriple(); }
 
 // With at most kMaxBins bins no key of four 16-bit bin indices has all bits set.
 constexpr uint64_t kEmpty = ~uint64_t(0);
@@ -29,7 +29,7 @@ constexpr uint64_t kEmpty = ~uint64_t(0);
 struct FreeBinSlot {
     uint64_t key = kEmpty;
     uint32_t count = 0;
-    float doi0 = 0.0f, doi1 = 0.0f;
+    DoiTriple doi0, doi1;
 };
 
 void binFreeGroup(const SegmentGroup& g, uint32_t bins, std::vector<FreeBinSlot>& table, std::vector<WeightedSegment>& out,
@@ -63,8 +63,8 @@ void binFreeGroup(const SegmentGroup& g, uint32_t bins, std::vector<FreeBinSlot>
             return pc.varies() ? binCentre(uint32_t(s.key >> (16 * (3 - index))) & 0xFFFFu, bins) : pc.constant;
         };
         const float n = float(s.count);
-        out.push_back({coordinate(0, g.x0), coordinate(1, g.y0), coordinate(2, g.x1), coordinate(3, g.y1), n, s.doi0 / n,
-                       s.doi1 / n, 0.5f / float(bins)});
+        out.push_back({coordinate(0, g.x0), coordinate(1, g.y0), coordinate(2, g.x1), coordinate(3, g.y1), n, s.doi0 * (1.0f / n),
+                       s.doi1 * (1.0f / n), 0.5f / float(bins)});
     }
 }
 
@@ -82,8 +82,8 @@ Binmap binAxisPair(const SegmentGroup& g, uint32_t bins) {
         [&](size_t begin, size_t end, size_t range) {
             Binmap& m = partial[range];
             m.counts.assign(cells, 0);
-            m.doiSum0.assign(g.doi0 ? cells : 0, 0.0f);
-            m.doiSum1.assign(g.doi1 ? cells : 0, 0.0f);
+            m.doiSum0.assign(g.doi0 ? cells : 0, DoiTriple());
+            m.doiSum1.assign(g.doi1 ? cells : 0, DoiTriple());
             for (size_t i = begin; i < end; ++i) {
                 const float a = g.y0.at(i), b = g.y1.at(i);
                 if (!(std::isfinite(a) && std::isfinite(b))) continue;
@@ -137,8 +137,8 @@ std::vector<WeightedSegment> binSegments(const std::vector<SegmentGroup>& groups
                 const uint32_t n = map.counts[cell];
                 if (n == 0) continue;
                 local.inputSegments += n;
-                const float doi0 = g.doi0 ? map.doiSum0[cell] / float(n) : 0.0f;
-                const float doi1 = g.doi1 ? map.doiSum1[cell] / float(n) : 0.0f;
+                const DoiTriple doi0 = g.doi0 ? map.doiSum0[cell] * (1.0f / float(n)) : DoiTriple();
+                const DoiTriple doi1 = g.doi1 ? map.doiSum1[cell] * (1.0f / float(n)) : DoiTriple();
                 out.push_back({g.x0.constant, binCentre(i, bins), g.x1.constant, binCentre(j, bins), float(n), doi0, doi1,
                                0.5f / float(bins)});
             }

@@ -13,26 +13,28 @@
 namespace facetray::lines {
 
 // One line to draw: plot-space ends (or pixel ends, after toPixels), how many input segments
-// it stands for, and their mean degree of interest at each end. A binned line also carries
+// it stands for, and their mean degrees of interest at each end. A binned line also carries
 // half its bin's height (`spread`): where that is half a pixel or more it is drawn as the
 // parallelogram its bin covers (thesis §3.3.2.2), not as a line whose neighbours leave gaps.
-// 32 bytes, as the GPU reads it.
+// 48 bytes, as the GPU reads it.
 struct WeightedSegment {
     float x0, y0, x1, y1;
     float count;
-    float doi0, doi1;
+    DoiTriple doi0, doi1;
     float spread = 0.0f;
 };
+static_assert(sizeof(WeightedSegment) == 48);
 
 // The most bins per coordinate: a dense binmap of 4096 x 4096 cells per thread.
 inline constexpr uint32_t kMaxBins = 4096;
 
 // A group whose ends lie on fixed x (an axis pair, a time step pair): bins x bins cells over
-// (y0, y1), bin (i, j) at index j * bins + i.
+// (y0, y1), bin (i, j) at index j * bins + i. With a focus, the six DOI binmaps of §3.3.2.2:
+// the three degrees of interest summed at either end.
 struct Binmap {
     uint32_t bins = 0;
     std::vector<uint32_t> counts;
-    std::vector<float> doiSum0, doiSum1;
+    std::vector<DoiTriple> doiSum0, doiSum1;
 };
 
 // Items with a non-finite coordinate are skipped; values outside the range clamp to the

@@ -17,7 +17,7 @@ float maxLineCount(const FloatImage& tensor) {
     return maxL;
 }
 
-FloatImage densityImage(const FloatImage& context, const FloatImage& focus, const DensityParams& params) {
+FloatImage densityImage(const FloatImage& context, const FloatImage& doiSums, const DensityParams& params) {
     FloatImage out(context.width, context.height, 4);
     const float maxL = maxLineCount(context);
     for (size_t p = 0; p < out.pixelCount(); ++p) {
@@ -25,9 +25,9 @@ FloatImage densityImage(const FloatImage& context, const FloatImage& focus, cons
         const float v = normalisedDensity(L, maxL, params.transfer);
         glm::vec3 colour = params.transfer == DensityTransfer::Colour && L > 0.0f ? glm::vec3(params.colours.evaluate(v)) * v
                                                                                    : glm::vec3(v);
-        if (!focus.values.empty() && L > 0.0f) {
-            const float share = std::clamp(focus.values[4 * p + 3] / L, 0.0f, 1.0f);
-            colour = glm::mix(colour, params.focusColour * std::max(v, 0.25f), share);
+        if (!doiSums.values.empty() && L > 0.0f) {
+            const glm::vec3 doi = glm::vec3(doiSums.values[4 * p], doiSums.values[4 * p + 1], doiSums.values[4 * p + 2]) / L;
+            colour = fourLevelColour(colour, doi, params.doiColours, std::max(v, 0.25f));
         }
         colour = L > 0.0f ? colour : params.background;
         out.values[4 * p + 0] = colour.r;

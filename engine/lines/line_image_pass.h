@@ -1,5 +1,6 @@
 // The GPU pass "finish_lines" (the reference is densityImage and modulate): the density
-// picture through its transfer function, tinted by the focus, modulated by S (eq. 3.16).
+// picture through its transfer function, coloured by the four-level focus+context scheme
+// (eq. 3.1), modulated by S (eq. 3.16).
 #pragma once
 
 #include "gpu/compute_pipeline.h"
@@ -23,7 +24,7 @@ private:
 };
 
 struct LineImageInputs {
-    graph::ResourceHandle context, focus, maxCount, coherentNoise;
+    graph::ResourceHandle context, doiSums, maxCount, coherentNoise;
     graph::ResourceHandle focusNoise;  // invalid: none (coherentNoise has weight 1)
     float focusNoiseWeight = 0.0f;     // its weight in S (and 1 - that for coherentNoise)
     bool hasFocus = false;

@@ -33,7 +33,7 @@ FloatImage renderLinePlotReference(const std::vector<WeightedSegment>& pixelSegm
             S = blendNoise(coherentNoise(tensors.context, params), coherentNoise(tensors.focus, params), focusNoiseWeight(params));
             break;
     }
-    const FloatImage plot = densityImage(tensors.context, params.hasFocus ? tensors.focus : FloatImage(), params.density);
+    const FloatImage plot = densityImage(tensors.context, params.hasFocus ? tensors.doi : FloatImage(), params.density);
     return modulate(plot, S, params.gamma);
 }
 

@@ -13,9 +13,9 @@ std::pair<float, float> finiteColumnRange(const std::vector<float>& column) {
     return lo <= hi ? std::pair(lo, hi) : std::pair(0.0f, 1.0f);
 }
 
-std::vector<float> columnRangeDoi(const Table& table, const std::string& column, float lo, float hi) {
+std::vector<DoiTriple> columnRangeDoi(const Table& table, const std::string& column, float lo, float hi) {
     const std::vector<float>& values = table.column(column);
-    std::vector<float> doi(values.size());
+    std::vector<DoiTriple> doi(values.size());
     for (size_t i = 0; i < values.size(); ++i) doi[i] = values[i] >= lo && values[i] <= hi ? 1.0f : 0.0f;
     return doi;
 }
@@ -43,17 +43,21 @@ PlotCoordinate constant(float value) { return {nullptr, value, 0.0f, 1.0f}; }
 
 }  // namespace
 
-std::vector<SegmentGroup> segmentGroups(const Table& table, const LineView& view, const std::vector<float>& doi) {
+PlotCoordinate axisCoordinate(const Table& table, const LineView& view, size_t axis) { return axisWindow(table, view, axis).at(0); }
+
+std::vector<SegmentGroup> segmentGroups(const Table& table, const LineView& view, const std::vector<DoiTriple>& doi) {
     if (!doi.empty() && doi.size() != table.rows)
         throw std::runtime_error(table.source + ": the degree of interest has " + std::to_string(doi.size()) +
                                  " values for " + std::to_string(table.rows) + " rows");
+    if (view.kind == ViewKind::Scatterplot || view.kind == ViewKind::Histogram)
+        throw std::invalid_argument("segmentGroups: scatterplots and histograms have no segments");
     const size_t needed = view.kind == ViewKind::ParallelCoordinates ? 2 : view.kind == ViewKind::TimeSeries ? 1 : 2;
     if (view.axes.size() < needed || (view.kind != ViewKind::ParallelCoordinates && view.axes.size() != needed))
         throw std::runtime_error(table.source + ": " +
                                  (view.kind == ViewKind::ParallelCoordinates ? "parallel coordinates need at least two axes"
                                   : view.kind == ViewKind::TimeSeries        ? "a time series needs exactly one attribute"
                                                                              : "a phase-space diagram needs exactly two attributes (x, y)"));
-    const float* doiRows = doi.empty() ? nullptr : doi.data();
+    const DoiTriple* doiRows = doi.empty() ? nullptr : doi.data();
     std::vector<SegmentGroup> groups;
     if (view.kind == ViewKind::ParallelCoordinates) {
         const size_t axes = view.axes.size();

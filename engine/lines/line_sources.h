@@ -25,14 +25,29 @@ struct PlotCoordinate {
     float at(size_t item) const { return values ? (values[item] - lo) * scale : constant; }
 };
 
+// The three degrees of interest of one item in one view (doi/view_doi.h): its criterion,
+// feature and feature set. One value stands for all three (a view with a single selection).
+struct DoiTriple {
+    float criterion = 0.0f, feature = 0.0f, set = 0.0f;  // doi_c, doi_d, doi_s
+    DoiTriple() = default;
+    DoiTriple(float all) : criterion(all), feature(all), set(all) {}
+    DoiTriple(float c, float d, float s) : criterion(c), feature(d), set(s) {}
+    DoiTriple& operator+=(const DoiTriple& o) {
+        criterion += o.criterion, feature += o.feature, set += o.set;
+        return *this;
+    }
+    DoiTriple operator*(float k) const { return {criterion * k, feature * k, set * k}; }
+};
+
 struct SegmentGroup {
     PlotCoordinate x0, y0, x1, y1;
-    const float* doi0 = nullptr;  // degree of interest at each end, per item; null: none
-    const float* doi1 = nullptr;
+    const DoiTriple* doi0 = nullptr;  // degrees of interest at each end, per item; null: none
+    const DoiTriple* doi1 = nullptr;
     size_t items = 0;
 };
 
-enum class ViewKind { ParallelCoordinates, TimeSeries, PhaseSpace };
+// Scatterplots and histograms are drawn by point_views.h, not as segment groups.
+enum class ViewKind { ParallelCoordinates, TimeSeries, PhaseSpace, Scatterplot, Histogram };
 
 struct LineView {
     ViewKind kind = ViewKind::ParallelCoordinates;
@@ -42,16 +57,20 @@ struct LineView {
     std::vector<std::optional<std::pair<float, float>>> ranges;
 };
 
-// The segment groups of `view` over `table`; `doi` (one value per row, or empty) gives the
+// The segment groups of `view` over `table`; `doi` (one triple per row, or empty) gives the
 // focus. The groups point into `table` and `doi`, which must outlive them. Errors name the
 // table's source and the axis.
-std::vector<SegmentGroup> segmentGroups(const Table& table, const LineView& view, const std::vector<float>& doi);
+std::vector<SegmentGroup> segmentGroups(const Table& table, const LineView& view, const std::vector<DoiTriple>& doi);
+
+// Axis `axis` of the view over all rows: its column normalised by its range (the view's, or
+// the column's finite range). Errors name the table's source and the axis.
+PlotCoordinate axisCoordinate(const Table& table, const LineView& view, size_t axis);
 
 // The range a column covers (finite values only); [0, 1] for a column without any.
 std::pair<float, float> finiteColumnRange(const std::vector<float>& column);
 
 // A degree of interest of 1 for rows whose `column` lies in [lo, hi] and 0 elsewhere: the
-// simplest focus, until brushes define one.
-std::vector<float> columnRangeDoi(const Table& table, const std::string& column, float lo, float hi);
+// simplest focus, a single selection (all three levels equal).
+std::vector<DoiTriple> columnRangeDoi(const Table& table, const std::string& column, float lo, float hi);
 
 }  // namespace facetray::lines

@@ -4,7 +4,7 @@ namespace facetray::lines {
 
 std::vector<int32_t> accumulateTensorsFixed(const std::vector<WeightedSegment>& segments, uint32_t width, uint32_t height) {
     // Unsigned sums wrap as the shader's atomicAdd does; the totals fit in int32 by design.
-    std::vector<uint32_t> sums(size_t(width) * height * 8, 0u);
+    std::vector<uint32_t> sums(size_t(width) * height * kTensorSumsPerPixel, 0u);
     for (const WeightedSegment& s : segments) {
         const float dx = s.x1 - s.x0, dy = s.y1 - s.y0;
         const float length = std::sqrt(dx * dx + dy * dy);
@@ -12,25 +12,33 @@ std::vector<int32_t> accumulateTensorsFixed(const std::vector<WeightedSegment>& 
         const float vx = dx / length, vy = dy / length;
         const float tensor[4] = {vx * vx, vx * vy, vy * vy, 1.0f};
         forEachCoveredPixel(s, width, height, [&](uint32_t x, uint32_t y, float t, float share) {
-            uint32_t* pixel = &sums[(size_t(y) * width + x) * 8];
+            uint32_t* pixel = &sums[(size_t(y) * width + x) * kTensorSumsPerPixel];
             const float weight = s.count * share;
-            const float focus = weight * (s.doi0 + t * (s.doi1 - s.doi0));
+            auto along = [t](float a, float b) { return a + t * (b - a); };
+            const float focus = weight * along(s.doi0.set, s.doi1.set);
             for (int c = 0; c < 4; ++c) {
                 pixel[c] += uint32_t(toFixedPoint(weight * tensor[c]));
                 pixel[4 + c] += uint32_t(toFixedPoint(focus * tensor[c]));
             }
+            pixel[8] += uint32_t(toFixedPoint(weight * along(s.doi0.criterion, s.doi1.criterion)));
+            pixel[9] += uint32_t(toFixedPoint(weight * along(s.doi0.feature, s.doi1.feature)));
         });
     }
     return std::vector<int32_t>(sums.begin(), sums.end());
 }
 
 TensorImages tensorImagesFromFixed(const std::vector<int32_t>& sums, uint32_t width, uint32_t height) {
-    TensorImages images{FloatImage(width, height, 4), FloatImage(width, height, 4)};
-    for (size_t p = 0; p < images.context.pixelCount(); ++p)
+    TensorImages images{FloatImage(width, height, 4), FloatImage(width, height, 4), FloatImage(width, height, 4)};
+    for (size_t p = 0; p < images.context.pixelCount(); ++p) {
+        const int32_t* pixel = &sums[kTensorSumsPerPixel * p];
+        auto value = [&](int c) { return float(pixel[c]) / kTensorFixedPointScale; };
         for (int c = 0; c < 4; ++c) {
-            images.context.values[4 * p + c] = float(sums[8 * p + c]) / kTensorFixedPointScale;
-            images.focus.values[4 * p + c] = float(sums[8 * p + 4 + c]) / kTensorFixedPointScale;
+            images.context.values[4 * p + c] = value(c);
+            images.focus.values[4 * p + c] = value(4 + c);
         }
+        const float doi[4] = {value(8), value(9), value(7), value(3)};
+        for (int c = 0; c < 4; ++c) images.doi.values[4 * p + c] = doi[c];
+    }
     return images;
 }
 

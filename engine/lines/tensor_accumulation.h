@@ -1,7 +1,8 @@
 // Line rasterization into the line-orientation tensor (thesis §3.4.3.1): every pixel a line
 // covers gains count * (vx², vx·vy, vy², 1) for the line's unit direction v, the context image
-// that way, the focus image weighted also by the degree of interest interpolated along the
-// line. Sums are kept in 32-bit integer fixed point (kTensorFixedPointScale units per line),
+// that way, the focus image weighted also by the feature set's degree of interest (doi_s)
+// interpolated along the line; and count * doi_c, count * doi_d, the sums the four-level
+// colouring (§3.3.2.1) reads with the focus' L (count * doi_s) and L. Sums are kept in 32-bit integer fixed point (kTensorFixedPointScale units per line),
 // as the GPU pass keeps them: integer addition is associative, so the result does not
 // depend on the order lines arrive in.
 //
@@ -31,13 +32,16 @@ inline int32_t toFixedPoint(float value) {
     return int32_t(std::floor(value * kTensorFixedPointScale + 0.5f));
 }
 
-// Pixel-space segments (toPixels) -> per pixel 8 integers: the context (Σvx², Σvxvy, Σvy², L)
-// then the focus, in fixed point.
+inline constexpr uint32_t kTensorSumsPerPixel = 10;
+
+// Pixel-space segments (toPixels) -> per pixel 10 integers: the context (Σvx², Σvxvy, Σvy², L),
+// the focus (the same weighted by doi_s), Σ count·doi_c and Σ count·doi_d, in fixed point.
 std::vector<int32_t> accumulateTensorsFixed(const std::vector<WeightedSegment>& segments, uint32_t width, uint32_t height);
 
 struct TensorImages {
     FloatImage context;  // RGBA: Σ vx², Σ vx·vy, Σ vy², L
-    FloatImage focus;    // the same, weighted by the degree of interest
+    FloatImage focus;    // the same, weighted by doi_s
+    FloatImage doi;      // RGBA: Σ count·doi_c, Σ count·doi_d, Σ count·doi_s, L
 };
 TensorImages tensorImagesFromFixed(const std::vector<int32_t>& sums, uint32_t width, uint32_t height);
 TensorImages accumulateTensors(const std::vector<WeightedSegment>& segments, uint32_t width, uint32_t height);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gpu/context.h"
+#include "lines/tensor_accumulation.h"
 
 namespace facetray::lines {
 
@@ -18,7 +19,7 @@ TensorAccumulationPipelines::TensorAccumulationPipelines(gpu::Context& context)
                             3 * sizeof(uint32_t)}),
       resolve_(context, {"lines_resolve.comp",
                          {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
-                          gpu::BindingType::StorageBuffer},
+                          gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage},
                          2 * sizeof(uint32_t)}),
       blend_(context, {"lines_blend_tensor.comp", std::vector<gpu::BindingType>(3, gpu::BindingType::StorageImage),
                        5 * sizeof(float)}) {}
@@ -31,7 +32,7 @@ SegmentBuffer::SegmentBuffer(gpu::Context& context, const std::vector<WeightedSe
 
 TensorHandles addTensorAccumulation(FrameGraph& graph, const TensorAccumulationPipelines& pipelines,
                                     const SegmentBuffer& segments, uint32_t width, uint32_t height) {
-    ResourceHandle sums = graph.createBuffer("tensor_sums", {VkDeviceSize(width) * height * 8 * sizeof(int32_t)});
+    ResourceHandle sums = graph.createBuffer("tensor_sums", {VkDeviceSize(width) * height * kTensorSumsPerPixel * sizeof(int32_t)});
     ResourceHandle maxCount = graph.createBuffer("max_count", {sizeof(uint32_t)});
     graph.addPass(
         "clear_tensor_sums",
@@ -53,21 +54,24 @@ TensorHandles addTensorAccumulation(FrameGraph& graph, const TensorAccumulationP
         });
     ResourceHandle context = graph.createImage("tensor", {width, height, VK_FORMAT_R32G32B32A32_SFLOAT});
     ResourceHandle focus = graph.createImage("focus_tensor", {width, height, VK_FORMAT_R32G32B32A32_SFLOAT});
+    ResourceHandle doi = graph.createImage("doi_sums", {width, height, VK_FORMAT_R32G32B32A32_SFLOAT});
     graph.addPass(
         "resolve_tensor",
         [&](PassBuilder& b) {
             b.read(sums);
             context = b.write(context);
             focus = b.write(focus);
+            doi = b.write(doi);
             maxCount = b.modify(maxCount);
         },
-        [&pipelines, sums, context, focus, maxCount, width, height](PassContext& ctx) {
-            gpu::BoundResource resources[] = {ctx.buffer(sums), ctx.image(context), ctx.image(focus), ctx.buffer(maxCount)};
+        [&pipelines, sums, context, focus, doi, maxCount, width, height](PassContext& ctx) {
+            gpu::BoundResource resources[] = {ctx.buffer(sums), ctx.image(context), ctx.image(focus), ctx.buffer(maxCount),
+                                              ctx.image(doi)};
             const uint32_t params[2] = {width, height};
             pipelines.resolve().dispatch(ctx.commandBuffer(), resources, params, gpu::groupCount(width, 8),
                                          gpu::groupCount(height, 8));
         });
-    return {context, focus, maxCount};
+    return {context, focus, doi, maxCount};
 }
 
 ResourceHandle addTensorBlend(FrameGraph& graph, const TensorAccumulationPipelines& pipelines, const TensorHandles& tensors,

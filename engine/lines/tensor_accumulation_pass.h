@@ -1,7 +1,8 @@
 // The GPU passes of line rasterization into the orientation tensor (the reference is
 // tensor_accumulation.h): "clear_tensor_sums", "accumulate_tensor" (one invocation per
 // weighted segment, integer fixed-point atomics) and "resolve_tensor" (the sums as the
-// RGBA32F context and focus tensor images, (Σvx², Σvx·vy, Σvy², L), and the largest L).
+// RGBA32F context and focus tensor images, (Σvx², Σvx·vy, Σvy², L), the DOI sums image
+// (Σc·doi_c, Σc·doi_d, Σc·doi_s, L) and the largest L).
 #pragma once
 
 #include "gpu/compute_pipeline.h"
@@ -39,6 +40,7 @@ private:
 struct TensorHandles {
     graph::ResourceHandle context;   // rgba32f image
     graph::ResourceHandle focus;     // rgba32f image
+    graph::ResourceHandle doi;       // rgba32f image
     graph::ResourceHandle maxCount;  // buffer: one uint, the largest L in fixed point
 };
 

@@ -19,8 +19,10 @@ LinePlotSpec readLinePlot(ObjectReader section) {
     LinePlotSpec spec;
     if (section.has("view")) {
         spec.view = section.string("view");
-        if (spec.view != "parallel_coordinates" && spec.view != "time_series" && spec.view != "phase_space")
-            section.fail("must be \"parallel_coordinates\", \"time_series\" or \"phase_space\"", "view");
+        if (spec.view != "parallel_coordinates" && spec.view != "time_series" && spec.view != "phase_space" &&
+            spec.view != "scatterplot" && spec.view != "histogram")
+            section.fail("must be \"parallel_coordinates\", \"time_series\", \"phase_space\", \"scatterplot\" or \"histogram\"",
+                         "view");
     }
     if (!section.has("axes")) section.fail("must name its 'axes' (columns)");
     const ObjectReader::json& axes = section.get("axes");
@@ -51,12 +53,30 @@ LinePlotSpec readLinePlot(ObjectReader section) {
             section.fail("must be \"linear\", \"log\" or \"colour\"", "density");
     }
     if (section.has("margin")) spec.margin = float(wholeNumber(section, "margin", 0, 1024));
+    if (section.has("view_criterion")) {
+        ObjectReader view = section.child("view_criterion");
+        doi::ViewCriterion criterion;
+        criterion.feature = wholeNumber(view, "feature", 0, 65535);
+        if (view.has("criteria")) {
+            const ObjectReader::json& list = view.get("criteria");
+            if (!list.is_array()) view.fail("must be an array of criterion indices within the feature", "criteria");
+            for (const auto& index : list) {
+                if (!index.is_number_unsigned()) view.fail("must be an array of criterion indices within the feature", "criteria");
+                criterion.criteria.push_back(index.get<uint32_t>());
+            }
+        }
+        view.rejectUnknownKeys();
+        spec.viewCriterion = std::move(criterion);
+    }
     if (section.has("focus")) {
         ObjectReader focus = section.child("focus");
-        spec.focusColumn = focus.string("column");
-        const auto r = focus.numbers<2>("range");
-        if (!(r[1] >= r[0])) focus.fail("must be [low, high] with low <= high", "range");
-        spec.focusRange = {float(r[0]), float(r[1])};
+        // Without a column the focus is the scene's doi tree; the keys below tune its noise.
+        if (focus.has("column") || focus.has("range")) {
+            spec.focusColumn = focus.string("column");
+            const auto r = focus.numbers<2>("range");
+            if (!(r[1] >= r[0])) focus.fail("must be [low, high] with low <= high", "range");
+            spec.focusRange = {float(r[0]), float(r[1])};
+        }
         if (focus.has("noise")) {
             spec.focusNoise = focus.string("noise");
             if (spec.focusNoise != "context" && spec.focusNoise != "blend" && spec.focusNoise != "separate")

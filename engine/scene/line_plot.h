@@ -9,19 +9,24 @@
 #include <utility>
 #include <vector>
 
+#include "doi/view_doi.h"
+
 namespace facetray::scene {
 
 class ObjectReader;
 
 struct LinePlotSpec {
-    std::string view = "parallel_coordinates";  // or "time_series", "phase_space"
+    std::string view = "parallel_coordinates";  // or "time_series", "phase_space", "scatterplot", "histogram"
     std::vector<std::string> axes;
     std::vector<std::optional<std::pair<float, float>>> ranges;  // per axis; absent: the column's range
     uint32_t bins = 256;
     bool exact = false;                // draw every segment instead of one per bin
     std::string density = "log";       // "linear", "log" or "colour" (the transfer function's colours)
     float margin = 16.0f;              // pixels around the plot
-    // The focus: rows whose `focusColumn` lies in focusRange (empty column: no focus).
+    // The focus: the scene's feature tree (its `doi` section) with the criteria this view owns
+    // (none: the feature set is shown as the view's feature); or, in a scene without one, rows
+    // whose `focusColumn` lies in focusRange (empty column: no focus).
+    std::optional<doi::ViewCriterion> viewCriterion;
     std::string focusColumn;
     std::pair<float, float> focusRange{0.0f, 0.0f};
     // How the focus enters the coherent noise (§3.4.3.5): "context" (it does not: the focus only

@@ -4,7 +4,8 @@
 // weighted segment, as accumulateTensorsFixed in engine/lines/tensor_accumulation.cpp:
 // integer fixed-point atomics, so the sums do not depend on the order of the invocations.
 //   binding 0  storage buffer  WeightedSegment segments[] (pixel coordinates)
-//   binding 1  storage buffer  int sums[8 per pixel]: context (xx, xy, yy, L), focus (the same)
+//   binding 1  storage buffer  int sums[10 per pixel]: context (xx, xy, yy, L), focus (the same
+//                              weighted by doi_s), count·doi_c, count·doi_d
 #include "lines_raster.glsl"
 
 layout(local_size_x = 16) in;  // small groups balance lines of unequal length over the threads
@@ -20,19 +21,21 @@ layout(push_constant) uniform Params {
 
 // Adds the segment's share at `pixel`, t along it (the visit of accumulateTensorsFixed).
 void add(ivec2 pixel, float t, float share, WeightedSegment s, vec4 tensor) {
-    const uint base = 8u * (uint(pixel.y) * width + uint(pixel.x));
-    const float weight = s.weights.x * share;
+    const uint base = LINES_SUMS_PER_PIXEL * (uint(pixel.y) * width + uint(pixel.x));
+    const float weight = s.start.x * share;
     atomicAdd(sums[base + 0], linesFixedPoint(weight * tensor.x));
     atomicAdd(sums[base + 1], linesFixedPoint(weight * tensor.y));
     atomicAdd(sums[base + 2], linesFixedPoint(weight * tensor.z));
     atomicAdd(sums[base + 3], linesFixedPoint(weight * tensor.w));
-    const float focus = weight * (s.weights.y + t * (s.weights.z - s.weights.y));
-    if (focus != 0.0) {
-        atomicAdd(sums[base + 4], linesFixedPoint(focus * tensor.x));
-        atomicAdd(sums[base + 5], linesFixedPoint(focus * tensor.y));
-        atomicAdd(sums[base + 6], linesFixedPoint(focus * tensor.z));
-        atomicAdd(sums[base + 7], linesFixedPoint(focus * tensor.w));
+    const vec3 doi = weight * (s.start.yzw + t * (s.end.xyz - s.start.yzw));  // (doi_c, doi_d, doi_s) along the line
+    if (doi.z != 0.0) {
+        atomicAdd(sums[base + 4], linesFixedPoint(doi.z * tensor.x));
+        atomicAdd(sums[base + 5], linesFixedPoint(doi.z * tensor.y));
+        atomicAdd(sums[base + 6], linesFixedPoint(doi.z * tensor.z));
+        atomicAdd(sums[base + 7], linesFixedPoint(doi.z * tensor.w));
     }
+    if (doi.x != 0.0) atomicAdd(sums[base + 8], linesFixedPoint(doi.x));
+    if (doi.y != 0.0) atomicAdd(sums[base + 9], linesFixedPoint(doi.y));
 }
 
 void main() {
@@ -54,7 +57,7 @@ void main() {
     const int first = max(0, int(ceil(min(major0, major1) - 0.5)));
     const int last = min(majorSize - 1, int(ceil(max(major0, major1) - 0.5)) - 1);
     const float inverse = 1.0 / dMajor;
-    const float spread = s.weights.w;
+    const float spread = s.end.w;
     const bool parallelogram = alongX && spread >= 0.5;
     for (int m = first; m <= last; ++m) {
         const float t = (float(m) + 0.5 - major0) * inverse;

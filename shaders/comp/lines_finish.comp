@@ -1,10 +1,10 @@
 #version 460
-// The picture: line density through its transfer function, tinted by the focus share,
-// modulated by the coherent noise S (eq. 3.16), as densityImage, blendNoise and modulate in
-// engine/lines/density.cpp and noise_compositing.cpp. S is the weighted sum of the context's
+// The picture: line density through its transfer function, coloured by the four-level
+// focus+context scheme (eq. 3.1), modulated by the coherent noise S (eq. 3.16), as densityImage,
+// blendNoise and modulate in engine/lines/density.cpp and noise_compositing.cpp. S is the weighted sum of the context's
 // and the focus' noise when each has its own pipeline (§3.4.3.5), else the one S with weight 1.
 //   binding 0  storage image   rgba32f context tensor (L in alpha)
-//   binding 1  storage image   rgba32f focus tensor
+//   binding 1  storage image   rgba32f DOI sums (Σc·doi_c, Σc·doi_d, Σc·doi_s, L)
 //   binding 2  storage image   r32f S of the context (or of the blended field)
 //   binding 3  storage image   r32f S of the focus
 //   binding 4  storage buffer  uint maxCount (fixed point)
@@ -12,11 +12,12 @@
 //   binding 6  storage image   rgba32f output colour
 #extension GL_GOOGLE_include_directive : require
 #include "lines_raster.glsl"
+#include "four_level.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D context_image;
-layout(set = 0, binding = 1, rgba32f) uniform readonly image2D focus_image;
+layout(set = 0, binding = 1, rgba32f) uniform readonly image2D doi_image;
 layout(set = 0, binding = 2, r32f) uniform readonly image2D s_image;
 layout(set = 0, binding = 3, r32f) uniform readonly image2D s_focus_image;
 layout(std430, binding = 4) readonly buffer MaxCount { uint maxCount; };
@@ -28,7 +29,9 @@ layout(push_constant) uniform Params {
     uint transfer;  // 0 linear, 1 log, 2 colour
     uint tableSize;
     vec4 background;   // rgb, w: gamma
-    vec4 focusColour;  // rgb, w: 1 with a focus
+    vec4 featureColour;    // rgb (doi_d, red), w: 1 with a focus
+    vec4 setColour;        // rgb (doi_s, green)
+    vec4 criterionColour;  // rgb (doi_c, yellow)
     vec2 noiseWeights; // of S and of the focus' S
 };
 
@@ -46,9 +49,9 @@ void main() {
             const uint i = min(uint(x), tableSize - 2u);
             colour = mix(table[i].rgb, table[i + 1u].rgb, x - float(i)) * v;
         }
-        if (focusColour.w > 0.0) {
-            const float share = clamp(imageLoad(focus_image, p).w / L, 0.0, 1.0);
-            colour = mix(colour, focusColour.rgb * max(v, 0.25), share);
+        if (featureColour.w > 0.0) {
+            const vec3 doi = imageLoad(doi_image, p).xyz / L;
+            colour = fourLevelColour(colour, doi, criterionColour.rgb, featureColour.rgb, setColour.rgb, max(v, 0.25));
         }
     }
     const float gamma = background.w;

@@ -7,9 +7,12 @@ const float LINES_FIXED_POINT_SCALE = 256.0;
 
 int linesFixedPoint(float value) { return int(floor(value * LINES_FIXED_POINT_SCALE + 0.5)); }
 
+const uint LINES_SUMS_PER_PIXEL = 10u;  // kTensorSumsPerPixel
+
 struct WeightedSegment {
     vec4 ends;  // x0, y0, x1, y1 in pixels
-    vec4 weights;  // count, doi0, doi1, spread (half the bin height in pixels)
+    vec4 start;  // count, doi_c, doi_d, doi_s at the first end
+    vec4 end;    // doi_c, doi_d, doi_s at the second end, spread (half the bin height in pixels)
 };
 
 #endif

@@ -39,6 +39,25 @@ TEST_F(DoiPassTest, MatchesTheReferenceForEveryNorm) {
             EXPECT_LT(worst, 1e-6) << int(andNorm) << " " << int(orNorm);
             EXPECT_GT(mean / items, 0.05) << "the trees must select something";
             EXPECT_LT(mean / items, 0.95) << "and not everything";
+
+            // A view owning two criteria of the third feature, and a view without criteria.
+            for (const std::optional<doi::ViewCriterion>& view :
+                 {std::optional<doi::ViewCriterion>(doi::ViewCriterion{2, {0, 2}}), std::optional<doi::ViewCriterion>()}) {
+                const doi::ViewDoi want = doi::evaluateViewDoi(set, columns, view);
+                const doi::ViewDoi got = evaluateViewDoiOnDevice(context(), set, columns, view);
+                ASSERT_EQ(got.criterion.size(), items);
+                ASSERT_EQ(got.feature.size(), items);
+                ASSERT_EQ(got.set.size(), items);
+                double worstView = 0.0, criterionAboveFeature = 0.0;
+                for (size_t i = 0; i < items; ++i) {
+                    worstView = std::max({worstView, double(std::abs(got.criterion[i] - want.criterion[i])),
+                                          double(std::abs(got.feature[i] - want.feature[i])),
+                                          double(std::abs(got.set[i] - want.set[i]))});
+                    criterionAboveFeature += want.criterion[i] - want.feature[i];
+                }
+                EXPECT_LT(worstView, 1e-6) << int(andNorm) << " " << int(orNorm);
+                if (view) EXPECT_GT(criterionAboveFeature / items, 0.01) << "the view's criterion must differ from its feature";
+            }
         }
 }
 

@@ -20,7 +20,8 @@ Table twoColumns(std::vector<float> a, std::vector<float> b) {
 
 TEST(Binning, AxisPairCountsAndDoi) {
     const Table t = twoColumns({0.0f, 0.1f, 0.99f, 1.0f, NAN, 0.5f}, {0.0f, 0.05f, 1.0f, 1.0f, 0.5f, 2.0f});
-    const std::vector<float> doi = {1.0f, 0.0f, 0.5f, 1.0f, 1.0f, 1.0f};
+    // (doi_c, doi_d, doi_s) per row: three different levels, summed in six DOI binmaps.
+    const std::vector<DoiTriple> doi = {{1.0f, 0.5f, 1.0f}, {0.0f, 0.0f, 0.5f}, {0.5f, 0.0f, 0.5f}, 1.0f, 1.0f, 1.0f};
     LineView view{ViewKind::ParallelCoordinates, {"a", "b"}, {std::pair(0.0f, 1.0f), std::pair(0.0f, 1.0f)}};
     const auto groups = segmentGroups(t, view, doi);
     ASSERT_EQ(groups.size(), 1u);
@@ -32,8 +33,12 @@ TEST(Binning, AxisPairCountsAndDoi) {
     uint32_t total = 0;
     for (uint32_t c : map.counts) total += c;
     EXPECT_EQ(total, 5u);  // the NaN row is skipped
-    EXPECT_FLOAT_EQ(map.doiSum0[0], 1.0f);
-    EXPECT_FLOAT_EQ(map.doiSum1[15], 1.5f);
+    EXPECT_FLOAT_EQ(map.doiSum0[0].criterion, 1.0f);
+    EXPECT_FLOAT_EQ(map.doiSum0[0].feature, 0.5f);
+    EXPECT_FLOAT_EQ(map.doiSum0[0].set, 1.5f);
+    EXPECT_FLOAT_EQ(map.doiSum1[15].criterion, 1.5f);
+    EXPECT_FLOAT_EQ(map.doiSum1[15].feature, 1.0f);
+    EXPECT_FLOAT_EQ(map.doiSum1[15].set, 1.5f);
 
     BinningStats stats;
     const auto segments = binSegments(groups, 4, &stats);
@@ -42,7 +47,9 @@ TEST(Binning, AxisPairCountsAndDoi) {
     ASSERT_EQ(segments.size(), 3u);
     EXPECT_FLOAT_EQ(segments[0].y0, 0.125f);
     EXPECT_FLOAT_EQ(segments[0].count, 2.0f);
-    EXPECT_FLOAT_EQ(segments[0].doi0, 0.5f);
+    EXPECT_FLOAT_EQ(segments[0].doi0.criterion, 0.5f);
+    EXPECT_FLOAT_EQ(segments[0].doi0.feature, 0.25f);
+    EXPECT_FLOAT_EQ(segments[0].doi0.set, 0.75f);
     EXPECT_FLOAT_EQ(segments[0].x1, 1.0f);
 }
 

@@ -69,7 +69,8 @@ std::vector<WeightedSegment> randomSegments(uint32_t width, uint32_t height, siz
     std::vector<WeightedSegment> segments;
     for (size_t i = 0; i < count; ++i)
         // Every other segment is a bin's parallelogram.
-        segments.push_back({x(random), y(random), x(random), y(random), float(1 + random() % 5), unit(random), unit(random),
+        segments.push_back({x(random), y(random), x(random), y(random), float(1 + random() % 5),
+                            DoiTriple(unit(random), unit(random), unit(random)), DoiTriple(unit(random), unit(random), unit(random)),
                             i % 2 ? 3.0f * unit(random) : 0.0f});
     return segments;
 }
@@ -84,15 +85,18 @@ TEST_F(LinePassTest, AccumulationMatchesTheReference) {
     const TensorHandles handles = addTensorAccumulation(graph, pipelines, buffer, width, height);
     graph.markOutput(handles.context);
     graph.markOutput(handles.focus);
+    graph.markOutput(handles.doi);
     const ExecuteResult result = run(graph);
     // Integer sums: equal up to a rounding of one contribution where the shader's float
     // direction differs from the host's in the last bit.
     const float unit = 1.0f / kTensorFixedPointScale;
     auto [worstContext, overContext] = difference(dumped(result, "resolve_tensor", "tensor"), expected.context, 5.0f * unit);
     auto [worstFocus, overFocus] = difference(dumped(result, "resolve_tensor", "focus_tensor"), expected.focus, 5.0f * unit);
+    auto [worstDoi, overDoi] = difference(dumped(result, "resolve_tensor", "doi_sums"), expected.doi, 5.0f * unit);
     EXPECT_LE(worstContext, 5.0f * unit);
     EXPECT_LE(worstFocus, 5.0f * unit);
-    EXPECT_EQ(overContext + overFocus, 0u);
+    EXPECT_LE(worstDoi, 5.0f * unit);
+    EXPECT_EQ(overContext + overFocus + overDoi, 0u);
     float covered = 0.0f;
     for (size_t p = 0; p < expected.context.pixelCount(); ++p) covered += expected.context.values[4 * p + 3] > 0.0f;
     EXPECT_GT(covered, 0.5f * width * height);  // the test draws over most of the image

@@ -1,5 +1,6 @@
 // The whole line-plot frame through the Renderer interface: the GPU frame against the C++
 // reference frame for all three views, the dumped tensor image, and a stored golden image.
+#include <cstdlib>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -52,6 +53,54 @@ const char* kPhaseColours = R"(, "transfer_function": {"colors": [[0, 0.2, 0.3, 
 
 TEST_F(LineRendererTest, PhaseSpaceMatchesTheReference) { expectFrameMatchesReference("lines_phase_space", kPhaseSpace, kPhaseColours); }
 
+// Two features: (z small AND r small) OR the cold-wall cluster; the view owns the z brush.
+const char* kTwoFeatures = R"(, "doi": {"features": [
+    {"criteria": [{"field": "z", "inner": [0, 0.4], "outer": [0, 0.6]}, {"field": "r", "inner": [0, 0.5], "outer": [0, 0.7]}]},
+    {"criteria": [{"field": "cluster", "inner": [2, 2]}]}]})";
+const char* kFourLevelParallel = R"({"view": "parallel_coordinates", "axes": ["z", "r", "soot", "temperature"], "bins": 64,
+    "margin": 4, "view_criterion": {"feature": 0, "criteria": [0]}, "diffusion": {"iterations": 24, "contrast": 0.05},
+    "noise_levels": 2, "d": 2})";
+const char* kScatterplot = R"({"view": "scatterplot", "axes": ["z", "soot"], "margin": 4,
+    "view_criterion": {"feature": 0, "criteria": [0]}})";
+const char* kHistogram = R"({"view": "histogram", "axes": ["r"], "bins": 24, "margin": 4,
+    "view_criterion": {"feature": 0, "criteria": [1]}})";
+
+// Pixels in each colour of Figure 3.3: yellow (this view's brush only), red (its feature),
+// green (the other feature of the set).
+void expectFourLevels(const std::string& name, const io::RgbaImage& image) {
+    size_t yellow = 0, red = 0, green = 0;
+    for (size_t p = 0; p < image.pixels.size() / 4; ++p) {
+        const float r = image.pixels[4 * p], g = image.pixels[4 * p + 1], b = image.pixels[4 * p + 2];
+        yellow += r > 0.3f && g > 0.8f * r && b < 0.4f * g;
+        red += r > 0.2f && g < 0.4f * r && b < 0.4f * r;
+        green += g > 0.2f && r < 0.6f * g && b < 0.6f * g;
+    }
+    EXPECT_GT(yellow, 20u) << name;
+    EXPECT_GT(red, 20u) << name;
+    EXPECT_GT(green, 20u) << name;
+}
+
+TEST_F(LineRendererTest, FourLevelParallelCoordinatesMatchTheReference) {
+    expectFrameMatchesReference("lines_four_level", kFourLevelParallel, kTwoFeatures);
+    scene::Scene scene = smallScene(kFourLevelParallel, kTwoFeatures);
+    LineRenderer renderer(context(), scene);
+    io::RgbaImage image;
+    renderer.renderFrame(image, false);
+    expectFourLevels("lines_four_level", image);
+}
+
+TEST_F(LineRendererTest, ScatterplotAndHistogramMatchTheReference) {
+    for (const auto& [name, lines] : {std::pair("scatterplot", kScatterplot), std::pair("histogram", kHistogram)}) {
+        scene::Scene scene = smallScene(lines, kTwoFeatures);
+        auto renderer = makeRenderer(context(), scene);
+        io::RgbaImage gpu, reference;
+        renderer->renderFrame(gpu, false);
+        renderer->renderReference(reference, 1);
+        testing::expectImagesMatch(name, gpu, reference, 1e-5, 1e-6);
+        expectFourLevels(name, gpu);
+    }
+}
+
 // Both ways of §3.4.3.5: focus and context blended before diffusion, or a pipeline each.
 TEST_F(LineRendererTest, FocusBlendedBeforeDiffusionMatchesTheReference) {
     expectFrameMatchesReference("lines_focus_blend", R"({"view": "time_series", "axes": ["soot"], "margin": 4,
@@ -95,21 +144,28 @@ TEST_F(LineRendererTest, DumpHoldsTheTensorImage) {
     EXPECT_TRUE(found);
 }
 
-// The three views against stored images (made by `facetray render` of the same scenes).
-TEST_F(LineRendererTest, GoldenImagesOfTheThreeViews) {
+// The views against stored images (made by `facetray render` of the same scenes;
+// FACETRAY_UPDATE_GOLDEN=1 rewrites them: commit new images only with the reason they changed).
+TEST_F(LineRendererTest, GoldenImagesOfTheViews) {
     const struct {
         const char* name;
         const char* lines;
         const char* extra;
-    } views[] = {{"lines_parallel", kParallel, ""}, {"lines_time_series", kTimeSeries, ""},
-                 {"lines_phase_space", kPhaseSpace, kPhaseColours}};
+    } views[] = {{"lines_parallel", kParallel, ""},
+                 {"lines_time_series", kTimeSeries, ""},
+                 {"lines_phase_space", kPhaseSpace, kPhaseColours},
+                 {"lines_four_level", kFourLevelParallel, kTwoFeatures},
+                 {"view_scatterplot", kScatterplot, kTwoFeatures},
+                 {"view_histogram", kHistogram, kTwoFeatures}};
+    const char* update = std::getenv("FACETRAY_UPDATE_GOLDEN");
     for (const auto& view : views) {
         scene::Scene scene = smallScene(view.lines, view.extra);
-        LineRenderer renderer(context(), scene);
+        auto renderer = makeRenderer(context(), scene);
         io::RgbaImage image;
-        renderer.renderFrame(image, false);
+        renderer->renderFrame(image, false);
         const std::filesystem::path golden =
             std::filesystem::path(FACETRAY_SOURCE_DIR) / "tests/golden" / (std::string(view.name) + ".png");
+        if (update && std::string(update) == "1") io::writeImage(golden, image);
         ASSERT_TRUE(std::filesystem::exists(golden)) << golden;
         testing::expectImagesMatch(std::string(view.name) + "_golden", image, io::readImage(golden), 3.0 / 255.0, 0.5 / 255.0);
     }
@@ -141,7 +197,8 @@ TEST(LinePlotScene, BadSectionsAreClearErrors) {
         return std::string();
     };
     EXPECT_EQ(error(R"({"view": "pie", "axes": ["a"]})"),
-              "small.json: key 'lines.view' must be \"parallel_coordinates\", \"time_series\" or \"phase_space\"");
+              "small.json: key 'lines.view' must be \"parallel_coordinates\", \"time_series\", \"phase_space\", "
+              "\"scatterplot\" or \"histogram\"");
     EXPECT_EQ(error(R"({"axes": ["a"], "diffusion": {"dt": 0.7}})"),
               "small.json: key 'lines.diffusion.dt' must lie in (0, 0.5] (the explicit stability bound)");
     EXPECT_EQ(error(R"({"axes": ["a"], "colour": 1})"), "small.json: key 'lines.colour' is not a known scene key");

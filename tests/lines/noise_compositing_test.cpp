@@ -72,14 +72,14 @@ TEST(Density, LinearLogAndFocusTint) {
     EXPECT_FLOAT_EQ(normalisedDensity(10.0f, 10.0f, DensityTransfer::Log), 1.0f);
     EXPECT_GT(normalisedDensity(1.0f, 100.0f, DensityTransfer::Log), normalisedDensity(1.0f, 100.0f, DensityTransfer::Linear));
     EXPECT_EQ(normalisedDensity(0.0f, 100.0f, DensityTransfer::Log), 0.0f);
-    FloatImage context(2, 1, 4), focus(2, 1, 4);
+    FloatImage context(2, 1, 4), doiSums(2, 1, 4);
     context.values = {1, 0, 0, 4, 1, 0, 0, 2};
-    focus.values = {0, 0, 0, 0, 1, 0, 0, 2};
+    doiSums.values = {0, 0, 0, 4, 2, 2, 2, 2};  // the second pixel: every line fully in the feature
     DensityParams params;
     params.transfer = DensityTransfer::Linear;
-    const FloatImage image = densityImage(context, focus, params);
+    const FloatImage image = densityImage(context, doiSums, params);
     EXPECT_EQ((std::vector<float>(image.values.begin(), image.values.begin() + 4)), (std::vector<float>{1, 1, 1, 1}));
-    EXPECT_FLOAT_EQ(image.values[4], params.focusColour.r * 0.5f);
+    EXPECT_FLOAT_EQ(image.values[4], params.doiColours.feature.r * 0.5f);
 }
 
 }  // namespace
