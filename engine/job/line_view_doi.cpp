@@ -10,8 +10,9 @@ namespace facetray::job {
 
 namespace {
 
-// One criterion's value for every row of a mesh table (row = step * cells + cell).
-std::vector<float> meshCriterionColumn(const mesh::Mesh& mesh, const doi::Criterion& criterion, const std::string& where) {
+// One criterion's value for every row of a mesh table over `times` (row = step * cells + cell).
+std::vector<float> meshCriterionColumn(const mesh::Mesh& mesh, const std::vector<std::string>& times,
+                                       const doi::Criterion& criterion, const std::string& where) {
     const mesh::FieldCatalog& fields = mesh.fields;
     const std::optional<mesh::FieldInfo> info = fields.resolve(criterion.field);
     if (!info) throw std::runtime_error(where + " names the field '" + criterion.field + "', which the data does not have");
@@ -19,9 +20,9 @@ std::vector<float> meshCriterionColumn(const mesh::Mesh& mesh, const doi::Criter
         throw std::runtime_error(where + " reads point data ('" + criterion.field + "'); a line plot of a mesh draws its cells");
     const std::string name = info->components == 1 ? criterion.field : criterion.field + "_mag";
     std::vector<float> column;
-    column.reserve(size_t(mesh.cellCount) * fields.timeSteps.size());
+    column.reserve(size_t(mesh.cellCount) * times.size());
     if (criterion.time.empty()) {
-        for (const std::string& time : fields.timeSteps) {
+        for (const std::string& time : times) {
             const mesh::FieldData data = fields.load(mesh, name, time);
             column.insert(column.end(), data.values.begin(), data.values.end());
         }
@@ -30,14 +31,14 @@ std::vector<float> meshCriterionColumn(const mesh::Mesh& mesh, const doi::Criter
     const std::string* step = fields.findTime(criterion.time);
     if (!step) throw std::runtime_error(where + " reads time step '" + criterion.time + "', which the data does not have");
     const mesh::FieldData data = fields.load(mesh, name, *step);
-    for (size_t s = 0; s < fields.timeSteps.size(); ++s) column.insert(column.end(), data.values.begin(), data.values.end());
+    for (size_t s = 0; s < times.size(); ++s) column.insert(column.end(), data.values.begin(), data.values.end());
     return column;
 }
 
 }  // namespace
 
 std::vector<lines::DoiTriple> lineViewDoi(gpu::Context& context, const scene::Scene& scene, const lines::Table& table,
-                                          const mesh::Mesh* mesh) {
+                                          const mesh::Mesh* mesh, const std::vector<std::string>& times) {
     const scene::LinePlotSpec& spec = *scene.lines;
     const std::string source = scene.file.empty() ? std::string("the scene") : scene.file.string();
     if (scene.doi.empty()) {
@@ -59,7 +60,7 @@ std::vector<lines::DoiTriple> lineViewDoi(gpu::Context& context, const scene::Sc
             const doi::Criterion& criterion = scene.doi.features[f].criteria[c];
             const std::string where = source + ": doi.features[" + std::to_string(f) + "].criteria[" + std::to_string(c) + "]";
             if (mesh) {
-                columns.push_back(meshCriterionColumn(*mesh, criterion, where));
+                columns.push_back(meshCriterionColumn(*mesh, times, criterion, where));
                 continue;
             }
             if (!criterion.time.empty())

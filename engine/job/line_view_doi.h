@@ -5,6 +5,7 @@
 // step for every row of the item; on a CSV or generated table it reads the column of its name.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "gpu/context.h"
@@ -15,10 +16,10 @@
 namespace facetray::job {
 
 // Empty without a focus. `mesh` is the mesh the table was read from (null for a table
-// source). Errors (std::runtime_error) name the scene and the criterion: unknown fields, point
+// source), `times` the time steps of its rows (meshTable). Errors (std::runtime_error) name the scene and the criterion: unknown fields, point
 // data, time steps the data lacks, a view criterion the tree lacks, both `doi` and
 // `lines.focus.column`.
 std::vector<lines::DoiTriple> lineViewDoi(gpu::Context& context, const scene::Scene& scene, const lines::Table& table,
-                                          const mesh::Mesh* mesh);
+                                          const mesh::Mesh* mesh, const std::vector<std::string>& times);
 
 }  // namespace facetray::job

@@ -5,13 +5,15 @@
 
 namespace facetray::job {
 
-lines::Table meshTable(const mesh::Mesh& mesh, const std::string& source, const std::vector<std::string>& columns) {
+lines::Table meshTable(const mesh::Mesh& mesh, const std::string& source, const std::vector<std::string>& columns,
+                       const std::vector<std::string>& times) {
     const mesh::FieldCatalog& fields = mesh.fields;
     if (fields.timeSteps.empty()) throw std::runtime_error(source + ": the mesh has no time steps to plot");
+    const std::vector<std::string>& steps = times.empty() ? fields.timeSteps : times;
     lines::Table table;
     table.source = source;
     table.items = mesh.cellCount;
-    table.steps = fields.timeSteps.size();
+    table.steps = steps.size();
     table.rows = table.items * table.steps;
     for (const std::string& name : columns) {
         if (std::find(table.names.begin(), table.names.end(), name) != table.names.end()) continue;
@@ -23,7 +25,7 @@ lines::Table meshTable(const mesh::Mesh& mesh, const std::string& source, const 
             throw std::runtime_error(source + ": field '" + name + "' is point data; a line plot of a mesh draws its cells");
         std::vector<float> column;
         column.reserve(table.rows);
-        for (const std::string& time : fields.timeSteps) {
+        for (const std::string& time : steps) {
             const mesh::FieldData data = fields.load(mesh, name, time);
             column.insert(column.end(), data.values.begin(), data.values.end());
         }

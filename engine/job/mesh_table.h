@@ -11,8 +11,10 @@
 
 namespace facetray::job {
 
+// The rows of the time steps `times` (all of the mesh's when empty), in their order.
 // Errors name the source and the field: unknown names, point fields (a line plot of a mesh
 // draws its cells), and fields missing at a time step.
-lines::Table meshTable(const mesh::Mesh& mesh, const std::string& source, const std::vector<std::string>& columns);
+lines::Table meshTable(const mesh::Mesh& mesh, const std::string& source, const std::vector<std::string>& columns,
+                       const std::vector<std::string>& times = {});
 
 }  // namespace facetray::job

@@ -1,6 +1,7 @@
 #include "job/plot_data.h"
 
 #include <optional>
+#include <stdexcept>
 
 #include "job/line_view_doi.h"
 #include "job/mesh_source.h"
@@ -10,11 +11,15 @@
 
 namespace facetray::job {
 
+
 PlotData loadPlotData(gpu::Context& context, const scene::Scene& scene) {
     const scene::LinePlotSpec& spec = *scene.lines;
     std::optional<mesh::Mesh> mesh;
+    std::vector<std::string> times;
     PlotData data;
     if (lines::isTableSource(scene.data.path)) {
+        if (spec.renderedStepOnly)
+            throw std::runtime_error(scene.data.path + ": lines.time_steps \"rendered\" needs a mesh's time steps");
         ProgressStep step("reading table " + scene.data.path);
         data.table = lines::loadTable(scene.data.path);
     } else {
@@ -22,13 +27,20 @@ PlotData loadPlotData(gpu::Context& context, const scene::Scene& scene) {
             ProgressStep step("reading mesh " + scene.data.path);
             mesh = loadMesh(scene.data.path);
         }
+        times = mesh->fields.timeSteps;
+        if (spec.renderedStepOnly) {
+            const std::string time = scene.data.time.empty() ? times.back() : scene.data.time;
+            const std::string* step = mesh->fields.findTime(time);
+            if (!step) throw std::runtime_error(scene.data.path + ": the data has no time step '" + time + "'");
+            times = {*step};
+        }
         std::vector<std::string> columns = spec.axes;
         if (!spec.focusColumn.empty()) columns.push_back(spec.focusColumn);
-        ProgressStep step("reading fields over " + std::to_string(mesh->fields.timeSteps.size()) + " time steps");
-        data.table = meshTable(*mesh, scene.data.path, columns);
+        ProgressStep step("reading fields over " + std::to_string(times.size()) + " time steps");
+        data.table = meshTable(*mesh, scene.data.path, columns, times);
     }
     ProgressStep step("evaluating the degree of interest");
-    data.doi = lineViewDoi(context, scene, data.table, mesh ? &*mesh : nullptr);
+    data.doi = lineViewDoi(context, scene, data.table, mesh ? &*mesh : nullptr, times);
     return data;
 }
 

@@ -10,6 +10,7 @@
 #include "job/progress.h"
 #include "job/point_view_renderer.h"
 #include "job/scene_doi.h"
+#include "job/view_layout_renderer.h"
 #include "job/structured_renderer.h"
 #include "job/unstructured_renderer.h"
 #include "mesh/point_interpolation.h"
@@ -136,6 +137,7 @@ volume::MarchSettings marchSettings(const scene::Scene& scene, float defaultStep
 }
 
 std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scene) {
+    if (!scene.views.empty()) return std::make_unique<ViewLayoutRenderer>(context, scene);
     if (scene.lines) {
         if (scene.lines->view == "scatterplot" || scene.lines->view == "histogram")
             return std::make_unique<PointViewRenderer>(context, scene);

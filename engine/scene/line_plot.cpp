@@ -44,6 +44,11 @@ LinePlotSpec readLinePlot(ObjectReader section) {
         }
         entry.rejectUnknownKeys();
     }
+    if (section.has("time_steps")) {
+        const std::string steps = section.string("time_steps");
+        if (steps != "all" && steps != "rendered") section.fail("must be \"all\" or \"rendered\"", "time_steps");
+        spec.renderedStepOnly = steps == "rendered";
+    }
     if (section.has("bins")) spec.bins = wholeNumber(section, "bins", 1, 4096);
     if (section.has("exact")) spec.exact = section.boolean("exact");
     if (section.has("bandwidth_probe")) spec.bandwidthProbe = section.boolean("bandwidth_probe");

@@ -20,6 +20,9 @@ struct LinePlotSpec {
     std::vector<std::string> axes;
     std::vector<std::optional<std::pair<float, float>>> ranges;  // per axis; absent: the column's range
     uint32_t bins = 256;
+    // A mesh's rows at the scene's time step only (data.time), as the volume view shows it;
+    // otherwise at every time step.
+    bool renderedStepOnly = false;
     bool exact = false;                // draw every segment instead of one per bin
     std::string density = "log";       // "linear", "log" or "colour" (the transfer function's colours)
     float margin = 16.0f;              // pixels around the plot

@@ -288,6 +288,23 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
     if (root.has("render")) scene.render = readRender(root.child("render"));
     if (root.has("doi")) scene.doi = readDoi(root.child("doi"));
     if (root.has("lines")) scene.lines = readLinePlot(root.child("lines"));
+    if (root.has("views")) {
+        if (scene.lines) root.fail("and 'lines' both say what to draw; put the line plot into 'views'", "views");
+        const json& views = root.get("views");
+        if (!views.is_array() || views.empty()) root.fail("must be a non-empty array of \"volume\" or {\"lines\": {...}}", "views");
+        for (size_t i = 0; i < views.size(); ++i) {
+            if (views[i].is_string() && views[i].get<std::string>() == "volume") {
+                scene.views.emplace_back();
+                continue;
+            }
+            const std::string where = root.keyPath("views") + "[" + std::to_string(i) + "]";
+            if (!views[i].is_object() || !views[i].contains("lines"))
+                throw SceneError(name + ": key '" + where + "' must be \"volume\" or {\"lines\": {...}}");
+            ObjectReader entry(views[i], where, name);
+            scene.views.push_back(readLinePlot(entry.child("lines")));
+            entry.rejectUnknownKeys();
+        }
+    }
     root.rejectUnknownKeys();
     return scene;
 }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -77,6 +78,9 @@ struct Scene {
     RenderSettings render;
     doi::FeatureSet doi;  // empty: every item of full interest
     std::optional<LinePlotSpec> lines;  // a line plot of the data instead of a volume
+    // Several views of the data side by side in one image, left to right, each render.size:
+    // the volume (nullopt) and attribute views (a `lines` section each), one feature tree.
+    std::vector<std::optional<LinePlotSpec>> views;
 };
 
 // Reads and checks a scene file: unknown keys, wrong types and impossible values are

@@ -1,2 +1,2 @@
-facetray_add_test(doi_feature_tree_test SOURCES feature_tree_test.cpp view_doi_test.cpp LIBS facetray_doi)
+facetray_add_test(doi_feature_tree_test SOURCES feature_tree_test.cpp view_doi_test.cpp similarity_brush_test.cpp LIBS facetray_doi)
 facetray_add_test(doi_pass_test SOURCES doi_pass_test.cpp LIBS facetray_volume)

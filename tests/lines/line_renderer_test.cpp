@@ -65,15 +65,15 @@ const char* kScatterplot = R"({"view": "scatterplot", "axes": ["z", "soot"], "ma
 const char* kHistogram = R"({"view": "histogram", "axes": ["r"], "bins": 24, "margin": 4,
     "view_criterion": {"feature": 0, "criteria": [1]}})";
 
-// Pixels in each colour of Figure 3.3: yellow (this view's brush only), red (its feature),
-// green (the other feature of the set).
+// Pixels tinted by each colour of Figure 3.3 (blended with the grey of unselected lines):
+// yellow (this view's brush only), red (its feature), green (the other feature of the set).
 void expectFourLevels(const std::string& name, const io::RgbaImage& image) {
     size_t yellow = 0, red = 0, green = 0;
     for (size_t p = 0; p < image.pixels.size() / 4; ++p) {
         const float r = image.pixels[4 * p], g = image.pixels[4 * p + 1], b = image.pixels[4 * p + 2];
-        yellow += r > 0.3f && g > 0.8f * r && b < 0.4f * g;
-        red += r > 0.2f && g < 0.4f * r && b < 0.4f * r;
-        green += g > 0.2f && r < 0.6f * g && b < 0.6f * g;
+        yellow += r > 1.3f * b && g > 1.3f * b && g > 0.7f * r && r > 0.7f * g && r > 0.1f;
+        red += r > 1.5f * g && r > 1.5f * b && r > 0.1f;
+        green += g > 1.3f * r && g > 1.3f * b && g > 0.1f;
     }
     EXPECT_GT(yellow, 20u) << name;
     EXPECT_GT(red, 20u) << name;

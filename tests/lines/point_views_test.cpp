@@ -1,5 +1,7 @@
 // Scatterplots and histograms binned at pixel resolution, with the DOI sums the four-level
 // colouring reads.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "lines/point_views.h"
