@@ -14,9 +14,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "doi/similarity_brush.h"
 
 namespace facetray::doi {
 
@@ -30,6 +33,10 @@ struct Criterion {
     std::string field;  // a scalar field; a vector field's magnitude
     std::string time;   // empty: the rendered time step; otherwise a timestep brush
     RangeBrush brush;
+    // A function-similarity brush (similarity_brush.h): the criterion's value is the distance
+    // of the item's curve of `field` over all time steps from this target, and `brush`
+    // thresholds it.
+    std::optional<SimilarityTarget> similarity = std::nullopt;
 };
 
 struct Feature {

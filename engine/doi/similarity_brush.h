@@ -15,7 +15,10 @@
 //               thresholds in the units of the values (gradients: values per unit of time).
 //
 // [T1, T2] is where the target and the sample times overlap. Curves with a NaN sample in it,
-// or fewer than two samples in it, have DOI 0. Items are evaluated on all hardware threads.
+// or fewer than two samples in it, have no distance (NaN) and DOI 0. Items are evaluated on
+// all hardware threads. In the feature tree (feature_tree.h) a criterion with a similarity
+// target reads these distances as its values, and its range brush [0, inner] in [0, outer]
+// gives the DOI.
 #pragma once
 
 #include <cstddef>
@@ -28,23 +31,26 @@ namespace facetray::doi {
 enum class Comparison { Raw, Gradient, MeanAligned };
 enum class DistanceAggregation { Maximum, Average };
 
-struct SimilarityBrush {
-    std::vector<std::pair<float, float>> target;  // (t, y), t strictly increasing, at least two
+struct SimilarityTarget {
+    std::vector<std::pair<float, float>> points;  // (t, y), t strictly increasing, at least two
     Comparison comparison = Comparison::Raw;
     DistanceAggregation distance = DistanceAggregation::Average;
-    float inner = 0.0f, outer = 0.0f;  // 0 <= inner <= outer
 };
 
-// Throws std::invalid_argument for a target of fewer than two points, times that do not
-// increase, or thresholds out of order.
-void validate(const SimilarityBrush& brush);
+// Throws std::invalid_argument for a target of fewer than two points or whose times do not
+// increase.
+void validate(const SimilarityTarget& target);
 
 // The distance of one curve (values at `times`) from the target; NaN where it has none.
-float similarityDistance(const SimilarityBrush& brush, std::span<const float> times, std::span<const float> values);
+float similarityDistance(const SimilarityTarget& target, std::span<const float> times, std::span<const float> values);
 
-// Per item the DOI of a table column laid out step-major (item i at step s is
-// column[s * items + i], as line-plot tables store it), times.size() steps.
-std::vector<float> similarityDoi(const SimilarityBrush& brush, std::span<const float> times, std::span<const float> column,
-                                 size_t items);
+// Per item the distance of its curve in a column laid out step-major (item i at step s is
+// column[s * items + i], as line-plot tables store it), times.size() steps, increasing.
+std::vector<float> similarityDistances(const SimilarityTarget& target, std::span<const float> times,
+                                       std::span<const float> column, size_t items);
+
+// Per item the DOI: 1 up to distance `inner`, 0 from `outer` (0 <= inner <= outer).
+std::vector<float> similarityDoi(const SimilarityTarget& target, float inner, float outer, std::span<const float> times,
+                                 std::span<const float> column, size_t items);
 
 }  // namespace facetray::doi

@@ -4,11 +4,20 @@
 #include <stdexcept>
 #include <string>
 
+#include "job/similarity_values.h"
 #include "volume/doi_evaluation_pass.h"
 
 namespace facetray::job {
 
 namespace {
+
+// A per-item value in every row of a table of `steps` time steps.
+std::vector<float> everyStep(const std::vector<float>& perItem, size_t steps) {
+    std::vector<float> column;
+    column.reserve(perItem.size() * steps);
+    for (size_t s = 0; s < steps; ++s) column.insert(column.end(), perItem.begin(), perItem.end());
+    return column;
+}
 
 // One criterion's value for every row of a mesh table over `times` (row = step * cells + cell).
 std::vector<float> meshCriterionColumn(const mesh::Mesh& mesh, const std::vector<std::string>& times,
@@ -19,6 +28,7 @@ std::vector<float> meshCriterionColumn(const mesh::Mesh& mesh, const std::vector
     if (info->location != mesh::FieldLocation::Cell)
         throw std::runtime_error(where + " reads point data ('" + criterion.field + "'); a line plot of a mesh draws its cells");
     const std::string name = info->components == 1 ? criterion.field : criterion.field + "_mag";
+    if (criterion.similarity) return everyStep(meshSimilarityDistances(mesh, name, criterion, where).values, times.size());
     std::vector<float> column;
     column.reserve(size_t(mesh.cellCount) * times.size());
     if (criterion.time.empty()) {
@@ -30,9 +40,7 @@ std::vector<float> meshCriterionColumn(const mesh::Mesh& mesh, const std::vector
     }
     const std::string* step = fields.findTime(criterion.time);
     if (!step) throw std::runtime_error(where + " reads time step '" + criterion.time + "', which the data does not have");
-    const mesh::FieldData data = fields.load(mesh, name, *step);
-    for (size_t s = 0; s < times.size(); ++s) column.insert(column.end(), data.values.begin(), data.values.end());
-    return column;
+    return everyStep(fields.load(mesh, name, *step).values, times.size());
 }
 
 }  // namespace
@@ -67,7 +75,12 @@ std::vector<lines::DoiTriple> lineViewDoi(gpu::Context& context, const scene::Sc
                 throw std::runtime_error(where + " is a timestep brush; a table (" + table.source + ") has no named time steps");
             if (std::find(table.names.begin(), table.names.end(), criterion.field) == table.names.end())
                 throw std::runtime_error(where + " names the column '" + criterion.field + "', which " + table.source + " does not have");
-            columns.push_back(table.column(criterion.field));
+            if (!criterion.similarity) {
+                columns.push_back(table.column(criterion.field));
+                continue;
+            }
+            if (table.steps < 2) throw std::runtime_error(where + " compares curves over time; " + table.source + " has one time step");
+            columns.push_back(everyStep(tableSimilarityDistances(table, table.column(criterion.field), criterion), table.steps));
         }
     const doi::ViewDoi doi = volume::evaluateViewDoiOnDevice(context, scene.doi, columns, spec.viewCriterion);
     std::vector<lines::DoiTriple> rows(doi.set.size());

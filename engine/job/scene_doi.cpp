@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "job/similarity_values.h"
 #include "job/unstructured_renderer.h"
 #include "mesh/point_interpolation.h"
 #include "volume/doi_evaluation_pass.h"
@@ -18,6 +19,7 @@ mesh::FieldData criterionValues(const mesh::Mesh& mesh, const scene::Scene& scen
     std::optional<mesh::FieldInfo> info = mesh.fields.resolve(criterion.field);
     if (!info) throw std::runtime_error(where + " names the field '" + criterion.field + "', which the data does not have");
     const std::string name = info->components == 1 ? criterion.field : criterion.field + "_mag";
+    if (criterion.similarity) return meshSimilarityDistances(mesh, name, criterion, where);
     std::string time = criterion.time.empty() ? scene.data.time : criterion.time;
     if (time.empty()) time = mesh.fields.timeSteps.back();
     const std::string* step = mesh.fields.findTime(time);  // "500" also finds "5e+02", as the catalog does

@@ -1,6 +1,9 @@
 #include "scene/line_plot.h"
 
+#include <algorithm>
+
 #include "scene/object_reader.h"
+#include "scene/scene.h"
 
 namespace facetray::scene {
 
@@ -13,7 +16,64 @@ uint32_t wholeNumber(ObjectReader& section, const char* key, double lo, double h
     return uint32_t(v);
 }
 
+// One interval of a brush: "inner" [lo, hi] and optionally "outer" around it (binary without).
+doi::RangeBrush readInterval(ObjectReader& r) {
+    if (!r.has("inner")) r.fail("must give the 'inner' interval [lo, hi] where the DOI is 1");
+    const auto inner = r.numbers<2>("inner");
+    const auto outer = r.has("outer") ? r.numbers<2>("outer") : inner;
+    if (!(outer[0] <= inner[0] && inner[0] <= inner[1] && inner[1] <= outer[1]))
+        r.fail("must have outer[0] <= inner[0] <= inner[1] <= outer[1]", r.has("outer") ? "outer" : "inner");
+    return {float(inner[0]), float(inner[1]), float(outer[0]), float(outer[1]), false};
+}
+
+// A view's brushes: on a named axis (parallel coordinates), on the one axis (histogram, time
+// series), or a rectangle of an x and a y interval (scatterplot, phase space).
+std::vector<ViewBrush> readBrushes(ObjectReader& section, const LinePlotSpec& spec) {
+    std::vector<ViewBrush> brushes;
+    for (ObjectReader& b : section.objects("brushes")) {
+        const uint32_t feature = b.has("feature") ? wholeNumber(b, "feature", 0, 65535) : 0;
+        if (spec.view == "scatterplot" || spec.view == "phase_space") {
+            if (!b.has("x") && !b.has("y")) b.fail("must give an 'x' or a 'y' interval (or both: a rectangle)");
+            if (spec.axes.size() != 2) b.fail("needs the view's two axes (x, y)");
+            for (const char* axis : {"x", "y"}) {
+                if (!b.has(axis)) continue;
+                ObjectReader interval = b.child(axis);
+                brushes.push_back({feature, spec.axes[axis[0] == 'x' ? 0 : 1], readInterval(interval)});
+                interval.rejectUnknownKeys();
+            }
+        } else {
+            std::string field = spec.axes[0];
+            if (spec.view == "parallel_coordinates") {
+                if (!b.has("axis")) b.fail("must name the 'axis' it is drawn on");
+                field = b.string("axis");
+                if (std::find(spec.axes.begin(), spec.axes.end(), field) == spec.axes.end())
+                    b.fail("must be one of the view's axes", "axis");
+            }
+            brushes.push_back({feature, field, readInterval(b)});
+        }
+        b.rejectUnknownKeys();
+    }
+    return brushes;
+}
+
 }  // namespace
+
+void addViewBrushes(LinePlotSpec& view, doi::FeatureSet& tree, const std::string& origin, const std::string& key) {
+    if (view.brushes.empty()) return;
+    auto fail = [&](const std::string& what) { throw SceneError(origin + ": key '" + key + ".brushes' " + what); };
+    if (view.viewCriterion) fail("and 'view_criterion' both say which criteria the view owns; keep one");
+    const uint32_t feature = view.brushes[0].feature;
+    for (const ViewBrush& b : view.brushes)
+        if (b.feature != feature) fail("must all belong to one feature (a view owns criteria of one feature)");
+    if (feature > tree.features.size()) fail("names feature " + std::to_string(feature) + ", past the tree's end");
+    if (feature == tree.features.size()) tree.features.emplace_back();
+    doi::ViewCriterion owned{feature, {}};
+    for (const ViewBrush& b : view.brushes) {
+        owned.criteria.push_back(uint32_t(tree.features[feature].criteria.size()));
+        tree.features[feature].criteria.push_back({b.field, "", b.brush});
+    }
+    view.viewCriterion = std::move(owned);
+}
 
 LinePlotSpec readLinePlot(ObjectReader section) {
     LinePlotSpec spec;
@@ -58,6 +118,7 @@ LinePlotSpec readLinePlot(ObjectReader section) {
             section.fail("must be \"linear\", \"log\" or \"colour\"", "density");
     }
     if (section.has("margin")) spec.margin = float(wholeNumber(section, "margin", 0, 1024));
+    if (section.has("brushes")) spec.brushes = readBrushes(section, spec);
     if (section.has("view_criterion")) {
         ObjectReader view = section.child("view_criterion");
         doi::ViewCriterion criterion;

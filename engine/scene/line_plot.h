@@ -15,6 +15,14 @@ namespace facetray::scene {
 
 class ObjectReader;
 
+// A brush drawn in a view, one interval on one of its axes (a scatterplot's rectangle is two,
+// one per axis): a criterion of feature `feature` of the scene's tree, owned by the view.
+struct ViewBrush {
+    uint32_t feature = 0;
+    std::string field;
+    doi::RangeBrush brush;
+};
+
 struct LinePlotSpec {
     std::string view = "parallel_coordinates";  // or "time_series", "phase_space", "scatterplot", "histogram"
     std::vector<std::string> axes;
@@ -30,6 +38,7 @@ struct LinePlotSpec {
     // (none: the feature set is shown as the view's feature); or, in a scene without one, rows
     // whose `focusColumn` lies in focusRange (empty column: no focus).
     std::optional<doi::ViewCriterion> viewCriterion;
+    std::vector<ViewBrush> brushes;  // added to the scene's tree (addViewBrushes), owned by the view
     std::string focusColumn;
     std::pair<float, float> focusRange{0.0f, 0.0f};
     // How the focus enters the coherent noise (§3.4.3.5): "context" (it does not: the focus only
@@ -48,5 +57,11 @@ struct LinePlotSpec {
 };
 
 LinePlotSpec readLinePlot(ObjectReader section);
+
+// Adds the view's brushes to the tree as criteria of their feature (a new feature where the
+// index is the tree's feature count) and makes them the view's criterion. Throws SceneError
+// (naming `origin`) for brushes of different features, brushes beside a view_criterion, or a
+// feature index past the end.
+void addViewBrushes(LinePlotSpec& view, doi::FeatureSet& tree, const std::string& origin, const std::string& key);
 
 }  // namespace facetray::scene

@@ -138,11 +138,47 @@ BoundarySettings readBoundary(ObjectReader boundary) {
     return b;
 }
 
+// A function-similarity target: control points, comparison, distance.
+doi::SimilarityTarget readSimilarity(ObjectReader s) {
+    doi::SimilarityTarget target;
+    const json& points = s.get("target");
+    if (!points.is_array() || points.size() < 2) s.fail("must be an array of at least two [t, y] control points", "target");
+    for (const json& p : points) {
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+            s.fail("must be an array of at least two [t, y] control points", "target");
+        target.points.emplace_back(p[0].get<float>(), p[1].get<float>());
+    }
+    try {
+        doi::validate(target);
+    } catch (const std::invalid_argument& e) {
+        s.fail(std::string("is not a target: ") + e.what(), "target");
+    }
+    if (s.has("compare")) {
+        const std::string c = s.string("compare");
+        if (c == "raw") target.comparison = doi::Comparison::Raw;
+        else if (c == "gradient") target.comparison = doi::Comparison::Gradient;
+        else if (c == "mean_aligned") target.comparison = doi::Comparison::MeanAligned;
+        else s.fail("must be \"raw\", \"gradient\" or \"mean_aligned\"", "compare");
+    }
+    if (s.has("distance")) {
+        const std::string d = s.string("distance");
+        if (d == "average") target.distance = doi::DistanceAggregation::Average;
+        else if (d == "maximum") target.distance = doi::DistanceAggregation::Maximum;
+        else s.fail("must be \"average\" or \"maximum\"", "distance");
+    }
+    s.rejectUnknownKeys();
+    return target;
+}
+
 doi::Criterion readCriterion(ObjectReader c) {
     doi::Criterion criterion;
     if (!c.has("field")) c.fail("must name a 'field'");
     criterion.field = c.string("field");
     if (c.has("time")) criterion.time = timeName(c);
+    if (c.has("similarity")) {
+        if (c.has("time")) c.fail("reads the field at every time step; it takes no 'time'", "similarity");
+        criterion.similarity = readSimilarity(c.child("similarity"));
+    }
     if (!c.has("inner")) c.fail("must give the 'inner' interval [lo, hi] where the DOI is 1");
     const auto inner = c.numbers<2>("inner");
     const auto outer = c.has("outer") ? c.numbers<2>("outer") : inner;
@@ -305,6 +341,9 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
             entry.rejectUnknownKeys();
         }
     }
+    if (scene.lines) addViewBrushes(*scene.lines, scene.doi, name, "lines");
+    for (size_t i = 0; i < scene.views.size(); ++i)
+        if (scene.views[i]) addViewBrushes(*scene.views[i], scene.doi, name, "views[" + std::to_string(i) + "].lines");
     root.rejectUnknownKeys();
     return scene;
 }

@@ -50,12 +50,17 @@ Planted plant(size_t items, bool offsets, float noiseLevel, uint32_t seed) {
 }
 
 // The wash-out target from a few control points, as a user would sketch it.
-SimilarityBrush washOutBrush(Comparison comparison, DistanceAggregation distance, float inner, float outer) {
-    return {{{0.0f, 0.0f}, {3.0f, 1.0f}, {30.0f, 0.5f}}, comparison, distance, inner, outer};
+struct Brush {
+    SimilarityTarget target;
+    float inner, outer;
+};
+
+Brush washOutBrush(Comparison comparison, DistanceAggregation distance, float inner, float outer) {
+    return {{{{0.0f, 0.0f}, {3.0f, 1.0f}, {30.0f, 0.5f}}, comparison, distance}, inner, outer};
 }
 
-void expectFinds(const SimilarityBrush& brush, const Planted& p, const char* what) {
-    const std::vector<float> doi = similarityDoi(brush, kTimes, p.column, p.items);
+void expectFinds(const Brush& brush, const Planted& p, const char* what) {
+    const std::vector<float> doi = similarityDoi(brush.target, brush.inner, brush.outer, kTimes, p.column, p.items);
     size_t truePositive = 0, selected = 0, planted = 0;
     for (size_t i = 0; i < p.items; ++i) {
         const bool hit = doi[i] >= 0.5f;
@@ -82,46 +87,47 @@ TEST(SimilarityBrush, OffsetInvariantComparisonsFindWashOutCurvesAtAnyBaseline) 
     const Planted quiet = plant(3000, true, 0.01f, 3);
     expectFinds(washOutBrush(Comparison::Gradient, DistanceAggregation::Average, 0.008f, 0.016f), quiet, "gradient");
     // Without alignment the baselines push most wash-out curves out of the brush.
-    const std::vector<float> raw =
-        similarityDoi(washOutBrush(Comparison::Raw, DistanceAggregation::Average, 0.06f, 0.12f), kTimes, p.column, p.items);
+    const Brush rawBrush = washOutBrush(Comparison::Raw, DistanceAggregation::Average, 0.06f, 0.12f);
+    const std::vector<float> raw = similarityDoi(rawBrush.target, rawBrush.inner, rawBrush.outer, kTimes, p.column, p.items);
     size_t found = 0;
     for (size_t i = 0; i < p.items; ++i) found += p.washOut[i] && raw[i] >= 0.5f;
     EXPECT_LT(found, p.items / 3 / 2);
 }
 
 TEST(SimilarityBrush, DistancesWeighSampleIntervals) {
-    const SimilarityBrush brush{{{0.0f, 0.0f}, {10.0f, 0.0f}}, Comparison::Raw, DistanceAggregation::Average, 0.0f, 1.0f};
+    const SimilarityTarget brush{{{0.0f, 0.0f}, {10.0f, 0.0f}}, Comparison::Raw, DistanceAggregation::Average};
     // Off by 1 on the first of three samples at t = 0, 1, 10: its weight is 0.5 of the 10.
     const std::vector<float> times = {0.0f, 1.0f, 10.0f};
     EXPECT_FLOAT_EQ(similarityDistance(brush, times, std::vector<float>{1.0f, 0.0f, 0.0f}), 0.05f);
     EXPECT_FLOAT_EQ(similarityDistance(brush, times, std::vector<float>{0.0f, 0.0f, 1.0f}), 0.45f);
-    SimilarityBrush maximum = brush;
+    SimilarityTarget maximum = brush;
     maximum.distance = DistanceAggregation::Maximum;
     EXPECT_FLOAT_EQ(similarityDistance(maximum, times, std::vector<float>{0.0f, 0.0f, 1.0f}), 1.0f);
     // Mean alignment and gradients ignore a constant offset.
-    SimilarityBrush aligned = brush;
+    SimilarityTarget aligned = brush;
     aligned.comparison = Comparison::MeanAligned;
     EXPECT_NEAR(similarityDistance(aligned, times, std::vector<float>{3.0f, 3.0f, 3.0f}), 0.0f, 1e-6f);
-    SimilarityBrush gradient = brush;
+    SimilarityTarget gradient = brush;
     gradient.comparison = Comparison::Gradient;
     EXPECT_NEAR(similarityDistance(gradient, times, std::vector<float>{3.0f, 3.0f, 3.0f}), 0.0f, 1e-6f);
     // Only the common interval counts: a target over [0, 1] ignores the sample at t = 10.
-    const SimilarityBrush shortTarget{{{0.0f, 0.0f}, {1.0f, 0.0f}}, Comparison::Raw, DistanceAggregation::Maximum, 0.0f, 1.0f};
+    const SimilarityTarget shortTarget{{{0.0f, 0.0f}, {1.0f, 0.0f}}, Comparison::Raw, DistanceAggregation::Maximum};
     EXPECT_FLOAT_EQ(similarityDistance(shortTarget, times, std::vector<float>{0.0f, 0.0f, 9.0f}), 0.0f);
     EXPECT_TRUE(std::isnan(similarityDistance(brush, times, std::vector<float>{0.0f, NAN, 0.0f})));
 }
 
 TEST(SimilarityBrush, TwoThresholdsGiveASmoothDoi) {
-    const SimilarityBrush brush{{{0.0f, 0.0f}, {1.0f, 0.0f}}, Comparison::Raw, DistanceAggregation::Maximum, 0.2f, 0.6f};
+    const SimilarityTarget target{{{0.0f, 0.0f}, {1.0f, 0.0f}}, Comparison::Raw, DistanceAggregation::Maximum};
     const std::vector<float> times = {0.0f, 1.0f};
     // Two items, distances 0.1 and 0.4: DOI 1 and 0.5.
     const std::vector<float> column = {0.1f, 0.4f, 0.0f, 0.0f};
-    const std::vector<float> doi = similarityDoi(brush, times, column, 2);
+    const std::vector<float> doi = similarityDoi(target, 0.2f, 0.6f, times, column, 2);
     EXPECT_FLOAT_EQ(doi[0], 1.0f);
     EXPECT_NEAR(doi[1], 0.5f, 1e-6f);
-    EXPECT_THROW(similarityDoi({{{0.0f, 0.0f}}, Comparison::Raw, DistanceAggregation::Maximum, 0.0f, 1.0f}, times, column, 2),
+    EXPECT_THROW(similarityDoi({{{0.0f, 0.0f}}, Comparison::Raw, DistanceAggregation::Maximum}, 0.0f, 1.0f, times, column, 2),
                  std::invalid_argument);
-    EXPECT_THROW(similarityDoi(brush, times, std::vector<float>(3), 2), std::invalid_argument);
+    EXPECT_THROW(similarityDoi(target, 0.2f, 0.6f, times, std::vector<float>(3), 2), std::invalid_argument);
+    EXPECT_THROW(similarityDoi(target, 0.7f, 0.6f, times, column, 2), std::invalid_argument);
 }
 
 }  // namespace

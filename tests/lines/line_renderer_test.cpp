@@ -10,6 +10,9 @@
 #include "job/line_renderer.h"
 #include "job/mesh_source.h"
 #include "job/mesh_table.h"
+#include "job/plot_data.h"
+#include "doi/similarity_brush.h"
+#include "lines/synthetic_filter.h"
 #include "lines/tensor_accumulation.h"
 #include "scene/scene.h"
 #include "support/gpu_test.h"
@@ -142,6 +145,49 @@ TEST_F(LineRendererTest, DumpHoldsTheTensorImage) {
         EXPECT_GT(lines, 4000.0 * 5 * 10);  // every curve crosses more than 10 pixels per step
     }
     EXPECT_TRUE(found);
+}
+
+// A similarity brush in the scene's tree: the soot curve of the planted fast-burning cells,
+// sketched by its mean at every step. Every row carries its curve's DOI, the one the brush
+// gives on its own (doi/similarity_brush.h; the planted perfusion curves test its precision),
+// and the brush prefers the cells it was sketched from.
+TEST_F(LineRendererTest, SimilarityBrushInTheTreeGivesEveryCurveItsDoi) {
+    const lines::Table table = lines::generateSyntheticFilter({4000, 20, 2});
+    std::vector<double> mean(table.steps, 0.0);
+    size_t planted = 0;
+    const std::vector<float>& soot = table.column("soot");
+    const std::vector<float>& cluster = table.column("cluster");
+    for (size_t i = 0; i < table.items; ++i) {
+        if (cluster[i] != 1.0f) continue;
+        ++planted;
+        for (size_t s = 0; s < table.steps; ++s) mean[s] += soot[s * table.items + i];
+    }
+    doi::SimilarityTarget target{{}, doi::Comparison::Raw, doi::DistanceAggregation::Average};
+    std::string points;
+    for (size_t s = 0; s < table.steps; ++s) {
+        target.points.emplace_back(float(s), float(mean[s] / double(planted)));
+        points += (s ? ", [" : "[") + std::to_string(s) + ", " + std::to_string(target.points.back().second) + "]";
+    }
+    const std::string text = R"({"data": {"path": "gen:filter?cells=4000&steps=20&seed=2"}, "lines": )" + std::string(kTimeSeries) +
+                             R"(, "doi": {"features": [{"criteria": [{"field": "soot", "inner": [0, 0.03], "outer": [0, 0.06],
+        "similarity": {"target": [)" + points + R"(], "compare": "raw", "distance": "average"}}]}]}})";
+    const scene::Scene scene = scene::parseScene(text, "similarity.json");
+    const PlotData data = loadPlotData(context(), scene);
+    ASSERT_EQ(data.doi.size(), table.rows);
+    // The target as the scene file holds it (6 decimals).
+    target = scene.doi.features[0].criteria[0].similarity.value();
+    std::vector<float> times(table.steps);
+    for (size_t s = 0; s < table.steps; ++s) times[s] = float(s);
+    const std::vector<float> expected = doi::similarityDoi(target, 0.03f, 0.06f, times, soot, table.items);
+    double inCluster = 0.0, elsewhere = 0.0;
+    for (size_t i = 0; i < table.items; ++i) {
+        for (size_t s = 0; s < table.steps; ++s) ASSERT_NEAR(data.doi[s * table.items + i].set, expected[i], 1e-6f) << i;
+        (cluster[i] == 1.0f ? inCluster : elsewhere) += expected[i];
+    }
+    inCluster /= double(planted);
+    elsewhere /= double(table.items - planted);
+    EXPECT_GT(inCluster, 0.2);
+    EXPECT_GT(inCluster, 2.0 * elsewhere);
 }
 
 // The views against stored images (made by `facetray render` of the same scenes;
