@@ -53,6 +53,15 @@ lines::LinePlotParams linePlotParams(const scene::Scene& scene) {
                           : spec.focusNoise == "blend"                      ? lines::FocusContext::Blend
                                                                             : lines::FocusContext::Separate;
     params.focusWeight = spec.focusWeight;
+    if (spec.binnedSeries) {
+        const scene::BinnedSeriesSpec& b = *spec.binnedSeries;
+        lines::BinnedSeriesParams series;
+        series.scale = b.scale, series.offset = b.offset, series.gamma = b.gamma;
+        series.ws = b.ws, series.wc = b.wc, series.wl = b.wl;
+        series.licSteps = b.licSteps;
+        series.seed = spec.seed;
+        params.binnedSeries = series;
+    }
     return params;
 }
 
@@ -67,6 +76,7 @@ LineRenderer::LineRenderer(gpu::Context& context, const scene::Scene& scene)
       diffusion_(context),
       compositing_(context),
       image_(context, params_.density),
+      binnedSeries_(context),
       color_(context, params_.width, params_.height, VK_FORMAT_R32G32B32A32_SFLOAT),
       pool_(context) {
     lines::checkDiffusionParams(params_.diffusion);
@@ -91,6 +101,12 @@ graph::ResourceHandle LineRenderer::addCoherentNoise(graph::FrameGraph& graph, g
 FrameReport LineRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
     const uint32_t width = params_.width, height = params_.height;
     graph::FrameGraph graph;
+    if (params_.binnedSeries) {
+        const lines::TensorHandles tensors = lines::addTensorAccumulation(graph, accumulation_, buffer_, width, height, true);
+        lines::addBinnedSeries(graph, binnedSeries_, tensors, graph.importImage("color", color_), width, height, params_.density,
+                               *params_.binnedSeries);
+        return runFrameGraph(graph, context_, pool_, color_, dumpImages, image);
+    }
     const lines::TensorHandles tensors = lines::addTensorAccumulation(graph, accumulation_, buffer_, width, height);
     lines::LineImageInputs inputs{tensors.context, tensors.doi, tensors.maxCount, {}, {}, 0.0f, params_.hasFocus};
     switch (params_.focusContext) {

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "job/renderer.h"
+#include "lines/binned_series_pass.h"
 #include "lines/binning.h"
 #include "lines/diffusion_pass.h"
 #include "lines/line_image_pass.h"
@@ -43,6 +44,7 @@ private:
     lines::DiffusionPipelines diffusion_;
     lines::NoiseCompositingPipeline compositing_;
     lines::LineImagePipeline image_;
+    lines::BinnedSeriesPipeline binnedSeries_;
     gpu::Image color_;
     graph::ResourcePool pool_;
 };

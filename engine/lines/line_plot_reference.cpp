@@ -24,6 +24,10 @@ FloatImage coherentNoise(const FloatImage& tensor, const LinePlotParams& params)
 }
 
 FloatImage renderLinePlotReference(const std::vector<WeightedSegment>& pixelSegments, const LinePlotParams& params) {
+    if (params.binnedSeries) {
+        const TensorImages tensors = accumulateTensors(pixelSegments, params.width, params.height, true);
+        return binnedSeriesImage(tensors.doi, tensors.directions, params.density, *params.binnedSeries);
+    }
     const TensorImages tensors = accumulateTensors(pixelSegments, params.width, params.height);
     FloatImage S;
     switch (params.focusContext) {

@@ -5,6 +5,9 @@
 
 #include <vector>
 
+#include <optional>
+
+#include "lines/binned_time_series.h"
 #include "lines/binning.h"
 #include "lines/density.h"
 #include "lines/diffusion.h"
@@ -26,6 +29,8 @@ struct LinePlotParams {
     bool hasFocus = false;
     FocusContext focusContext = FocusContext::ContextOnly;
     float focusWeight = 1.0f;  // b of the focus; the context's is 1
+    // The binned time series (§3.3.2.2) instead of coherent noise.
+    std::optional<BinnedSeriesParams> binnedSeries;
 };
 
 // The weight of the focus' S where each subset has its own pipeline: b / (1 + b).

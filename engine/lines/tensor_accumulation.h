@@ -33,18 +33,25 @@ inline int32_t toFixedPoint(float value) {
 }
 
 inline constexpr uint32_t kTensorSumsPerPixel = 10;
+// With the direction fields of the binned time series (binned_time_series.h): count·v,
+// count·doi_c·v, count·doi_d·v, count·doi_s·v (x, y each) after the ten.
+inline constexpr uint32_t kTensorSumsWithDirections = 18;
 
-// Pixel-space segments (toPixels) -> per pixel 10 integers: the context (Σvx², Σvxvy, Σvy², L),
-// the focus (the same weighted by doi_s), Σ count·doi_c and Σ count·doi_d, in fixed point.
-std::vector<int32_t> accumulateTensorsFixed(const std::vector<WeightedSegment>& segments, uint32_t width, uint32_t height);
+// Pixel-space segments (toPixels) -> per pixel 10 integers (18 with directions): the context
+// (Σvx², Σvxvy, Σvy², L), the focus (the same weighted by doi_s), Σ count·doi_c and
+// Σ count·doi_d, then the direction fields, in fixed point.
+std::vector<int32_t> accumulateTensorsFixed(const std::vector<WeightedSegment>& segments, uint32_t width, uint32_t height,
+                                            bool directions = false);
 
 struct TensorImages {
     FloatImage context;  // RGBA: Σ vx², Σ vx·vy, Σ vy², L
     FloatImage focus;    // the same, weighted by doi_s
     FloatImage doi;      // RGBA: Σ count·doi_c, Σ count·doi_d, Σ count·doi_s, L
+    FloatImage directions;  // with directions: 8 channels, D, D_c, D_d, D_s (x, y each)
 };
-TensorImages tensorImagesFromFixed(const std::vector<int32_t>& sums, uint32_t width, uint32_t height);
-TensorImages accumulateTensors(const std::vector<WeightedSegment>& segments, uint32_t width, uint32_t height);
+TensorImages tensorImagesFromFixed(const std::vector<int32_t>& sums, uint32_t width, uint32_t height, bool directions = false);
+TensorImages accumulateTensors(const std::vector<WeightedSegment>& segments, uint32_t width, uint32_t height,
+                               bool directions = false);
 
 // Calls visit(x, y, t, share) for every pixel the segment covers, t in [0, 1] along it,
 // share the part of the segment's weight the pixel gets (1 for a line).

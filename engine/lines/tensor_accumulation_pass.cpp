@@ -16,11 +16,11 @@ using graph::ResourceHandle;
 
 TensorAccumulationPipelines::TensorAccumulationPipelines(gpu::Context& context)
     : accumulate_(context, {"lines_accumulate.comp", {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
-                            3 * sizeof(uint32_t)}),
+                            4 * sizeof(uint32_t)}),
       resolve_(context, {"lines_resolve.comp",
                          {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage},
-                         2 * sizeof(uint32_t)}),
+                         3 * sizeof(uint32_t)}),
       blend_(context, {"lines_blend_tensor.comp", std::vector<gpu::BindingType>(3, gpu::BindingType::StorageImage),
                        5 * sizeof(float)}) {}
 
@@ -31,8 +31,9 @@ SegmentBuffer::SegmentBuffer(gpu::Context& context, const std::vector<WeightedSe
 }
 
 TensorHandles addTensorAccumulation(FrameGraph& graph, const TensorAccumulationPipelines& pipelines,
-                                    const SegmentBuffer& segments, uint32_t width, uint32_t height) {
-    ResourceHandle sums = graph.createBuffer("tensor_sums", {VkDeviceSize(width) * height * kTensorSumsPerPixel * sizeof(int32_t)});
+                                    const SegmentBuffer& segments, uint32_t width, uint32_t height, bool directions) {
+    const uint32_t stride = directions ? kTensorSumsWithDirections : kTensorSumsPerPixel;
+    ResourceHandle sums = graph.createBuffer("tensor_sums", {VkDeviceSize(width) * height * stride * sizeof(int32_t)});
     ResourceHandle maxCount = graph.createBuffer("max_count", {sizeof(uint32_t)});
     graph.addPass(
         "clear_tensor_sums",
@@ -46,10 +47,10 @@ TensorHandles addTensorAccumulation(FrameGraph& graph, const TensorAccumulationP
         });
     graph.addPass(
         "accumulate_tensor", [&](PassBuilder& b) { sums = b.modify(sums); },
-        [&pipelines, &segments, sums, width, height](PassContext& ctx) {
+        [&pipelines, &segments, sums, width, height, stride](PassContext& ctx) {
             if (segments.count() == 0) return;
             gpu::BoundResource resources[] = {segments.buffer(), ctx.buffer(sums)};
-            const uint32_t params[3] = {width, height, segments.count()};
+            const uint32_t params[4] = {width, height, segments.count(), stride};
             pipelines.accumulate().dispatch(ctx.commandBuffer(), resources, params, gpu::groupCount(segments.count(), 16));
         });
     ResourceHandle context = graph.createImage("tensor", {width, height, VK_FORMAT_R32G32B32A32_SFLOAT});
@@ -64,14 +65,14 @@ TensorHandles addTensorAccumulation(FrameGraph& graph, const TensorAccumulationP
             doi = b.write(doi);
             maxCount = b.modify(maxCount);
         },
-        [&pipelines, sums, context, focus, doi, maxCount, width, height](PassContext& ctx) {
+        [&pipelines, sums, context, focus, doi, maxCount, width, height, stride](PassContext& ctx) {
             gpu::BoundResource resources[] = {ctx.buffer(sums), ctx.image(context), ctx.image(focus), ctx.buffer(maxCount),
                                               ctx.image(doi)};
-            const uint32_t params[2] = {width, height};
+            const uint32_t params[3] = {width, height, stride};
             pipelines.resolve().dispatch(ctx.commandBuffer(), resources, params, gpu::groupCount(width, 8),
                                          gpu::groupCount(height, 8));
         });
-    return {context, focus, doi, maxCount};
+    return {context, focus, doi, maxCount, sums};
 }
 
 ResourceHandle addTensorBlend(FrameGraph& graph, const TensorAccumulationPipelines& pipelines, const TensorHandles& tensors,

@@ -42,10 +42,12 @@ struct TensorHandles {
     graph::ResourceHandle focus;     // rgba32f image
     graph::ResourceHandle doi;       // rgba32f image
     graph::ResourceHandle maxCount;  // buffer: one uint, the largest L in fixed point
+    graph::ResourceHandle sums;      // buffer: the fixed-point sums (with directions: the direction fields)
 };
 
+// With `directions` the sums hold the direction fields of the binned time series too.
 TensorHandles addTensorAccumulation(graph::FrameGraph& graph, const TensorAccumulationPipelines& pipelines,
-                                    const SegmentBuffer& segments, uint32_t width, uint32_t height);
+                                    const SegmentBuffer& segments, uint32_t width, uint32_t height, bool directions = false);
 
 // "blend_tensors": the focus and context tensors as one field (eq. 3.15, blendTensors).
 graph::ResourceHandle addTensorBlend(graph::FrameGraph& graph, const TensorAccumulationPipelines& pipelines,

@@ -169,6 +169,26 @@ LinePlotSpec readLinePlot(ObjectReader section) {
         if (diffusion.has("seed")) spec.seed = wholeNumber(diffusion, "seed", 0, 4294967295.0);
         diffusion.rejectUnknownKeys();
     }
+    if (section.has("binned_series")) {
+        if (spec.view != "time_series") section.fail("applies to time series only", "binned_series");
+        ObjectReader b = section.child("binned_series");
+        BinnedSeriesSpec series;
+        if (b.has("scale")) series.scale = float(b.number("scale"));
+        if (b.has("offset")) series.offset = float(b.number("offset"));
+        if (b.has("gamma")) {
+            series.gamma = float(b.number("gamma"));
+            if (!(series.gamma > 0.0f && series.gamma <= 10.0f)) b.fail("must lie in (0, 10]", "gamma");
+        }
+        if (b.has("weights")) {
+            const auto w = b.numbers<3>("weights");
+            for (double v : w)
+                if (!(v >= 0.0 && v <= 1.0)) b.fail("must be three weights (w_s, w_c, w_l) in [0, 1]", "weights");
+            series.ws = float(w[0]), series.wc = float(w[1]), series.wl = float(w[2]);
+        }
+        if (b.has("lic_steps")) series.licSteps = wholeNumber(b, "lic_steps", 0, 256);
+        b.rejectUnknownKeys();
+        spec.binnedSeries = series;
+    }
     if (section.has("noise_levels")) spec.levels = wholeNumber(section, "noise_levels", 1, 4);
     if (section.has("d")) spec.d = wholeNumber(section, "d", 0, 12);
     if (section.has("gamma")) {

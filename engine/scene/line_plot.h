@@ -23,6 +23,13 @@ struct ViewBrush {
     doi::RangeBrush brush;
 };
 
+// The binned time series of thesis §3.3.2.2 (lines/binned_time_series.h) instead of coherent noise.
+struct BinnedSeriesSpec {
+    float scale = 1.0f, offset = 0.0f, gamma = 0.7f;
+    float ws = 0.7f, wc = 1.0f, wl = 0.7f;
+    uint32_t licSteps = 10;
+};
+
 struct LinePlotSpec {
     std::string view = "parallel_coordinates";  // or "time_series", "phase_space", "scatterplot", "histogram"
     std::vector<std::string> axes;
@@ -52,6 +59,7 @@ struct LinePlotSpec {
     uint32_t levels = 3;               // n of eq. 3.12
     uint32_t d = 5;
     float gamma = 0.85f;               // eq. 3.16
+    std::optional<BinnedSeriesSpec> binnedSeries;  // time series only
     // Adds "diffusion_bandwidth", the memory-bandwidth bound of level 1's diffusion, to every frame.
     bool bandwidthProbe = false;
 };

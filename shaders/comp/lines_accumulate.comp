@@ -5,7 +5,8 @@
 // integer fixed-point atomics, so the sums do not depend on the order of the invocations.
 //   binding 0  storage buffer  WeightedSegment segments[] (pixel coordinates)
 //   binding 1  storage buffer  int sums[10 per pixel]: context (xx, xy, yy, L), focus (the same
-//                              weighted by doi_s), count·doi_c, count·doi_d
+//                              weighted by doi_s), count·doi_c, count·doi_d; with a stride of 18 the
+//                              direction fields count·v, count·doi_c·v, count·doi_d·v, count·doi_s·v
 #include "lines_raster.glsl"
 
 layout(local_size_x = 16) in;  // small groups balance lines of unequal length over the threads
@@ -17,11 +18,12 @@ layout(push_constant) uniform Params {
     uint width;
     uint height;
     uint segmentCount;
+    uint stride;  // ints per pixel: 10, or 18 with the direction fields
 };
 
 // Adds the segment's share at `pixel`, t along it (the visit of accumulateTensorsFixed).
-void add(ivec2 pixel, float t, float share, WeightedSegment s, vec4 tensor) {
-    const uint base = LINES_SUMS_PER_PIXEL * (uint(pixel.y) * width + uint(pixel.x));
+void add(ivec2 pixel, float t, float share, WeightedSegment s, vec4 tensor, vec2 v) {
+    const uint base = stride * (uint(pixel.y) * width + uint(pixel.x));
     const float weight = s.start.x * share;
     atomicAdd(sums[base + 0], linesFixedPoint(weight * tensor.x));
     atomicAdd(sums[base + 1], linesFixedPoint(weight * tensor.y));
@@ -36,6 +38,12 @@ void add(ivec2 pixel, float t, float share, WeightedSegment s, vec4 tensor) {
     }
     if (doi.x != 0.0) atomicAdd(sums[base + 8], linesFixedPoint(doi.x));
     if (doi.y != 0.0) atomicAdd(sums[base + 9], linesFixedPoint(doi.y));
+    if (stride == LINES_SUMS_PER_PIXEL) return;
+    const float levels[4] = float[4](weight, doi.x, doi.y, doi.z);
+    for (uint k = 0u; k < 4u; ++k) {
+        atomicAdd(sums[base + 10u + 2u * k], linesFixedPoint(levels[k] * v.x));
+        atomicAdd(sums[base + 11u + 2u * k], linesFixedPoint(levels[k] * v.y));
+    }
 }
 
 void main() {
@@ -67,12 +75,12 @@ void main() {
             const int n0 = max(0, int(floor(lo))), n1 = min(minorSize - 1, int(floor(hi)));
             for (int n = n0; n <= n1; ++n) {
                 const float share = (min(hi, float(n + 1)) - max(lo, float(n))) * inverseWidth;
-                if (share > 0.0) add(ivec2(m, n), t, share, s, tensor);
+                if (share > 0.0) add(ivec2(m, n), t, share, s, tensor, v);
             }
             continue;
         }
         const int n = int(floor(minor));
         if (n < 0 || n >= minorSize) continue;
-        add(alongX ? ivec2(m, n) : ivec2(n, m), t, 1.0, s, tensor);
+        add(alongX ? ivec2(m, n) : ivec2(n, m), t, 1.0, s, tensor, v);
     }
 }

@@ -3,7 +3,7 @@
 // Fixed-point tensor sums to float images (tensorImagesFromFixed), and the largest L for the
 // density transfer: reduced in the workgroup first, so that one invocation per group (not per
 // pixel, nor per line in the accumulation) touches the contended global maximum.
-//   binding 0  storage buffer  int sums[10 per pixel]
+//   binding 0  storage buffer  int sums[stride per pixel] (the first ten resolved)
 //   binding 1  storage image   rgba32f context tensor (Σvx², Σvx·vy, Σvy², L)
 //   binding 2  storage image   rgba32f focus tensor
 //   binding 3  storage buffer  uint maxCount (fixed point; zero before the pass)
@@ -23,6 +23,7 @@ shared uint groupMax;
 layout(push_constant) uniform Params {
     uint width;
     uint height;
+    uint stride;
 };
 
 void main() {
@@ -30,11 +31,11 @@ void main() {
     barrier();
     const uvec2 p = gl_GlobalInvocationID.xy;
     const bool inside = p.x < width && p.y < height;
-    if (inside) atomicMax(groupMax, uint(max(sums[LINES_SUMS_PER_PIXEL * (p.y * width + p.x) + 3u], 0)));
+    if (inside) atomicMax(groupMax, uint(max(sums[stride * (p.y * width + p.x) + 3u], 0)));
     barrier();
     if (gl_LocalInvocationIndex == 0u) atomicMax(maxCount, groupMax);
     if (!inside) return;
-    const uint base = LINES_SUMS_PER_PIXEL * (p.y * width + p.x);
+    const uint base = stride * (p.y * width + p.x);
     const float unit = 1.0 / LINES_FIXED_POINT_SCALE;
     imageStore(context_image, ivec2(p), vec4(sums[base], sums[base + 1], sums[base + 2], sums[base + 3]) * unit);
     imageStore(focus_image, ivec2(p), vec4(sums[base + 4], sums[base + 5], sums[base + 6], sums[base + 7]) * unit);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "doi/two_features.h"
+
 #include "doi/feature_tree.h"
 
 namespace facetray::doi {
@@ -41,13 +43,7 @@ TEST(FuzzyNorms, MinMaxAndProductProbabilisticSum) {
     EXPECT_FLOAT_EQ(fuzzyOr(OrNorm::ProbabilisticSum, 0.5f, 0.6f), 0.8f);
 }
 
-// Two features over two fields: (a in [0, 1] AND b smoothly in [10, 20]) OR (a in [5, 6]).
-FeatureSet twoFeatures() {
-    FeatureSet set;
-    set.features.push_back({{{"a", "", {0.0f, 1.0f, 0.0f, 1.0f, false}}, {"b", "", {10.0f, 20.0f, 5.0f, 30.0f, false}}}});
-    set.features.push_back({{{"a", "", {5.0f, 6.0f, 4.0f, 6.0f, false}}}});
-    return set;
-}
+using fixtures::twoFeatures;
 
 TEST(FeatureTree, AndWithinFeaturesOrAcrossThem) {
     FeatureSet set = twoFeatures();

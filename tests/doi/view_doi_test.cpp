@@ -3,18 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include "doi/two_features.h"
+
 #include "doi/view_doi.h"
 
 namespace facetray::doi {
 namespace {
 
-// (a in [0, 1] AND b smoothly in [10, 20]) OR (a in [5, 6]); the view owns the b brush.
-FeatureSet twoFeatures() {
-    FeatureSet set;
-    set.features.push_back({{{"a", "", {0.0f, 1.0f, 0.0f, 1.0f, false}}, {"b", "", {10.0f, 20.0f, 5.0f, 30.0f, false}}}});
-    set.features.push_back({{{"a", "", {5.0f, 6.0f, 4.0f, 6.0f, false}}}});
-    return set;
-}
+using fixtures::twoFeatures;
 
 TEST(ViewDoi, CriterionFeatureAndSet) {
     const FeatureSet set = twoFeatures();

@@ -1,6 +1,6 @@
 facetray_add_test(lines_core_test
   SOURCES csv_reader_test.cpp synthetic_filter_test.cpp binning_test.cpp tensor_accumulation_test.cpp
-          diffusion_test.cpp noise_compositing_test.cpp four_level_test.cpp point_views_test.cpp
+          diffusion_test.cpp noise_compositing_test.cpp four_level_test.cpp point_views_test.cpp binned_time_series_test.cpp
   LIBS facetray_lines_core)
 facetray_add_test(lines_pass_test SOURCES line_passes_test.cpp LIBS facetray_lines)
 facetray_add_test(lines_renderer_test SOURCES line_renderer_test.cpp LIBS facetray_job)

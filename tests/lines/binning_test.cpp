@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "lines/two_columns.h"
+
 #include "lines/binning.h"
 #include "lines/synthetic_filter.h"
 #include "lines/tensor_accumulation.h"
@@ -9,14 +11,7 @@
 namespace facetray::lines {
 namespace {
 
-Table twoColumns(std::vector<float> a, std::vector<float> b) {
-    Table t;
-    t.source = "test";
-    t.names = {"a", "b"};
-    t.rows = t.items = a.size();
-    t.columns = {std::move(a), std::move(b)};
-    return t;
-}
+using fixtures::twoColumns;
 
 TEST(Binning, AxisPairCountsAndDoi) {
     const Table t = twoColumns({0.0f, 0.1f, 0.99f, 1.0f, NAN, 0.5f}, {0.0f, 0.05f, 1.0f, 1.0f, 0.5f, 2.0f});

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu/context.h"
+#include "lines/binned_series_pass.h"
 #include "lines/diffusion.h"
 #include "lines/diffusion_pass.h"
 #include "lines/tensor_accumulation.h"
@@ -100,6 +101,36 @@ TEST_F(LinePassTest, AccumulationMatchesTheReference) {
     float covered = 0.0f;
     for (size_t p = 0; p < expected.context.pixelCount(); ++p) covered += expected.context.values[4 * p + 3] > 0.0f;
     EXPECT_GT(covered, 0.5f * width * height);  // the test draws over most of the image
+}
+
+// The accumulation with direction fields, then the binned time series' post-processing.
+TEST_F(LinePassTest, BinnedSeriesMatchesTheReference) {
+    const uint32_t width = 56, height = 40;
+    std::vector<WeightedSegment> segments = randomSegments(width, height, 300, 11);
+    for (WeightedSegment& s : segments)  // time series: every line runs to the right
+        if (s.x1 < s.x0) std::swap(s.x0, s.x1), std::swap(s.y0, s.y1), std::swap(s.doi0, s.doi1);
+    const TensorImages expected = accumulateTensors(segments, width, height, true);
+    BinnedSeriesParams params;
+    params.relief = 2.0f;
+    const FloatImage expectedImage = binnedSeriesImage(expected.doi, expected.directions, DensityParams{}, params);
+
+    TensorAccumulationPipelines accumulation(context());
+    BinnedSeriesPipeline series(context());
+    SegmentBuffer buffer(context(), segments);
+    FrameGraph graph;
+    const TensorHandles handles = addTensorAccumulation(graph, accumulation, buffer, width, height, true);
+    const graph::ResourceHandle colour = graph.createImage("series", {width, height, VK_FORMAT_R32G32B32A32_SFLOAT});
+    graph.markOutput(addBinnedSeries(graph, series, handles, colour, width, height, DensityParams{}, params));
+    const ExecuteResult result = run(graph);
+    const float unit = 1.0f / kTensorFixedPointScale;
+    EXPECT_LE(difference(dumped(result, "resolve_tensor", "doi_sums"), expected.doi, 5.0f * unit).first, 5.0f * unit);
+    // A streamlet that crosses a pixel border where the host's rounding differs takes another
+    // noise sample: a few values may differ by one sample's share, the rest agree closely.
+    const auto [worst, over] = difference(dumped(result, "binned_series", "series"), expectedImage, 2e-3f);
+    EXPECT_LE(over, expectedImage.values.size() / 50) << "worst " << worst;
+    size_t lit = 0;
+    for (size_t p = 0; p < expectedImage.pixelCount(); ++p) lit += expected.doi.values[4 * p + 3] > 0.0f;
+    EXPECT_GT(lit, expectedImage.pixelCount() / 2);
 }
 
 TEST_F(LinePassTest, PyramidLevelsMatchTheReference) {

@@ -68,6 +68,9 @@ const char* kScatterplot = R"({"view": "scatterplot", "axes": ["z", "soot"], "ma
 const char* kHistogram = R"({"view": "histogram", "axes": ["r"], "bins": 24, "margin": 4,
     "view_criterion": {"feature": 0, "criteria": [1]}})";
 
+const char* kBinnedSeries = R"({"view": "time_series", "axes": ["soot"], "bins": 64, "margin": 4,
+    "view_criterion": {"feature": 0, "criteria": [0]}, "binned_series": {"scale": 1.2, "gamma": 0.7}})";
+
 // Pixels tinted by each colour of Figure 3.3 (blended with the grey of unselected lines):
 // yellow (this view's brush only), red (its feature), green (the other feature of the set).
 void expectFourLevels(const std::string& name, const io::RgbaImage& image) {
@@ -90,6 +93,22 @@ TEST_F(LineRendererTest, FourLevelParallelCoordinatesMatchTheReference) {
     io::RgbaImage image;
     renderer.renderFrame(image, false);
     expectFourLevels("lines_four_level", image);
+}
+
+// The binned time series (§3.3.2.2): accumulation with direction fields and its
+// post-processing; a streamlet may take another noise sample where the host rounds a step
+// differently, so a few pixels differ by one sample's share.
+TEST_F(LineRendererTest, BinnedTimeSeriesMatchesTheReference) {
+    scene::Scene scene = smallScene(kBinnedSeries, kTwoFeatures);
+    LineRenderer renderer(context(), scene);
+    io::RgbaImage gpu, reference;
+    const FrameReport report = renderer.renderFrame(gpu, false);
+    renderer.renderReference(reference, 1);
+    testing::expectImagesMatch("lines_binned_series", gpu, reference, 0.2, 0.005);
+    expectFourLevels("lines_binned_series", gpu);
+    bool series = false;
+    for (const graph::PassTiming& pass : report.passes) series |= pass.name == "binned_series";
+    EXPECT_TRUE(series);
 }
 
 TEST_F(LineRendererTest, ScatterplotAndHistogramMatchTheReference) {
@@ -202,7 +221,8 @@ TEST_F(LineRendererTest, GoldenImagesOfTheViews) {
                  {"lines_phase_space", kPhaseSpace, kPhaseColours},
                  {"lines_four_level", kFourLevelParallel, kTwoFeatures},
                  {"view_scatterplot", kScatterplot, kTwoFeatures},
-                 {"view_histogram", kHistogram, kTwoFeatures}};
+                 {"view_histogram", kHistogram, kTwoFeatures},
+                 {"lines_binned_series", kBinnedSeries, kTwoFeatures}};
     const char* update = std::getenv("FACETRAY_UPDATE_GOLDEN");
     for (const auto& view : views) {
         scene::Scene scene = smallScene(view.lines, view.extra);

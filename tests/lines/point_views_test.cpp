@@ -4,20 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include "lines/two_columns.h"
+
 #include "lines/point_views.h"
 
 namespace facetray::lines {
 namespace {
 
-Table twoColumns(std::vector<float> a, std::vector<float> b) {
-    Table t;
-    t.source = "test";
-    t.names = {"a", "b"};
-    t.rows = a.size();
-    t.items = a.size();
-    t.columns = {std::move(a), std::move(b)};
-    return t;
-}
+using fixtures::twoColumns;
 
 TEST(Scatterplot, RowsLandOnTheirPixelsWithTheirDoi) {
     const Table t = twoColumns({0.0f, 0.95f, 0.95f, 0.5f, NAN}, {0.0f, 0.95f, 0.95f, 2.0f, 0.0f});
