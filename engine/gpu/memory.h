@@ -52,6 +52,18 @@ private:
     bool hostVisible_ = false;
 };
 
+// A storage buffer holding `values` (at least one element: empty buffers cannot be bound).
+template <typename T>
+Buffer deviceArray(Context& context, std::span<const T> values) {
+    Buffer buffer(context, (values.empty() ? 1 : values.size()) * sizeof(T));
+    if (!values.empty()) buffer.upload(values);
+    return buffer;
+}
+template <typename T>
+Buffer deviceArray(Context& context, const std::vector<T>& values) {
+    return deviceArray(context, std::span<const T>(values));
+}
+
 // A 2D storage image, always in VK_IMAGE_LAYOUT_GENERAL (compute reads and writes it).
 class Image {
 public:
@@ -73,6 +85,8 @@ public:
 
     // Records a clear to the given value (as floats; integer formats take them converted).
     void recordClear(VkCommandBuffer cmd, const float rgba[4]) const;
+    // Integer formats: the texel bits as given (clear values above 2^24 do not survive a float).
+    void recordClear(VkCommandBuffer cmd, const uint32_t texel[4]) const;
     // Copies the whole image to host memory, rows top to bottom, texels as stored.
     std::vector<std::byte> download() const;
     void upload(std::span<const std::byte> texels);

@@ -16,16 +16,6 @@ uint32_t wholeNumber(ObjectReader& section, const char* key, double lo, double h
     return uint32_t(v);
 }
 
-// One interval of a brush: "inner" [lo, hi] and optionally "outer" around it (binary without).
-doi::RangeBrush readInterval(ObjectReader& r) {
-    if (!r.has("inner")) r.fail("must give the 'inner' interval [lo, hi] where the DOI is 1");
-    const auto inner = r.numbers<2>("inner");
-    const auto outer = r.has("outer") ? r.numbers<2>("outer") : inner;
-    if (!(outer[0] <= inner[0] && inner[0] <= inner[1] && inner[1] <= outer[1]))
-        r.fail("must have outer[0] <= inner[0] <= inner[1] <= outer[1]", r.has("outer") ? "outer" : "inner");
-    return {float(inner[0]), float(inner[1]), float(outer[0]), float(outer[1]), false};
-}
-
 // A view's brushes: on a named axis (parallel coordinates), on the one axis (histogram, time
 // series), or a rectangle of an x and a y interval (scatterplot, phase space).
 std::vector<ViewBrush> readBrushes(ObjectReader& section, const LinePlotSpec& spec) {
@@ -38,7 +28,7 @@ std::vector<ViewBrush> readBrushes(ObjectReader& section, const LinePlotSpec& sp
             for (const char* axis : {"x", "y"}) {
                 if (!b.has(axis)) continue;
                 ObjectReader interval = b.child(axis);
-                brushes.push_back({feature, spec.axes[axis[0] == 'x' ? 0 : 1], readInterval(interval)});
+                brushes.push_back({feature, spec.axes[axis[0] == 'x' ? 0 : 1], readBrushInterval(interval)});
                 interval.rejectUnknownKeys();
             }
         } else {
@@ -49,7 +39,7 @@ std::vector<ViewBrush> readBrushes(ObjectReader& section, const LinePlotSpec& sp
                 if (std::find(spec.axes.begin(), spec.axes.end(), field) == spec.axes.end())
                     b.fail("must be one of the view's axes", "axis");
             }
-            brushes.push_back({feature, field, readInterval(b)});
+            brushes.push_back({feature, field, readBrushInterval(b)});
         }
         b.rejectUnknownKeys();
     }
@@ -57,6 +47,15 @@ std::vector<ViewBrush> readBrushes(ObjectReader& section, const LinePlotSpec& sp
 }
 
 }  // namespace
+
+doi::RangeBrush readBrushInterval(ObjectReader& r) {
+    if (!r.has("inner")) r.fail("must give the 'inner' interval [lo, hi] where the DOI is 1");
+    const auto inner = r.numbers<2>("inner");
+    const auto outer = r.has("outer") ? r.numbers<2>("outer") : inner;
+    if (!(outer[0] <= inner[0] && inner[0] <= inner[1] && inner[1] <= outer[1]))
+        r.fail("must have outer[0] <= inner[0] <= inner[1] <= outer[1]", r.has("outer") ? "outer" : "inner");
+    return {float(inner[0]), float(inner[1]), float(outer[0]), float(outer[1]), false};
+}
 
 void addViewBrushes(LinePlotSpec& view, doi::FeatureSet& tree, const std::string& origin, const std::string& key) {
     if (view.brushes.empty()) return;

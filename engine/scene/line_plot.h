@@ -66,6 +66,10 @@ struct LinePlotSpec {
 
 LinePlotSpec readLinePlot(ObjectReader section);
 
+// A brush interval: "inner" [lo, hi] where the DOI is 1 and "outer" around it (binary without);
+// a SceneError naming the key where they are not nested.
+doi::RangeBrush readBrushInterval(ObjectReader& r);
+
 // Adds the view's brushes to the tree as criteria of their feature (a new feature where the
 // index is the tree's feature count) and makes them the view's criterion. Throws SceneError
 // (naming `origin`) for brushes of different features, brushes beside a view_criterion, or a

@@ -46,15 +46,9 @@ Camera readCamera(ObjectReader camera) {
     if (camera.has("focal_point")) c.focal_point = camera.vec3("focal_point");
     if (camera.has("up")) c.view_up = camera.vec3("up");
     if (camera.has("fov_deg")) c.view_angle_deg = float(camera.number("fov_deg"));
-    if (camera.has("projection")) {
-        std::string p = camera.string("projection");
-        if (p == "perspective")
-            c.projection = Projection::Perspective;
-        else if (p == "orthographic")
-            c.projection = Projection::Orthographic;
-        else
-            camera.fail("must be \"perspective\" or \"orthographic\"", "projection");
-    }
+    if (camera.has("projection"))
+        c.projection = camera.choice<Projection>(
+            "projection", {{"perspective", Projection::Perspective}, {"orthographic", Projection::Orthographic}});
     if (camera.has("parallel_scale")) c.parallel_scale = float(camera.number("parallel_scale"));
     camera.rejectUnknownKeys();
     try {
@@ -111,19 +105,11 @@ float unitNumber(ObjectReader& object, const char* key) {
 
 BoundarySettings readBoundary(ObjectReader boundary) {
     BoundarySettings b;
-    if (boundary.has("style")) {
-        const std::string s = boundary.string("style");
-        if (s == "none")
-            b.style = BoundaryStyle::None;
-        else if (s == "silhouette")
-            b.style = BoundaryStyle::Silhouette;
-        else if (s == "shaded")
-            b.style = BoundaryStyle::Shaded;
-        else if (s == "shaded_back_silhouette_front")
-            b.style = BoundaryStyle::ShadedBackSilhouetteFront;
-        else
-            boundary.fail("must be one of none, silhouette, shaded, shaded_back_silhouette_front", "style");
-    }
+    if (boundary.has("style"))
+        b.style = boundary.choice<BoundaryStyle>("style", {{"none", BoundaryStyle::None},
+                                                           {"silhouette", BoundaryStyle::Silhouette},
+                                                           {"shaded", BoundaryStyle::Shaded},
+                                                           {"shaded_back_silhouette_front", BoundaryStyle::ShadedBackSilhouetteFront}});
     if (boundary.has("color")) {
         b.color = boundary.vec3("color");
         if (glm::any(glm::lessThan(b.color, glm::vec3(0.0f))) || glm::any(glm::greaterThan(b.color, glm::vec3(1.0f))))
@@ -153,19 +139,13 @@ doi::SimilarityTarget readSimilarity(ObjectReader s) {
     } catch (const std::invalid_argument& e) {
         s.fail(std::string("is not a target: ") + e.what(), "target");
     }
-    if (s.has("compare")) {
-        const std::string c = s.string("compare");
-        if (c == "raw") target.comparison = doi::Comparison::Raw;
-        else if (c == "gradient") target.comparison = doi::Comparison::Gradient;
-        else if (c == "mean_aligned") target.comparison = doi::Comparison::MeanAligned;
-        else s.fail("must be \"raw\", \"gradient\" or \"mean_aligned\"", "compare");
-    }
-    if (s.has("distance")) {
-        const std::string d = s.string("distance");
-        if (d == "average") target.distance = doi::DistanceAggregation::Average;
-        else if (d == "maximum") target.distance = doi::DistanceAggregation::Maximum;
-        else s.fail("must be \"average\" or \"maximum\"", "distance");
-    }
+    if (s.has("compare"))
+        target.comparison = s.choice<doi::Comparison>(
+            "compare", {{"raw", doi::Comparison::Raw}, {"gradient", doi::Comparison::Gradient},
+                        {"mean_aligned", doi::Comparison::MeanAligned}});
+    if (s.has("distance"))
+        target.distance = s.choice<doi::DistanceAggregation>(
+            "distance", {{"average", doi::DistanceAggregation::Average}, {"maximum", doi::DistanceAggregation::Maximum}});
     s.rejectUnknownKeys();
     return target;
 }
@@ -179,13 +159,8 @@ doi::Criterion readCriterion(ObjectReader c) {
         if (c.has("time")) c.fail("reads the field at every time step; it takes no 'time'", "similarity");
         criterion.similarity = readSimilarity(c.child("similarity"));
     }
-    if (!c.has("inner")) c.fail("must give the 'inner' interval [lo, hi] where the DOI is 1");
-    const auto inner = c.numbers<2>("inner");
-    const auto outer = c.has("outer") ? c.numbers<2>("outer") : inner;
-    criterion.brush = {float(inner[0]), float(inner[1]), float(outer[0]), float(outer[1]), false};
+    criterion.brush = readBrushInterval(c);
     if (c.has("inverted")) criterion.brush.inverted = c.boolean("inverted");
-    if (!(outer[0] <= inner[0] && inner[0] <= inner[1] && inner[1] <= outer[1]))
-        c.fail("must have outer[0] <= inner[0] <= inner[1] <= outer[1]", c.has("outer") ? "outer" : "inner");
     c.rejectUnknownKeys();
     return criterion;
 }
@@ -222,6 +197,22 @@ doi::FeatureSet readDoi(ObjectReader d) {
     return set;
 }
 
+SplatSettings readSplats(ObjectReader splats) {
+    SplatSettings s;
+    if (splats.has("radius_scale")) {
+        s.radius_scale = float(splats.number("radius_scale"));
+        if (!(s.radius_scale > 0.0f && s.radius_scale <= 10.0f)) splats.fail("must lie in (0, 10]", "radius_scale");
+    }
+    if (splats.has("context_color")) {
+        s.context_color = splats.vec3("context_color");
+        if (glm::any(glm::lessThan(s.context_color, glm::vec3(0.0f))) || glm::any(glm::greaterThan(s.context_color, glm::vec3(1.0f))))
+            splats.fail("must have components in [0, 1]", "context_color");
+    }
+    if (splats.has("context_opacity")) s.context_opacity = unitNumber(splats, "context_opacity");
+    splats.rejectUnknownKeys();
+    return s;
+}
+
 RenderSettings readRender(ObjectReader render) {
     RenderSettings r;
     if (render.has("size")) {
@@ -232,30 +223,18 @@ RenderSettings readRender(ObjectReader render) {
         r.height = uint32_t(s[1]);
     }
     if (render.has("background")) r.background = render.vec3("background");
-    if (render.has("sampling")) {
-        std::string s = render.string("sampling");
-        if (s == "constant")
-            r.sampling = Sampling::Constant;
-        else if (s == "linear")
-            r.sampling = Sampling::Linear;
-        else if (s == "mean_value")
-            r.sampling = Sampling::MeanValue;
-        else if (s == "adaptive")
-            r.sampling = Sampling::Adaptive;
-        else
-            render.fail("must be one of constant, linear, mean_value, adaptive", "sampling");
-    }
-    if (render.has("mode")) {
-        std::string m = render.string("mode");
-        if (m == "emission_absorption")
-            r.mode = CompositeMode::EmissionAbsorption;
-        else if (m == "iso_surface")
-            r.mode = CompositeMode::IsoSurface;
-        else if (m == "mip")
-            r.mode = CompositeMode::MaximumIntensity;
-        else
-            render.fail("must be one of emission_absorption, iso_surface, mip", "mode");
-    }
+    if (render.has("sampling"))
+        r.sampling = render.choice<Sampling>("sampling", {{"constant", Sampling::Constant},
+                                                          {"linear", Sampling::Linear},
+                                                          {"mean_value", Sampling::MeanValue},
+                                                          {"adaptive", Sampling::Adaptive}});
+    if (render.has("mode"))
+        r.mode = render.choice<CompositeMode>("mode", {{"emission_absorption", CompositeMode::EmissionAbsorption},
+                                                       {"iso_surface", CompositeMode::IsoSurface},
+                                                       {"mip", CompositeMode::MaximumIntensity}});
+    if (render.has("method"))
+        r.method = render.choice<RenderMethod>("method", {{"ray_cast", RenderMethod::RayCast}, {"splats", RenderMethod::Splats}});
+    if (render.has("splats")) r.splats = readSplats(render.child("splats"));
     if (render.has("focus_opacity")) r.focus_opacity = unitNumber(render, "focus_opacity");
     if (render.has("context_luminance")) r.context_luminance = unitNumber(render, "context_luminance");
     if (render.has("boundary")) {
@@ -284,8 +263,33 @@ RenderSettings readRender(ObjectReader render) {
             render.fail("must be a whole number from 16 to 1048576", "max_cells_per_brick");
         r.max_cells_per_brick = uint32_t(cells);
     }
+    if (render.has("surface_layers")) {
+        const double layers = render.number("surface_layers");
+        if (layers < 1 || layers > 16 || layers != std::floor(layers))
+            render.fail("must be a whole number from 1 to 16", "surface_layers");
+        r.surface_layers = uint32_t(layers);
+    }
     render.rejectUnknownKeys();
     return r;
+}
+
+std::vector<SliceSpec> readSlices(ObjectReader& root) {
+    std::vector<SliceSpec> slices;
+    for (ObjectReader slice : root.objects("slices")) {
+        SliceSpec spec;
+        const auto origin = slice.numbers<3>("origin");
+        const auto normal = slice.numbers<3>("normal");
+        spec.origin = {origin[0], origin[1], origin[2]};
+        spec.normal = {normal[0], normal[1], normal[2]};
+        if (glm::dot(spec.normal, spec.normal) == 0.0) slice.fail("must not be zero", "normal");
+        if (slice.has("opacity")) {
+            spec.opacity = float(slice.number("opacity"));
+            if (!(spec.opacity > 0.0f && spec.opacity <= 1.0f)) slice.fail("must lie in (0, 1]", "opacity");
+        }
+        slice.rejectUnknownKeys();
+        slices.push_back(spec);
+    }
+    return slices;
 }
 
 }  // namespace
@@ -324,6 +328,7 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
     if (root.has("render")) scene.render = readRender(root.child("render"));
     if (root.has("doi")) scene.doi = readDoi(root.child("doi"));
     if (root.has("lines")) scene.lines = readLinePlot(root.child("lines"));
+    if (root.has("slices")) scene.slices = readSlices(root);
     if (root.has("views")) {
         if (scene.lines) root.fail("and 'lines' both say what to draw; put the line plot into 'views'", "views");
         const json& views = root.get("views");

@@ -40,6 +40,16 @@ struct BoundarySettings {
     float exponent = 4.0f;  // p of the silhouette term
 };
 
+// How a mesh is drawn: ray cast through its cells (thesis §2.4), or the splat overview of
+// §4.2.2.2 (every cell a Gaussian splat) for browsing time steps quickly.
+enum class RenderMethod { RayCast, Splats };
+
+struct SplatSettings {
+    float radius_scale = 1.0f;       // times the radius of a ball of the cell's volume
+    glm::vec3 context_color{0.6f};   // cells of DOI 0: grey ...
+    float context_opacity = 0.02f;   // ... and faint
+};
+
 struct DataSpec {
     // A file or directory (resolved against the scene file's folder), or "gen:NAME?...".
     std::string path;
@@ -52,6 +62,8 @@ struct RenderSettings {
     uint32_t width = 512;
     uint32_t height = 512;
     glm::vec3 background{0.0f};
+    RenderMethod method = RenderMethod::RayCast;
+    SplatSettings splats;
     Sampling sampling = Sampling::Linear;
     CompositeMode mode = CompositeMode::EmissionAbsorption;
     float focus_opacity = 1.0f;      // f_alpha, scales the transfer function's opacity
@@ -65,6 +77,16 @@ struct RenderSettings {
     uint32_t depth_layers = 4;
     // Meshes: the most cells a kD-tree brick owns (thesis §2.3.1.1: 64K keeps indices small).
     uint32_t max_cells_per_brick = 65536;
+    // Semi-transparent surfaces (slices): how many are peeled per pixel, front to back.
+    uint32_t surface_layers = 4;
+};
+
+// A slice plane through the mesh (thesis §3.2, §4.2.1): the exact section of its cells,
+// coloured by the scene's field through the transfer function and composited with the volume.
+struct SliceSpec {
+    glm::dvec3 origin{0.0};
+    glm::dvec3 normal{0.0, 0.0, 1.0};
+    float opacity = 1.0f;
 };
 
 struct Scene {
@@ -77,6 +99,7 @@ struct Scene {
     bool transferRangeGiven = false;  // false: the field's range
     RenderSettings render;
     doi::FeatureSet doi;  // empty: every item of full interest
+    std::vector<SliceSpec> slices;
     std::optional<LinePlotSpec> lines;  // a line plot of the data instead of a volume
     // Several views of the data side by side in one image, left to right, each render.size:
     // the volume (nullopt) and attribute views (a `lines` section each), one feature tree.

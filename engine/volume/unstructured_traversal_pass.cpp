@@ -12,18 +12,6 @@ using graph::PassBuilder;
 using graph::PassContext;
 using graph::ResourceHandle;
 
-namespace {
-
-// A storage buffer holding `values` (at least one element: empty buffers cannot be bound).
-template <typename T>
-gpu::Buffer deviceArray(gpu::Context& context, const std::vector<T>& values) {
-    gpu::Buffer buffer(context, std::max<VkDeviceSize>(values.size(), 1) * sizeof(T));
-    if (!values.empty()) buffer.upload(values.data(), values.size() * sizeof(T));
-    return buffer;
-}
-
-}  // namespace
-
 UnstructuredVolume::UnstructuredVolume(gpu::Context& context, const mesh::bricks::BrickedMesh& bricked,
                                        const std::vector<BrickValues>& brickValues,
                                        const UnstructuredSampling& sampling)
@@ -39,9 +27,9 @@ UnstructuredVolume::UnstructuredVolume(gpu::Context& context, const mesh::bricks
                            uint32_t(brick.globalCells.size()),
                            brick.tsfsl.pointCount,
                            uint32_t(brick.boundaryFaces.size()),
-                           deviceArray(context, brick.tsfsl.words),
-                           deviceArray(context, brick.tsfsl.vertices),
-                           deviceArray(context, brick.boundaryFaces),
+                           gpu::deviceArray(context, brick.tsfsl.words),
+                           gpu::deviceArray(context, brick.tsfsl.vertices),
+                           gpu::deviceArray(context, brick.boundaryFaces),
                            {}};
         bricks_.push_back(std::move(device));
     }
@@ -70,7 +58,7 @@ void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues,
                                         " values, its " + (constant ? "cells" : "points") + " need " +
                                         std::to_string(expected));
         if (brick.values.size() != std::max<size_t>(expected, 1) * sizeof(VertexValue))
-            brick.values = deviceArray(context_, brickValues[b]);
+            brick.values = gpu::deviceArray(context_, brickValues[b]);
         else if (expected > 0)
             brick.values.upload(brickValues[b].data(), expected * sizeof(VertexValue));
         brick.params.box_min.w = sampling[b].adaptiveThreshold;
@@ -96,14 +84,14 @@ UnstructuredPipelines::UnstructuredPipelines(gpu::Context& context)
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
-                           gpu::BindingType::StorageImage},
+                           gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
                           sizeof(UnstructuredBrickParams)}) {}
 
 TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPipelines& pipelines,
                                          const VolumeFrameResources& frame, const UnstructuredVolume& volume,
                                          uint32_t brick, ResourceHandle entryFace, ResourceHandle entryDepth,
-                                         ResourceHandle accumulation, uint32_t width, uint32_t height,
-                                         const PixelRect& rect) {
+                                         ResourceHandle accumulation, ResourceHandle rayInterval, uint32_t width,
+                                         uint32_t height, const PixelRect& rect) {
     TraversalImages out{accumulation, graph.createImage("exit_depth", {width, height, VK_FORMAT_R32_UINT})};
     UnstructuredBrickParams params = volume.params(brick);
     params.pixel_rect = glm::ivec4(rect.x0, rect.y0, rect.x1, rect.y1);
@@ -112,14 +100,16 @@ TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPi
         [&](PassBuilder& b) {
             b.read(entryFace);
             b.read(entryDepth);
+            b.read(rayInterval);
             out.accumulation = b.modify(accumulation);
             out.exitDepth = b.write(out.exitDepth);
         },
-        [&pipelines, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth, params,
-         rect](PassContext& ctx) {
-            gpu::BoundResource resources[] = {frame.frameBuffer(),  volume.words(brick),   volume.vertices(brick),
-                                              volume.values(brick), frame.tableBuffer(),   ctx.image(entryFace),
-                                              ctx.image(entryDepth), ctx.image(acc),       ctx.image(exit)};
+        [&pipelines, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth,
+         rayInterval, params, rect](PassContext& ctx) {
+            gpu::BoundResource resources[] = {frame.frameBuffer(),   volume.words(brick), volume.vertices(brick),
+                                              volume.values(brick),  frame.tableBuffer(), ctx.image(entryFace),
+                                              ctx.image(entryDepth), ctx.image(acc),      ctx.image(exit),
+                                              ctx.image(rayInterval)};
             pipelines.traverse().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(rect.width(), 8),
                                           gpu::groupCount(rect.height(), 8));
         });

@@ -56,7 +56,9 @@ TEST_F(DoiPassTest, MatchesTheReferenceForEveryNorm) {
                     criterionAboveFeature += want.criterion[i] - want.feature[i];
                 }
                 EXPECT_LT(worstView, 1e-6) << int(andNorm) << " " << int(orNorm);
-                if (view) EXPECT_GT(criterionAboveFeature / items, 0.01) << "the view's criterion must differ from its feature";
+                if (view) {
+                    EXPECT_GT(criterionAboveFeature / items, 0.01) << "the view's criterion must differ from its feature";
+                }
             }
         }
 }
