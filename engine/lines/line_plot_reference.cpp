@@ -24,6 +24,10 @@ FloatImage coherentNoise(const FloatImage& tensor, const LinePlotParams& params)
 }
 
 FloatImage renderLinePlotReference(const std::vector<WeightedSegment>& pixelSegments, const LinePlotParams& params) {
+    if (params.binnedSeries) {
+        const TensorImages tensors = accumulateTensors(pixelSegments, params.width, params.height, true);
+        return binnedSeriesImage(tensors.doi, tensors.directions, params.density, *params.binnedSeries);
+    }
     const TensorImages tensors = accumulateTensors(pixelSegments, params.width, params.height);
     FloatImage S;
     switch (params.focusContext) {
@@ -33,7 +37,7 @@ FloatImage renderLinePlotReference(const std::vector<WeightedSegment>& pixelSegm
             S = blendNoise(coherentNoise(tensors.context, params), coherentNoise(tensors.focus, params), focusNoiseWeight(params));
             break;
     }
-    const FloatImage plot = densityImage(tensors.context, params.hasFocus ? tensors.focus : FloatImage(), params.density);
+    const FloatImage plot = densityImage(tensors.context, params.hasFocus ? tensors.doi : FloatImage(), params.density);
     return modulate(plot, S, params.gamma);
 }
 

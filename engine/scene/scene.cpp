@@ -124,18 +124,43 @@ BoundarySettings readBoundary(ObjectReader boundary) {
     return b;
 }
 
+// A function-similarity target: control points, comparison, distance.
+doi::SimilarityTarget readSimilarity(ObjectReader s) {
+    doi::SimilarityTarget target;
+    const json& points = s.get("target");
+    if (!points.is_array() || points.size() < 2) s.fail("must be an array of at least two [t, y] control points", "target");
+    for (const json& p : points) {
+        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+            s.fail("must be an array of at least two [t, y] control points", "target");
+        target.points.emplace_back(p[0].get<float>(), p[1].get<float>());
+    }
+    try {
+        doi::validate(target);
+    } catch (const std::invalid_argument& e) {
+        s.fail(std::string("is not a target: ") + e.what(), "target");
+    }
+    if (s.has("compare"))
+        target.comparison = s.choice<doi::Comparison>(
+            "compare", {{"raw", doi::Comparison::Raw}, {"gradient", doi::Comparison::Gradient},
+                        {"mean_aligned", doi::Comparison::MeanAligned}});
+    if (s.has("distance"))
+        target.distance = s.choice<doi::DistanceAggregation>(
+            "distance", {{"average", doi::DistanceAggregation::Average}, {"maximum", doi::DistanceAggregation::Maximum}});
+    s.rejectUnknownKeys();
+    return target;
+}
+
 doi::Criterion readCriterion(ObjectReader c) {
     doi::Criterion criterion;
     if (!c.has("field")) c.fail("must name a 'field'");
     criterion.field = c.string("field");
     if (c.has("time")) criterion.time = timeName(c);
-    if (!c.has("inner")) c.fail("must give the 'inner' interval [lo, hi] where the DOI is 1");
-    const auto inner = c.numbers<2>("inner");
-    const auto outer = c.has("outer") ? c.numbers<2>("outer") : inner;
-    criterion.brush = {float(inner[0]), float(inner[1]), float(outer[0]), float(outer[1]), false};
+    if (c.has("similarity")) {
+        if (c.has("time")) c.fail("reads the field at every time step; it takes no 'time'", "similarity");
+        criterion.similarity = readSimilarity(c.child("similarity"));
+    }
+    criterion.brush = readBrushInterval(c);
     if (c.has("inverted")) criterion.brush.inverted = c.boolean("inverted");
-    if (!(outer[0] <= inner[0] && inner[0] <= inner[1] && inner[1] <= outer[1]))
-        c.fail("must have outer[0] <= inner[0] <= inner[1] <= outer[1]", c.has("outer") ? "outer" : "inner");
     c.rejectUnknownKeys();
     return criterion;
 }
@@ -330,6 +355,26 @@ Scene parseScene(const std::string& text, const std::filesystem::path& origin) {
     if (root.has("lines")) scene.lines = readLinePlot(root.child("lines"));
     if (root.has("slices")) scene.slices = readSlices(root);
     if (root.has("context")) scene.context = readContext(root, origin);
+    if (root.has("views")) {
+        if (scene.lines) root.fail("and 'lines' both say what to draw; put the line plot into 'views'", "views");
+        const json& views = root.get("views");
+        if (!views.is_array() || views.empty()) root.fail("must be a non-empty array of \"volume\" or {\"lines\": {...}}", "views");
+        for (size_t i = 0; i < views.size(); ++i) {
+            if (views[i].is_string() && views[i].get<std::string>() == "volume") {
+                scene.views.emplace_back();
+                continue;
+            }
+            const std::string where = root.keyPath("views") + "[" + std::to_string(i) + "]";
+            if (!views[i].is_object() || !views[i].contains("lines"))
+                throw SceneError(name + ": key '" + where + "' must be \"volume\" or {\"lines\": {...}}");
+            ObjectReader entry(views[i], where, name);
+            scene.views.push_back(readLinePlot(entry.child("lines")));
+            entry.rejectUnknownKeys();
+        }
+    }
+    if (scene.lines) addViewBrushes(*scene.lines, scene.doi, name, "lines");
+    for (size_t i = 0; i < scene.views.size(); ++i)
+        if (scene.views[i]) addViewBrushes(*scene.views[i], scene.doi, name, "views[" + std::to_string(i) + "].lines");
     root.rejectUnknownKeys();
     return scene;
 }

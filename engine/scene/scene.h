@@ -111,6 +111,9 @@ struct Scene {
     std::vector<SliceSpec> slices;
     std::vector<ContextGeometry> context;
     std::optional<LinePlotSpec> lines;  // a line plot of the data instead of a volume
+    // Several views of the data side by side in one image, left to right, each render.size:
+    // the volume (nullopt) and attribute views (a `lines` section each), one feature tree.
+    std::vector<std::optional<LinePlotSpec>> views;
 };
 
 // Reads and checks a scene file: unknown keys, wrong types and impossible values are

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "gpu/context.h"
+#include "lines/binned_series_pass.h"
 #include "lines/diffusion.h"
 #include "lines/diffusion_pass.h"
 #include "lines/tensor_accumulation.h"
@@ -69,7 +70,8 @@ std::vector<WeightedSegment> randomSegments(uint32_t width, uint32_t height, siz
     std::vector<WeightedSegment> segments;
     for (size_t i = 0; i < count; ++i)
         // Every other segment is a bin's parallelogram.
-        segments.push_back({x(random), y(random), x(random), y(random), float(1 + random() % 5), unit(random), unit(random),
+        segments.push_back({x(random), y(random), x(random), y(random), float(1 + random() % 5),
+                            DoiTriple(unit(random), unit(random), unit(random)), DoiTriple(unit(random), unit(random), unit(random)),
                             i % 2 ? 3.0f * unit(random) : 0.0f});
     return segments;
 }
@@ -84,18 +86,51 @@ TEST_F(LinePassTest, AccumulationMatchesTheReference) {
     const TensorHandles handles = addTensorAccumulation(graph, pipelines, buffer, width, height);
     graph.markOutput(handles.context);
     graph.markOutput(handles.focus);
+    graph.markOutput(handles.doi);
     const ExecuteResult result = run(graph);
     // Integer sums: equal up to a rounding of one contribution where the shader's float
     // direction differs from the host's in the last bit.
     const float unit = 1.0f / kTensorFixedPointScale;
     auto [worstContext, overContext] = difference(dumped(result, "resolve_tensor", "tensor"), expected.context, 5.0f * unit);
     auto [worstFocus, overFocus] = difference(dumped(result, "resolve_tensor", "focus_tensor"), expected.focus, 5.0f * unit);
+    auto [worstDoi, overDoi] = difference(dumped(result, "resolve_tensor", "doi_sums"), expected.doi, 5.0f * unit);
     EXPECT_LE(worstContext, 5.0f * unit);
     EXPECT_LE(worstFocus, 5.0f * unit);
-    EXPECT_EQ(overContext + overFocus, 0u);
+    EXPECT_LE(worstDoi, 5.0f * unit);
+    EXPECT_EQ(overContext + overFocus + overDoi, 0u);
     float covered = 0.0f;
     for (size_t p = 0; p < expected.context.pixelCount(); ++p) covered += expected.context.values[4 * p + 3] > 0.0f;
     EXPECT_GT(covered, 0.5f * width * height);  // the test draws over most of the image
+}
+
+// The accumulation with direction fields, then the binned time series' post-processing.
+TEST_F(LinePassTest, BinnedSeriesMatchesTheReference) {
+    const uint32_t width = 56, height = 40;
+    std::vector<WeightedSegment> segments = randomSegments(width, height, 300, 11);
+    for (WeightedSegment& s : segments)  // time series: every line runs to the right
+        if (s.x1 < s.x0) std::swap(s.x0, s.x1), std::swap(s.y0, s.y1), std::swap(s.doi0, s.doi1);
+    const TensorImages expected = accumulateTensors(segments, width, height, true);
+    BinnedSeriesParams params;
+    params.relief = 2.0f;
+    const FloatImage expectedImage = binnedSeriesImage(expected.doi, expected.directions, DensityParams{}, params);
+
+    TensorAccumulationPipelines accumulation(context());
+    BinnedSeriesPipeline series(context());
+    SegmentBuffer buffer(context(), segments);
+    FrameGraph graph;
+    const TensorHandles handles = addTensorAccumulation(graph, accumulation, buffer, width, height, true);
+    const graph::ResourceHandle colour = graph.createImage("series", {width, height, VK_FORMAT_R32G32B32A32_SFLOAT});
+    graph.markOutput(addBinnedSeries(graph, series, handles, colour, width, height, DensityParams{}, params));
+    const ExecuteResult result = run(graph);
+    const float unit = 1.0f / kTensorFixedPointScale;
+    EXPECT_LE(difference(dumped(result, "resolve_tensor", "doi_sums"), expected.doi, 5.0f * unit).first, 5.0f * unit);
+    // A streamlet that crosses a pixel border where the host's rounding differs takes another
+    // noise sample: a few values may differ by one sample's share, the rest agree closely.
+    const auto [worst, over] = difference(dumped(result, "binned_series", "series"), expectedImage, 2e-3f);
+    EXPECT_LE(over, expectedImage.values.size() / 50) << "worst " << worst;
+    size_t lit = 0;
+    for (size_t p = 0; p < expectedImage.pixelCount(); ++p) lit += expected.doi.values[4 * p + 3] > 0.0f;
+    EXPECT_GT(lit, expectedImage.pixelCount() / 2);
 }
 
 TEST_F(LinePassTest, PyramidLevelsMatchTheReference) {
