@@ -112,6 +112,7 @@ void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides) {
     if (overrides.time) scene.data.time = *overrides.time;
     if (overrides.width) scene.render.width = *overrides.width;
     if (overrides.height) scene.render.height = *overrides.height;
+    if (overrides.gpuBudgetMib) scene.render.gpu_budget_mib = *overrides.gpuBudgetMib;
 }
 
 volume::MarchSettings marchSettings(const scene::Scene& scene, float defaultStep) {

@@ -2,6 +2,7 @@
 // frames into an RGBA image and reporting the time of every frame-graph pass.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,10 +41,22 @@ struct MemoryReport {
     BrickCounts bricks;
 };
 
+// Called during a progressive frame with the image composited so far (thesis §2.3.3.2: the
+// accumulated colour is shown every n bricks); the last call holds the whole frame.
+using ProgressCallback = std::function<void(const io::RgbaImage& partial, uint32_t bricksDone, uint32_t bricksTotal)>;
+
 class Renderer {
 public:
     virtual ~Renderer() = default;
     virtual FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) = 0;
+    // The frame in batches of bricksPerUpdate bricks, front to back, `show` after each batch.
+    // Renderers without bricks show the whole frame once.
+    virtual FrameReport renderProgressive(io::RgbaImage& image, uint32_t bricksPerUpdate, const ProgressCallback& show) {
+        (void)bricksPerUpdate;
+        FrameReport report = renderFrame(image, false);
+        show(image, 1, 1);
+        return report;
+    }
     // The same image from the plain C++ reference of every pass (the specification).
     virtual void renderReference(io::RgbaImage& image, unsigned threads) const = 0;
     virtual MemoryReport memory() const = 0;
@@ -55,6 +68,7 @@ struct SceneOverrides {
     std::optional<std::string> field;
     std::optional<std::string> time;
     std::optional<uint32_t> width, height;
+    std::optional<double> gpuBudgetMib;  // --gpu-budget
 };
 
 void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides);

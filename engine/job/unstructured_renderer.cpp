@@ -47,17 +47,40 @@ std::vector<volume::BrickValues> brickValues(const mesh::bricks::BrickedMesh& br
     return values;
 }
 
-bool hasInterest(const volume::BrickValues& values) {
-    return std::any_of(values.begin(), values.end(), [](const volume::VertexValue& v) { return v.y > 0.0f; });
+// Per mesh cell: the mean of its faces' vertex values (a vertex shared by several faces of
+// the cell counts once per face): cell values for splatting a point field.
+std::vector<float> cellMeans(const mesh::Mesh& mesh, std::span<const float> pointValues) {
+    std::vector<double> sums(mesh.cellCount, 0.0);
+    std::vector<uint32_t> counts(mesh.cellCount, 0);
+    for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
+        double sum = 0.0;
+        for (const uint32_t* v = mesh.faceBegin(f); v != mesh.faceBegin(f) + mesh.faceSize(f); ++v) sum += pointValues[*v];
+        for (int32_t c : {mesh.owner[f], mesh.neighbour[f]})
+            if (c >= 0) {
+                sums[c] += sum;
+                counts[c] += mesh.faceSize(f);
+            }
+    }
+    std::vector<float> means(mesh.cellCount, 0.0f);
+    for (uint32_t c = 0; c < mesh.cellCount; ++c)
+        if (counts[c] > 0) means[c] = float(sums[c] / counts[c]);
+    return means;
 }
 
-// The bricks in front-to-back order, less those with DOI 0 everywhere where no boundary is
-// drawn: every sample there has opacity 0 under every optical model, so they add nothing.
-std::vector<uint32_t> drawnBricks(std::vector<uint32_t> order, const std::vector<volume::BrickValues>& values,
-                                  const volume::MarchFrame& frame) {
-    if (volume::drawsBoundary(frame)) return order;
-    std::erase_if(order, [&](uint32_t b) { return !hasInterest(values[b]); });
-    return order;
+// Per brick, (scalar, DOI) per local cell: the cell field and DOI where they exist, cell
+// means of the point values otherwise.
+std::vector<volume::BrickValues> brickCellValues(const mesh::Mesh& mesh, const mesh::bricks::BrickedMesh& bricked,
+                                                 const SceneField& field) {
+    const bool cellData = field.cell && (!field.cellDoi.empty() || field.pointDoi.empty());
+    std::vector<float> scalar, doi;
+    if (cellData) {
+        scalar = field.cell->values;
+        doi = field.cellDoi;
+    } else {
+        scalar = cellMeans(mesh, field.point->values);
+        if (!field.pointDoi.empty()) doi = cellMeans(mesh, field.pointDoi);
+    }
+    return volume::gatherBrickValues(bricked, scalar, mesh::FieldLocation::Cell, doi);
 }
 
 }  // namespace
@@ -71,72 +94,163 @@ float defaultUnstructuredStep(const mesh::Mesh& mesh) {
 UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
                                            const SceneField& field)
     : context_(context),
-      width_(scene.render.width),
-      height_(scene.render.height),
-      maxLayers_(scene.render.depth_layers),
+      mesh_(mesh),
+      outWidth_(scene.render.width),
+      outHeight_(scene.render.height),
+      width_(scene.render.quality == scene::Quality::Low ? std::max(1u, outWidth_ / 2) : outWidth_),
+      height_(scene.render.quality == scene::Quality::Low ? std::max(1u, outHeight_ / 2) : outHeight_),
+      maxLayers_(scene.render.quality == scene::Quality::Low ? 1u : scene.render.depth_layers),
+      tint_(scene.render.tint_resampled),
       bricked_(mesh::bricks::buildBricks(mesh, scene.render.max_cells_per_brick)),
       table_(scene.transfer.sampleTable()),
-      frame_(volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultUnstructuredStep(mesh)), table_.size(),
-                                    width_, height_)),
-      sampling_(brickSampling(bricked_, field,
-                              {samplingMode(scene.render.sampling), 2.0f * defaultUnstructuredStep(mesh)}, frame_.camera)),
-      brickValues_(brickValues(bricked_, field, sampling_)),
+      frame_(volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultUnstructuredStep(mesh)),
+                                    table_.size(), width_, height_)),
+      requested_{scene.render.quality == scene::Quality::Low && scene.render.sampling != scene::Sampling::Constant
+                     ? volume::SamplingMode::Linear
+                     : samplingMode(scene.render.sampling),
+                 2.0f * defaultUnstructuredStep(mesh)},
+      scalarRange_(scene.transfer.s_min, scene.transfer.s_max),
       volumePipelines_(context),
       setupPipelines_(context),
       traversalPipelines_(context),
+      resampledPipeline_(context),
       checkPipeline_(context),
       frameResources_(context),
-      volume_(context, bricked_, brickValues_, sampling_),
-      order_(drawnBricks(volume::brickOrder(bricked_.tree, frame_.camera), brickValues_, frame_)),
+      bricks_(context, bricked_, volume::cellShapes(mesh),
+              {uint64_t(scene.render.gpu_budget_mib * 1048576.0), volume::drawsBoundary(frame_),
+               scene.render.resample_scale, scene.render.all_resampled}),
+      accumulation_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
       color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
       traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * maxLayers_ * sizeof(uint32_t)),
       pool_(context) {
     frameResources_.update(frame_, table_);
+    setField(field);
 }
 
-FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
-    graph::FrameGraph graph;
-    auto accumulation = graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT});
-    auto color = graph.importImage("color", color_);
-    auto failures = volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", traversalFailures_));
-    accumulation = volume::addClearAccumulation(graph, accumulation);
-    for (uint32_t b : order_) {
+void UnstructuredRenderer::setField(const SceneField& field) {
+    sampling_ = brickSampling(bricked_, field, requested_, frame_.camera);
+    brickValues_ = brickValues(bricked_, field, sampling_);
+    cellValues_ = brickCellValues(mesh_, bricked_, field);
+    bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_});
+    order_.clear();
+    for (uint32_t b : volume::brickOrder(bricked_.tree, frame_.camera))
+        if (bricks_.drawn(b)) order_.push_back(b);
+}
+
+graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
+                                                      graph::ResourceHandle& failures, size_t first, size_t last) {
+    for (size_t i = first; i < last; ++i) {
+        const uint32_t b = order_[i];
         const volume::PixelRect rect = volume::projectedBoxRect(frame_.camera, width_, height_, bricked_.bricks[b].box);
         if (rect.empty()) continue;  // behind the eye or off screen
         const volume::RaySetupView view{frame_.camera, width_, height_, rect};
         graph::ResourceHandle previousExit;  // none: the first layer starts at the eye
+        const volume::BrickKind kind = bricks_.kind(b);
         for (uint32_t layer = 0; layer < maxLayers_; ++layer) {
-            volume::RaySetupImages entry =
-                volume::addRaySetup(graph, setupPipelines_, volume_.raySetupBrick(b), view, previousExit);
-            volume::TraversalImages out = volume::addUnstructuredTraversal(
-                graph, traversalPipelines_, frameResources_, volume_, b, entry.entryFace, entry.entryDepth,
-                accumulation, width_, height_, rect);
+            if (kind != volume::BrickKind::Unstructured) {
+                const volume::ResampledLayer out = volume::addResampledLayer(
+                    graph, setupPipelines_, resampledPipeline_, frameResources_, bricks_.shell(b), bricks_.voxels(b),
+                    bricks_.params(b, tint_ && kind == volume::BrickKind::Structured), view, previousExit, accumulation);
+                accumulation = out.accumulation;
+                previousExit = out.nextStart;
+                continue;
+            }
+            const volume::UnstructuredVolume& volume = bricks_.unstructured();
+            const volume::RaySetupImages entry =
+                volume::addRaySetup(graph, setupPipelines_, volume.raySetupBrick(b), view, previousExit);
+            const volume::TraversalImages out =
+                volume::addUnstructuredTraversal(graph, traversalPipelines_, frameResources_, volume, b, entry.entryFace,
+                                                 entry.entryDepth, accumulation, width_, height_, rect);
             accumulation = out.accumulation;
             previousExit = out.exitDepth;
-            failures = volume::addTraversalCheck(graph, checkPipeline_, out.exitDepth, failures, b * maxLayers_ + layer,
-                                                 rect);
+            failures =
+                volume::addTraversalCheck(graph, checkPipeline_, out.exitDepth, failures, b * maxLayers_ + layer, rect);
         }
     }
-    volume::addFinishComposite(graph, volumePipelines_, frameResources_, accumulation, color, width_, height_);
+    return accumulation;
+}
 
-    FrameReport report = runFrameGraph(graph, context_, pool_, color_, dumpImages, image);
+FrameReport UnstructuredRenderer::renderBatches(io::RgbaImage& image, bool dumpImages, size_t bricksPerBatch,
+                                                const ProgressCallback* show) {
+    FrameReport total;
+    const size_t n = order_.size();
+    size_t done = 0;
+    do {
+        const size_t last = std::min(n, done + std::max<size_t>(bricksPerBatch, 1));
+        graph::FrameGraph graph;
+        graph::ResourceHandle accumulation = graph.importImage("accumulation", accumulation_);
+        graph::ResourceHandle failures = graph.importBuffer("traversal_failures", traversalFailures_);
+        if (done == 0) {
+            failures = volume::addClearTraversalFailures(graph, failures);
+            accumulation = volume::addClearAccumulation(graph, accumulation);
+        }
+        accumulation = addBricks(graph, accumulation, failures, done, last);
+        volume::addFinishComposite(graph, volumePipelines_, frameResources_, accumulation,
+                                   graph.importImage("color", color_), width_, height_);
+        io::RgbaImage rendered;
+        FrameReport report = runFrameGraph(graph, context_, pool_, color_, dumpImages, rendered);
+        total.frameMs += report.frameMs;
+        total.passes.insert(total.passes.end(), report.passes.begin(), report.passes.end());
+        for (auto& dump : report.dumps) total.dumps.push_back(std::move(dump));
+        enlarge(rendered, image);
+        done = last;
+        if (show) (*show)(image, uint32_t(done), uint32_t(n));
+    } while (done < n);
     volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
-    return report;
+    return total;
+}
+
+FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
+    return renderBatches(image, dumpImages, order_.size(), nullptr);
+}
+
+FrameReport UnstructuredRenderer::renderProgressive(io::RgbaImage& image, uint32_t bricksPerUpdate,
+                                                    const ProgressCallback& show) {
+    return renderBatches(image, false, bricksPerUpdate, &show);
+}
+
+void UnstructuredRenderer::enlarge(const io::RgbaImage& rendered, io::RgbaImage& image) const {
+    if (rendered.width == outWidth_ && rendered.height == outHeight_) {
+        image = rendered;
+        return;
+    }
+    // Low quality: each output pixel takes the rendered pixel its centre falls in.
+    image.width = outWidth_;
+    image.height = outHeight_;
+    image.pixels.resize(size_t(outWidth_) * outHeight_ * 4);
+    for (uint32_t y = 0; y < outHeight_; ++y) {
+        const uint32_t sy = std::min(rendered.height - 1, uint32_t(uint64_t(y) * rendered.height / outHeight_));
+        for (uint32_t x = 0; x < outWidth_; ++x) {
+            const uint32_t sx = std::min(rendered.width - 1, uint32_t(uint64_t(x) * rendered.width / outWidth_));
+            std::memcpy(&image.pixels[(size_t(y) * outWidth_ + x) * 4],
+                        &rendered.pixels[(size_t(sy) * rendered.width + sx) * 4], 4 * sizeof(float));
+        }
+    }
 }
 
 void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned threads) const {
-    const auto result =
-        volume::renderUnstructuredReference(bricked_, brickValues_, frame_, table_, sampling_, maxLayers_, threads);
-    image.width = width_;
-    image.height = height_;
-    image.pixels.resize(result.image.size() * 4);
-    std::memcpy(image.pixels.data(), result.image.data(), image.pixels.size() * sizeof(float));
+    volume::AccumulationImage accumulation(width_, height_);
+    for (uint32_t b : order_) {
+        const volume::BrickKind kind = bricks_.kind(b);
+        if (kind == volume::BrickKind::Unstructured)
+            volume::renderUnstructuredBrickReference(bricked_.bricks[b], b, brickValues_[b], sampling_[b], frame_, table_,
+                                                     maxLayers_, accumulation, threads);
+        else
+            volume::renderResampledBrickReference(bricks_.hostShell(b), bricks_.downloadVoxels(b),
+                                                  bricks_.params(b, tint_ && kind == volume::BrickKind::Structured),
+                                                  frame_, table_, maxLayers_, accumulation);
+    }
+    const std::vector<glm::vec4> finished = volume::finishImage(frame_, table_, accumulation);
+    io::RgbaImage rendered;
+    rendered.width = width_;
+    rendered.height = height_;
+    rendered.pixels.resize(finished.size() * 4);
+    std::memcpy(rendered.pixels.data(), finished.data(), rendered.pixels.size() * sizeof(float));
+    enlarge(rendered, image);
 }
 
 MemoryReport UnstructuredRenderer::memory() const {
-    BrickCounts counts;
-    for (const volume::BrickValues& values : brickValues_) ++(hasInterest(values) ? counts.unstructured : counts.empty);
-    return {0, volume_.residentBytes() + frameResources_.tableBuffer().size(), counts};
+    return {bricks_.budgetBytes(), bricks_.peakBytes() + frameResources_.tableBuffer().size(), bricks_.counts()};
 }
 
 }  // namespace facetray::job

@@ -1,14 +1,19 @@
-// A mesh (tetrahedra to general polyhedra) rendered by TSFSL ray casting (thesis §2.4):
-// per brick, front to back, per depth layer: ray setup, then traversal with sampling and
-// compositing into the shared accumulation image.
+// A mesh (tetrahedra to general polyhedra) rendered by hybrid ray casting (thesis §2.3, §2.4):
+// per brick, front to back, per depth layer into one shared accumulation image: unstructured
+// bricks by ray setup and TSFSL traversal, resampled (structured) bricks by ray setup on their
+// boundary shell and a march between its entry and exit, empty bricks as their boundary only.
+// Which brick takes which form is the memory manager's choice under render.gpu_budget_mib
+// (job/hybrid_bricks.h).
 #pragma once
 
 #include <optional>
 
+#include "job/hybrid_bricks.h"
 #include "job/renderer.h"
 #include "mesh/bricks/bricked_mesh.h"
 #include "mesh/fields.h"
 #include "volume/ray_setup_pass.h"
+#include "volume/resampled_march_pass.h"
 #include "volume/structured_march_pass.h"
 #include "volume/traversal_check_pass.h"
 #include "volume/unstructured_traversal_pass.h"
@@ -31,24 +36,44 @@ public:
     UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
                          const SceneField& field);
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
+    FrameReport renderProgressive(io::RgbaImage& image, uint32_t bricksPerUpdate, const ProgressCallback& show) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
 
+    // A new field or DOI (the same mesh): re-classifies the bricks, keeping what stays resident.
+    void setField(const SceneField& field);
+    const HybridBricks& bricks() const { return bricks_; }
+
 private:
+    // Adds the layers of bricks order_[first, last) to the graph.
+    graph::ResourceHandle addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
+                                    graph::ResourceHandle& failures, size_t first, size_t last);
+    // Renders order_ in batches, `show` (when set) after each; fills image at the output size.
+    FrameReport renderBatches(io::RgbaImage& image, bool dumpImages, size_t bricksPerBatch, const ProgressCallback* show);
+    void enlarge(const io::RgbaImage& rendered, io::RgbaImage& image) const;
+
     gpu::Context& context_;
-    uint32_t width_, height_, maxLayers_;
+    const mesh::Mesh& mesh_;
+    uint32_t outWidth_, outHeight_;  // the image asked for
+    uint32_t width_, height_, maxLayers_;  // rendered (half of it in low quality)
+    bool tint_;
     mesh::bricks::BrickedMesh bricked_;
     std::vector<glm::vec4> table_;
     volume::MarchFrame frame_;
+    volume::UnstructuredSampling requested_;
     std::vector<volume::UnstructuredSampling> sampling_;  // per brick
     std::vector<volume::BrickValues> brickValues_;
+    std::vector<volume::BrickValues> cellValues_;  // per brick, (scalar, DOI) per local cell
+    glm::vec2 scalarRange_;
     volume::VolumePipelines volumePipelines_;
     volume::RaySetupPipelines setupPipelines_;
     volume::UnstructuredPipelines traversalPipelines_;
+    volume::ResampledMarchPipeline resampledPipeline_;
     volume::TraversalCheckPipeline checkPipeline_;
     volume::VolumeFrameResources frameResources_;
-    volume::UnstructuredVolume volume_;
+    HybridBricks bricks_;
     std::vector<uint32_t> order_;
+    gpu::Image accumulation_;  // kept between the batches of a progressive frame
     gpu::Image color_;
     gpu::Buffer traversalFailures_;  // one counter per brick and depth layer
     graph::ResourcePool pool_;

@@ -248,6 +248,27 @@ RenderSettings readRender(ObjectReader render) {
             render.fail("must be a whole number from 16 to 1048576", "max_cells_per_brick");
         r.max_cells_per_brick = uint32_t(cells);
     }
+    if (render.has("gpu_budget_mib")) {
+        r.gpu_budget_mib = render.number("gpu_budget_mib");
+        if (!(r.gpu_budget_mib >= 0.0 && r.gpu_budget_mib <= 1048576.0))
+            render.fail("must be a number of MiB from 0 (no budget) to 1048576", "gpu_budget_mib");
+    }
+    if (render.has("quality")) {
+        const std::string q = render.string("quality");
+        if (q == "high")
+            r.quality = Quality::High;
+        else if (q == "low")
+            r.quality = Quality::Low;
+        else
+            render.fail("must be high or low", "quality");
+    }
+    if (render.has("resample_scale")) {
+        const double scale = render.number("resample_scale");
+        if (scale != 1 && scale != 2 && scale != 4 && scale != 8) render.fail("must be 1, 2, 4 or 8", "resample_scale");
+        r.resample_scale = uint32_t(scale);
+    }
+    if (render.has("all_resampled")) r.all_resampled = render.boolean("all_resampled");
+    if (render.has("tint_resampled")) r.tint_resampled = render.boolean("tint_resampled");
     render.rejectUnknownKeys();
     return r;
 }

@@ -31,6 +31,8 @@ enum class CompositeMode { EmissionAbsorption, IsoSurface, MaximumIntensity };
 // How the mesh boundary is drawn (thesis §2.3.2 and §4.2.2.2): not at all, as silhouettes,
 // as a shaded semi-transparent surface, or shaded where it faces away with silhouetted front faces.
 enum class BoundaryStyle { None, Silhouette, Shaded, ShadedBackSilhouetteFront };
+// Interaction (low) or presentation (high) settings (thesis §2.3.3.2).
+enum class Quality { High, Low };
 
 struct BoundarySettings {
     BoundaryStyle style = BoundaryStyle::None;
@@ -64,6 +66,18 @@ struct RenderSettings {
     uint32_t depth_layers = 4;
     // Meshes: the most cells a kD-tree brick owns (thesis §2.3.1.1: 64K keeps indices small).
     uint32_t max_cells_per_brick = 65536;
+    // Meshes: device memory for brick data in MiB; 0: no budget (thesis §2.3.1.2). Bricks
+    // beyond it are resampled into structured bricks.
+    double gpu_budget_mib = 0.0;
+    // Low: half the resolution (shown enlarged), one depth layer per brick, linear sampling
+    // (constant where the scene asks for it).
+    Quality quality = Quality::High;
+    // Resampled bricks: voxels per axis as a multiple of eq. 2.13's (1, 2, 4 or 8).
+    uint32_t resample_scale = 1;
+    // Resamples every brick, budget or not (to compare resampling against the original cells).
+    bool all_resampled = false;
+    // Tints the samples of resampled bricks red (thesis Figure 2.13).
+    bool tint_resampled = false;
 };
 
 struct Scene {

@@ -56,7 +56,7 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
 
     const PixelRect whole{0, 0, int32_t(view.width) - 1, int32_t(view.height) - 1};
     const PixelRect rect = view.rect.value_or(whole);
-    RaySetupPush push{view.camera, glm::uvec4(view.width, view.height, brick.boundaryFaceCount, 0u),
+    RaySetupPush push{view.camera, glm::uvec4(view.width, view.height, brick.boundaryFaceCount, view.startUlps),
                       glm::ivec4(std::max(rect.x0, 0), std::max(rect.y0, 0), std::min(rect.x1, whole.x1),
                                  std::min(rect.y1, whole.y1))};
     // Nothing to rasterise: the cleared images are the answer (and empty buffers cannot be bound).

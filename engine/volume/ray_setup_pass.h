@@ -24,7 +24,7 @@ namespace facetray::volume {
 // Push constants of ray_setup_depth.comp and ray_setup_face.comp (shaders/include/ray_setup.glsl).
 struct RaySetupPush {
     scene::PackedCamera camera;
-    glm::uvec4 sizes;  // image width, image height, boundary face count, 0
+    glm::uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     glm::ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
 };
 static_assert(sizeof(RaySetupPush) == 112);
@@ -56,6 +56,9 @@ struct RaySetupView {
     // Only these pixels are set up, the rest stay "no entry" (projectedBoxRect limits a
     // brick to its screen box); none: the whole image.
     std::optional<PixelRect> rect;
+    // Hits count from this many ulps beyond each finite start depth (0: right after it); the
+    // reference equivalent is a tMin moved on by as many ulps.
+    uint32_t startUlps = 0;
 };
 
 struct RaySetupImages {

@@ -61,6 +61,46 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
                                        threads);
 }
 
+uint32_t renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint32_t index, const BrickValues& values,
+                                         const UnstructuredSampling& sampling, const MarchFrame& frame,
+                                         std::span<const glm::vec4> table, uint32_t maxLayers,
+                                         AccumulationImage& accumulation, unsigned threads) {
+    const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
+    const size_t pixels = size_t(width) * height;
+    const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
+    const bool constant = sampling.mode == SamplingMode::Constant;
+    const size_t expected = constant ? brick.globalCells.size() : brick.tsfsl.pointCount;
+    if (values.size() != expected)
+        throw std::invalid_argument("brick " + std::to_string(index) + " has " + std::to_string(values.size()) +
+                                    " values, its " + (constant ? "cells" : "points") + " need " +
+                                    std::to_string(expected));
+    const UnstructuredBrickView view{brick.tsfsl.words, brick.tsfsl.vertices, values,
+                                     makeUnstructuredBrickParams(brick, sampling)};
+    std::vector<float> tMin(pixels);
+    std::vector<uint32_t> entryDepth(pixels), exitDepth;
+    // Layer 0 starts at t = 0; terminated rays skip the brick.
+    for (size_t i = 0; i < pixels; ++i)
+        tMin[i] = !mip && 1.0f - accumulation.pixels[i].a < frame.background_and_termination.w
+                      ? std::numeric_limits<float>::infinity()
+                      : 0.0f;
+    uint32_t layers = 0;
+    for (uint32_t layer = 0; layer < maxLayers; ++layer) {
+        const RaySetupLayer setup = referenceRaySetup(brick, frame.camera, width, height, tMin);
+        for (size_t i = 0; i < pixels; ++i) entryDepth[i] = std::bit_cast<uint32_t>(setup.entryT[i]);
+        traverseLayer(frame, table, view, setup.entryFace, entryDepth, accumulation, exitDepth, threads);
+        ++layers;
+        checkExitDepths(exitDepth, width, index, layer);
+        bool more = false;
+        for (size_t i = 0; i < pixels; ++i) {
+            const bool next = exitDepth[i] != kNoFurtherLayer;
+            tMin[i] = next ? std::bit_cast<float>(exitDepth[i]) : std::numeric_limits<float>::infinity();
+            more = more || next;
+        }
+        if (!more) break;
+    }
+    return layers;
+}
+
 UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::BrickedMesh& bricked,
                                                         const std::vector<BrickValues>& brickValues,
                                                         const MarchFrame& frame, std::span<const glm::vec4> table,
@@ -70,42 +110,10 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
         throw std::invalid_argument("renderUnstructuredReference needs one value array and sampling per brick (" +
                                     std::to_string(bricked.bricks.size()) + "), got " +
                                     std::to_string(brickValues.size()) + " and " + std::to_string(sampling.size()));
-    const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
-    const size_t pixels = size_t(width) * height;
-    const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
-    UnstructuredReferenceResult result{AccumulationImage(width, height), {}, 0};
-    std::vector<float> tMin(pixels);
-    std::vector<uint32_t> entryDepth(pixels), exitDepth;
-    for (uint32_t b : brickOrder(bricked.tree, frame.camera)) {
-        const mesh::bricks::Brick& brick = bricked.bricks[b];
-        const bool constant = sampling[b].mode == SamplingMode::Constant;
-        const size_t expected = constant ? brick.globalCells.size() : brick.tsfsl.pointCount;
-        if (brickValues[b].size() != expected)
-            throw std::invalid_argument("brick " + std::to_string(b) + " has " + std::to_string(brickValues[b].size()) +
-                                        " values, its " + (constant ? "cells" : "points") + " need " +
-                                        std::to_string(expected));
-        const UnstructuredBrickView view{brick.tsfsl.words, brick.tsfsl.vertices, brickValues[b],
-                                         makeUnstructuredBrickParams(brick, sampling[b])};
-        // Layer 0 starts at t = 0; terminated rays skip the brick.
-        for (size_t i = 0; i < pixels; ++i)
-            tMin[i] = !mip && 1.0f - result.accumulation.pixels[i].a < frame.background_and_termination.w
-                          ? std::numeric_limits<float>::infinity()
-                          : 0.0f;
-        for (uint32_t layer = 0; layer < maxLayers; ++layer) {
-            const RaySetupLayer setup = referenceRaySetup(brick, frame.camera, width, height, tMin);
-            for (size_t i = 0; i < pixels; ++i) entryDepth[i] = std::bit_cast<uint32_t>(setup.entryT[i]);
-            traverseLayer(frame, table, view, setup.entryFace, entryDepth, result.accumulation, exitDepth, threads);
-            ++result.layers;
-            checkExitDepths(exitDepth, width, b, layer);
-            bool more = false;
-            for (size_t i = 0; i < pixels; ++i) {
-                const bool next = exitDepth[i] != kNoFurtherLayer;
-                tMin[i] = next ? std::bit_cast<float>(exitDepth[i]) : std::numeric_limits<float>::infinity();
-                more = more || next;
-            }
-            if (!more) break;
-        }
-    }
+    UnstructuredReferenceResult result{AccumulationImage(frame.mode_table_size.z, frame.mode_table_size.w), {}, 0};
+    for (uint32_t b : brickOrder(bricked.tree, frame.camera))
+        result.layers += renderUnstructuredBrickReference(bricked.bricks[b], b, brickValues[b], sampling[b], frame, table,
+                                                          maxLayers, result.accumulation, threads);
     result.image = finishImage(frame, table, result.accumulation);
     return result;
 }

@@ -65,4 +65,12 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
                                                         const std::vector<UnstructuredSampling>& sampling,
                                                         uint32_t maxLayers, unsigned threads = 1);
 
+// One brick (mesh brick `index`, for errors) of renderUnstructuredReference, composited into
+// `accumulation`; returns the depth layers run. The hybrid renderer's reference mixes these
+// with renderResampledBrickReference.
+uint32_t renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint32_t index, const BrickValues& values,
+                                         const UnstructuredSampling& sampling, const MarchFrame& frame,
+                                         std::span<const glm::vec4> table, uint32_t maxLayers,
+                                         AccumulationImage& accumulation, unsigned threads = 1);
+
 }  // namespace facetray::volume

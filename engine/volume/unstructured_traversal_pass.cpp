@@ -33,19 +33,34 @@ UnstructuredVolume::UnstructuredVolume(gpu::Context& context, const mesh::bricks
                                        const std::vector<BrickValues>& brickValues,
                                        const std::vector<UnstructuredSampling>& sampling)
     : context_(context) {
-    for (const mesh::bricks::Brick& brick : bricked.bricks) {
-        // The sampling fields of the parameters are set by update().
-        DeviceBrick device{makeUnstructuredBrickParams(brick, {}),
-                           uint32_t(brick.globalCells.size()),
-                           brick.tsfsl.pointCount,
-                           uint32_t(brick.boundaryFaces.size()),
-                           deviceArray(context, brick.tsfsl.words),
-                           deviceArray(context, brick.tsfsl.vertices),
-                           deviceArray(context, brick.boundaryFaces),
-                           {}};
-        bricks_.push_back(std::move(device));
-    }
+    for (const mesh::bricks::Brick& brick : bricked.bricks) bricks_.push_back(upload(context, brick));
     update(brickValues, sampling);
+}
+
+UnstructuredVolume::UnstructuredVolume(gpu::Context& context, uint32_t brickCount)
+    : context_(context), bricks_(brickCount) {}
+
+UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context, const mesh::bricks::Brick& brick) {
+    // The sampling fields of the parameters are set by update().
+    return {makeUnstructuredBrickParams(brick, {}),
+            uint32_t(brick.globalCells.size()),
+            brick.tsfsl.pointCount,
+            uint32_t(brick.boundaryFaces.size()),
+            deviceArray(context, brick.tsfsl.words),
+            deviceArray(context, brick.tsfsl.vertices),
+            deviceArray(context, brick.boundaryFaces),
+            {}};
+}
+
+void UnstructuredVolume::setResident(const mesh::bricks::BrickedMesh& bricked, const std::vector<bool>& resident) {
+    if (bricked.bricks.size() != bricks_.size() || resident.size() != bricks_.size())
+        throw std::invalid_argument("UnstructuredVolume of " + std::to_string(bricks_.size()) + " bricks given " +
+                                    std::to_string(bricked.bricks.size()) + " bricks and " +
+                                    std::to_string(resident.size()) + " residency flags");
+    for (size_t b = 0; b < bricks_.size(); ++b)
+        if (!resident[b]) bricks_[b] = {};
+    for (size_t b = 0; b < bricks_.size(); ++b)
+        if (resident[b] && !bricks_[b].words) bricks_[b] = upload(context_, bricked.bricks[b]);
 }
 
 void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues, const UnstructuredSampling& sampling) {
@@ -63,6 +78,7 @@ void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues,
             throw std::invalid_argument("brick " + std::to_string(b) + ": adaptive sampling threshold " +
                                         std::to_string(sampling[b].adaptiveThreshold) + " is negative");
         DeviceBrick& brick = bricks_[b];
+        if (!brick.words) continue;  // not resident
         const bool constant = sampling[b].mode == SamplingMode::Constant;
         const size_t expected = constant ? brick.cellCount : brick.pointCount;
         if (brickValues[b].size() != expected)

@@ -38,7 +38,15 @@ public:
                        const std::vector<BrickValues>& brickValues,
                        const std::vector<UnstructuredSampling>& sampling);
 
+    // brickCount bricks, none resident yet (setResident makes them so).
+    UnstructuredVolume(gpu::Context& context, uint32_t brickCount);
+
     uint32_t brickCount() const { return uint32_t(bricks_.size()); }
+    // Holds device data for exactly the marked bricks (the memory manager's unstructured ones):
+    // bricks leaving free their buffers first, bricks staying keep theirs, new ones upload
+    // their TSFSL arrays. Their values come with the next update(), which skips the others.
+    void setResident(const mesh::bricks::BrickedMesh& bricked, const std::vector<bool>& resident);
+    bool resident(uint32_t brick) const { return bool(bricks_[brick].words); }
     // New values (another field or time step, or cell data for the constant mode) and sampling.
     void update(const std::vector<BrickValues>& brickValues, const UnstructuredSampling& sampling);
     // The same with a sampling per brick (projectedCellPixels <= 1: Constant with cell values).
@@ -55,10 +63,11 @@ public:
 
 private:
     struct DeviceBrick {
-        UnstructuredBrickParams params;
-        uint32_t cellCount, pointCount, boundaryFaceCount;
+        UnstructuredBrickParams params{};
+        uint32_t cellCount = 0, pointCount = 0, boundaryFaceCount = 0;
         gpu::Buffer words, vertices, boundaryFaces, values;
     };
+    static DeviceBrick upload(gpu::Context& context, const mesh::bricks::Brick& brick);
     gpu::Context& context_;
     std::vector<DeviceBrick> bricks_;
 };

@@ -4,7 +4,7 @@
 // splits it into triangles (quads as (v0,v1,v2)+(v0,v2,v3), fans around the centroid),
 // bounds each triangle's projection and tests the ray of every pixel centre inside.
 // The including shader defines recordHit(), which receives every entering hit with
-// t > the pixel's start depth, and pixelMayTake(), which lets it skip a triangle at a pixel
+// t > the pixel's start depth (moved on by sizes.w ulps), and pixelMayTake(), which lets it skip a triangle at a pixel
 // where it cannot win: that only saves work, so the reference has no counterpart.
 //
 // Descriptor set 0, shared by ray_setup_depth.comp and ray_setup_face.comp:
@@ -24,7 +24,7 @@ layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
 
 layout(push_constant, std430) uniform RaySetupPush {
     PackedCamera camera;
-    uvec4 sizes;  // image width, image height, boundary face count, 0
+    uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
 } setup;
 
@@ -150,7 +150,7 @@ void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference) {
             const Ray ray = cameraRay(setup.camera, uvec2(pixel));
             float t;
             if (!intersectAlongNormal(shearRay(ray.origin, ray.direction), p0, p1, p2, t)) continue;
-            if (!(t > uintBitsToFloat(start))) continue;
+            if (!(t > uintBitsToFloat(start + setup.sizes.w))) continue;
             recordHit(pixel, floatBitsToUint(t), faceReference);
         }
 }

@@ -23,6 +23,15 @@ void addSceneOverrideOptions(CLI::App& command, job::SceneOverrides& overrides) 
             overrides.height = h;
         },
         "Image size WxH (default: the scene's)");
+    command.add_option_function<double>(
+        "--gpu-budget",
+        [&](double mib) {
+            if (!(mib >= 0.0 && mib <= 1048576.0))
+                throw CLI::ValidationError("--gpu-budget", "must be a number of MiB from 0 (no budget) to 1048576");
+            overrides.gpuBudgetMib = mib;
+        },
+        "Device memory for mesh bricks in MiB; bricks beyond it are resampled (default: the scene's "
+        "render.gpu_budget_mib, 0: no budget)");
 }
 
 scene::Scene loadSceneWithOverrides(const std::string& path, const job::SceneOverrides& overrides) {

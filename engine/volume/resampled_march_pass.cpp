@@ -1,0 +1,81 @@
+#include "volume/resampled_march_pass.h"
+
+#include <algorithm>
+
+namespace facetray::volume {
+
+using graph::PassBuilder;
+using graph::PassContext;
+using graph::ResourceHandle;
+
+namespace {
+
+template <typename T>
+gpu::Buffer deviceArray(gpu::Context& context, const std::vector<T>& values) {
+    gpu::Buffer buffer(context, std::max<VkDeviceSize>(values.size(), 1) * sizeof(T));
+    if (!values.empty()) buffer.upload(values.data(), values.size() * sizeof(T));
+    return buffer;
+}
+
+}  // namespace
+
+ShellBuffers::ShellBuffers(gpu::Context& context, const BoundaryShell& shell)
+    : entryWords(deviceArray(context, shell.entry.tsfsl.words)),
+      exitWords(deviceArray(context, shell.exit.tsfsl.words)),
+      vertices(deviceArray(context, shell.entry.tsfsl.vertices)),
+      entryFaces(deviceArray(context, shell.entry.boundaryFaces)),
+      exitFaces(deviceArray(context, shell.exit.boundaryFaces)),
+      faceCount(uint32_t(shell.entry.boundaryFaces.size())) {}
+
+VkDeviceSize ShellBuffers::bytes() const {
+    return entryWords.size() + exitWords.size() + vertices.size() + entryFaces.size() + exitFaces.size();
+}
+
+ResampledMarchPipeline::ResampledMarchPipeline(gpu::Context& context)
+    : march_(context, {"march_resampled.comp",
+                       {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer,
+                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
+                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
+                        gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
+                        gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
+                        gpu::BindingType::StorageImage},
+                       sizeof(ResampledBrickParams)}) {}
+
+ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelines& setup,
+                                 const ResampledMarchPipeline& pipeline, const VolumeFrameResources& frame,
+                                 const ShellBuffers& shell, const gpu::Buffer& voxels,
+                                 const ResampledBrickParams& params, const RaySetupView& view,
+                                 ResourceHandle previousExit, ResourceHandle accumulation) {
+    const RaySetupImages entry = addRaySetup(graph, setup, shell.entry(), view, previousExit);
+    RaySetupView exitView = view;
+    exitView.startUlps = kShellGapUlps;
+    const RaySetupImages exit = addRaySetup(graph, setup, shell.exit(), exitView, entry.entryDepth);
+    const PixelRect rect = view.rect.value_or(wholeImage(view.width, view.height));
+    ResampledLayer out{accumulation, graph.createImage("next_start", {view.width, view.height, VK_FORMAT_R32_UINT})};
+    ResampledBrickParams push = params;
+    push.pixelRect = glm::ivec4(rect.x0, rect.y0, rect.x1, rect.y1);
+    graph.addPass(
+        "march_resampled",
+        [&](PassBuilder& b) {
+            b.read(entry.entryFace);
+            b.read(entry.entryDepth);
+            b.read(exit.entryFace);
+            b.read(exit.entryDepth);
+            out.accumulation = b.modify(accumulation);
+            out.nextStart = b.write(out.nextStart);
+        },
+        [&pipeline, &frame, &shell, &voxels, entry, exit, acc = out.accumulation, next = out.nextStart, push,
+         rect](PassContext& ctx) {
+            gpu::BoundResource resources[] = {frame.frameBuffer(),        voxels,
+                                              frame.tableBuffer(),        shell.entryWords,
+                                              shell.vertices,             ctx.image(entry.entryFace),
+                                              ctx.image(entry.entryDepth), ctx.image(exit.entryFace),
+                                              ctx.image(exit.entryDepth), ctx.image(acc),
+                                              ctx.image(next)};
+            pipeline.march().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
+                                      gpu::groupCount(rect.height(), 8));
+        });
+    return out;
+}
+
+}  // namespace facetray::volume

@@ -1,0 +1,55 @@
+// The Vulkan side of resampled (structured) and empty bricks of a hybrid mesh rendering: a
+// brick's boundary shell on the device, and per depth layer the ray setups on its entry and
+// exit shells followed by "march_resampled" (shaders/comp/march_resampled.comp), which marches
+// the voxels between them and composites into the accumulation image that the unstructured
+// bricks share. The mathematics is marchResampledLayer (resampled_march_reference.h).
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "gpu/compute_pipeline.h"
+#include "gpu/memory.h"
+#include "graph/frame_graph.h"
+#include "volume/boundary_shell.h"
+#include "volume/ray_setup_pass.h"
+#include "volume/resampled_march_reference.h"
+#include "volume/structured_march_pass.h"
+
+namespace facetray::volume {
+
+// A boundary shell resident on the device: both face arrays share one vertex buffer.
+struct ShellBuffers {
+    ShellBuffers(gpu::Context& context, const BoundaryShell& shell);
+    gpu::Buffer entryWords, exitWords, vertices, entryFaces, exitFaces;
+    uint32_t faceCount = 0;
+    RaySetupBrick entry() const { return {entryWords, vertices, entryFaces, faceCount}; }
+    RaySetupBrick exit() const { return {exitWords, vertices, exitFaces, faceCount}; }
+    VkDeviceSize bytes() const;
+};
+
+class ResampledMarchPipeline {
+public:
+    explicit ResampledMarchPipeline(gpu::Context& context);
+    const gpu::ComputePipeline& march() const { return march_; }
+
+private:
+    gpu::ComputePipeline march_;
+};
+
+struct ResampledLayer {
+    graph::ResourceHandle accumulation;  // the new version
+    graph::ResourceHandle nextStart;     // r32ui: where the next layer starts (as an exit depth)
+};
+
+// Adds one depth layer of a resampled or empty brick: ray setup on the entry shell from
+// previousExit (invalid: layer 0), ray setup on the exit shell from that entry, then the march
+// over view.rect. voxels: any buffer for an empty brick.
+ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelines& setup,
+                                 const ResampledMarchPipeline& pipeline, const VolumeFrameResources& frame,
+                                 const ShellBuffers& shell, const gpu::Buffer& voxels,
+                                 const ResampledBrickParams& params, const RaySetupView& view,
+                                 graph::ResourceHandle previousExit, graph::ResourceHandle accumulation);
+
+}  // namespace facetray::volume

@@ -1,0 +1,230 @@
+// Hybrid rendering under a memory budget (thesis §2.3): the budget as a hard limit on brick
+// bytes, re-classification that keeps resident bricks, the GPU frame against the C++
+// reference, invisible brick transitions, quality settings, progressive display and the
+// resampled-brick view.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "gpu/memory.h"
+#include "job/hybrid_bricks.h"
+#include "job/renderer.h"
+#include "job/unstructured_renderer.h"
+#include "mesh/generators/generate.h"
+#include "support/gpu_test.h"
+#include "support/image_compare.h"
+#include "volume/unstructured_reference.h"
+
+namespace facetray::job {
+namespace {
+
+constexpr const char* kSceneJson = R"({
+  "data": {"path": "gen:poly?cells=6000&seed=2", "field": "temperature", "time": "1"},
+  "camera": {"position": [2.2, 1.6, 2.6], "focal_point": [0.5, 0.5, 0.5], "up": [0, 1, 0], "fov_deg": 30},
+  "transfer_function": {"range": [300, 309], "colors": [[0, 0.2, 0.3, 0.8], [1, 0.9, 0.3, 0.1]],
+                        "opacity": [[0, 0.05], [1, 0.9]], "unit_distance": 0.2},
+  "render": {"size": [40, 40], "max_cells_per_brick": 1500, "boundary": {"style": "silhouette"}}
+})";
+
+// The scene's mesh takes 4.1 MiB unbudgeted and 1.8 MiB with every brick resampled: this
+// budget mixes the two.
+constexpr double kMixedBudgetMib = 2.9;
+
+class HybridRendererTest : public testing::GpuTest {
+protected:
+    scene::Scene scene(double budgetMib = 0.0) {
+        scene::Scene s = scene::parseScene(kSceneJson, std::filesystem::path(FACETRAY_SOURCE_DIR) / "scenes/test.json");
+        s.render.gpu_budget_mib = budgetMib;
+        return s;
+    }
+    std::unique_ptr<Renderer> renderer(scene::Scene& s) { return makeRenderer(context(), s); }
+    io::RgbaImage frame(scene::Scene s) {
+        io::RgbaImage image;
+        renderer(s)->renderFrame(image, false);
+        return image;
+    }
+};
+
+// Brick inputs for HybridBricks straight from a generated mesh: point temperature for the
+// traversal, cell pressure for splats, and a DOI that keeps a slab of the mesh.
+struct Inputs {
+    std::vector<volume::BrickValues> values, cells;
+    std::vector<volume::UnstructuredSampling> sampling;
+};
+
+Inputs makeInputs(const mesh::Mesh& mesh, const mesh::bricks::BrickedMesh& bricked, float doiBelowX) {
+    const mesh::FieldData temperature = mesh.fields.load(mesh, "temperature", "1");
+    const mesh::FieldData pressure = mesh.fields.load(mesh, "pressure", "1");
+    std::vector<float> pointDoi(mesh.points.size()), cellDoi(mesh.cellCount);
+    for (size_t p = 0; p < mesh.points.size(); ++p) pointDoi[p] = mesh.points[p].x < doiBelowX ? 1.0f : 0.0f;
+    const volume::CellShapes shapes = volume::cellShapes(mesh);
+    for (uint32_t c = 0; c < mesh.cellCount; ++c) cellDoi[c] = shapes.centre[c].x < doiBelowX ? 1.0f : 0.0f;
+    Inputs in;
+    in.values = volume::gatherBrickValues(bricked, temperature.values, mesh::FieldLocation::Point, pointDoi);
+    in.cells = volume::gatherBrickValues(bricked, pressure.values, mesh::FieldLocation::Cell, cellDoi);
+    in.sampling.assign(bricked.bricks.size(), volume::UnstructuredSampling{});
+    return in;
+}
+
+TEST_F(HybridRendererTest, BudgetIsAHardLimitOnBrickBytes) {
+    const mesh::Mesh mesh = mesh::generateMesh("gen:poly?cells=6000&seed=2");
+    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(mesh, 1500);
+    const Inputs all = makeInputs(mesh, bricked, 2.0f), half = makeInputs(mesh, bricked, 0.5f);
+    uint64_t unbudgeted = 0;
+    {
+        HybridBricks bricks(context(), bricked, volume::cellShapes(mesh), {});
+        bricks.classify({all.values, all.sampling, all.cells, {300.0f, 309.0f}});
+        unbudgeted = bricks.peakBytes();
+        EXPECT_EQ(bricks.counts().unstructured, bricked.bricks.size());
+    }
+    for (const double fraction : {0.55, 0.7, 0.85}) {
+        const uint64_t budget = uint64_t(fraction * double(unbudgeted));
+        const VkDeviceSize before = gpu::AllocationCounter::current();
+        gpu::AllocationCounter::resetPeak();
+        HybridBricks bricks(context(), bricked, volume::cellShapes(mesh), {.budgetBytes = budget});
+        bricks.classify({all.values, all.sampling, all.cells, {300.0f, 309.0f}});
+        EXPECT_GT(bricks.counts().structured, 0u) << fraction;
+        EXPECT_GT(bricks.counts().unstructured, 0u) << fraction;
+        EXPECT_EQ(bricks.counts().empty, 0u);
+        // Another DOI: half the mesh of no interest, so some bricks become empty.
+        bricks.classify({half.values, half.sampling, half.cells, {300.0f, 309.0f}});
+        EXPECT_GT(bricks.counts().empty, 0u);
+        EXPECT_GT(bricks.lastReuse().kept, 0u) << "bricks staying in their form stay resident";
+        EXPECT_LE(gpu::AllocationCounter::peak() - before, budget) << fraction;
+        EXPECT_LE(bricks.peakBytes(), budget) << fraction;
+    }
+}
+
+TEST_F(HybridRendererTest, ReclassificationKeepsResidentBricks) {
+    const mesh::Mesh mesh = mesh::generateMesh("gen:poly?cells=6000&seed=2");
+    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(mesh, 1500);
+    const Inputs in = makeInputs(mesh, bricked, 2.0f);
+    HybridBricks bricks(context(), bricked, volume::cellShapes(mesh), {.budgetBytes = 3000000});
+    bricks.classify({in.values, in.sampling, in.cells, {300.0f, 309.0f}});
+    const HybridBricks::Reuse first = bricks.lastReuse();
+    EXPECT_EQ(first.kept, 0u);
+    EXPECT_EQ(first.uploaded, bricked.bricks.size());
+    EXPECT_EQ(first.resampled, bricks.counts().structured);
+    // The same inputs again: nothing uploaded, nothing resampled.
+    bricks.classify({in.values, in.sampling, in.cells, {300.0f, 309.0f}});
+    EXPECT_EQ(bricks.lastReuse().kept, bricked.bricks.size());
+    EXPECT_EQ(bricks.lastReuse().uploaded, 0u);
+    EXPECT_EQ(bricks.lastReuse().resampled, 0u);
+}
+
+TEST_F(HybridRendererTest, BudgetedFrameMatchesTheReference) {
+    scene::Scene s = scene(kMixedBudgetMib);
+    auto r = renderer(s);
+    const MemoryReport memory = r->memory();
+    ASSERT_GT(memory.bricks.structured, 0u);
+    ASSERT_GT(memory.bricks.unstructured, 0u);
+    EXPECT_EQ(memory.budgetBytes, uint64_t(kMixedBudgetMib * 1048576.0));
+    io::RgbaImage image, reference;
+    r->renderFrame(image, false);
+    r->renderReference(reference, 2);
+    testing::expectImagesMatch("hybrid_budgeted", image, reference, 5e-4, 1e-5);
+}
+
+TEST_F(HybridRendererTest, BrickTransitionsDoNotShow) {
+    // Resampled finely, the structured bricks converge to the original cells: the march inside
+    // the mesh and its sampling match the unstructured traversal's. A mix of original and
+    // resampled bricks then differs from the original by no more than resampling every brick
+    // does: the transitions between brick types add nothing.
+    scene::Scene original = scene();
+    original.render.boundary.style = scene::BoundaryStyle::None;
+    scene::Scene fine = original, resampled = original, mixed = original;
+    fine.render.all_resampled = true;
+    fine.render.resample_scale = 4;
+    resampled.render.all_resampled = true;
+    mixed.render.gpu_budget_mib = kMixedBudgetMib;
+    auto mixedRenderer = renderer(mixed);
+    ASSERT_GT(mixedRenderer->memory().bricks.unstructured, 0u);
+    ASSERT_GT(mixedRenderer->memory().bricks.structured, 0u);
+    io::RgbaImage a, b, c, d;
+    renderer(original)->renderFrame(a, false);
+    renderer(fine)->renderFrame(b, false);
+    renderer(resampled)->renderFrame(c, false);
+    mixedRenderer->renderFrame(d, false);
+    const testing::ImageDifference toFine = testing::compareImages(a, b, 0.0);
+    const testing::ImageDifference toResampled = testing::compareImages(a, c, 0.0);
+    const testing::ImageDifference toMixed = testing::compareImages(a, d, 0.0);
+    ASSERT_GT(toResampled.meanError, 0.0) << "resampling must change something, or the test proves nothing";
+    EXPECT_LT(toFine.meanError, toResampled.meanError) << "finer voxels come closer to the cells";
+    EXPECT_LT(toFine.maxError, 0.1);
+    EXPECT_LE(toMixed.maxError, toResampled.maxError + 0.01);
+    EXPECT_LE(toMixed.meanError, toResampled.meanError);
+}
+
+TEST_F(HybridRendererTest, ProgressiveDisplayEveryNBricks) {
+    scene::Scene s = scene(kMixedBudgetMib);
+    auto r = renderer(s);
+    io::RgbaImage whole, progressive;
+    r->renderFrame(whole, false);
+    std::vector<uint32_t> done;
+    uint32_t total = 0;
+    double previousAlpha = -1.0;
+    r->renderProgressive(progressive, 3, [&](const io::RgbaImage& partial, uint32_t bricksDone, uint32_t bricksTotal) {
+        done.push_back(bricksDone);
+        total = bricksTotal;
+        double alpha = 0.0;
+        for (size_t i = 3; i < partial.pixels.size(); i += 4) alpha += partial.pixels[i];
+        EXPECT_GE(alpha, previousAlpha) << "each update adds bricks";
+        previousAlpha = alpha;
+    });
+    ASSERT_GT(total, 3u);
+    EXPECT_EQ(done.size(), (total + 2) / 3);
+    for (size_t i = 0; i < done.size(); ++i) EXPECT_EQ(done[i], std::min<uint32_t>(3 * uint32_t(i + 1), total));
+    EXPECT_EQ(testing::compareImages(whole, progressive, 0.0).maxError, 0.0);
+}
+
+TEST_F(HybridRendererTest, LowQualityRendersHalfResolutionWithOneLayer) {
+    scene::Scene low = scene();
+    low.render.quality = scene::Quality::Low;
+    low.render.sampling = scene::Sampling::MeanValue;
+    const io::RgbaImage image = frame(low);
+    ASSERT_EQ(image.width, 40u);
+    ASSERT_EQ(image.height, 40u);
+    for (uint32_t y = 0; y < 40; y += 2)
+        for (uint32_t x = 0; x < 40; x += 2)
+            for (uint32_t c = 0; c < 4; ++c) {
+                const float v = image.pixels[(y * 40 + x) * 4 + c];
+                EXPECT_EQ(image.pixels[(y * 40 + x + 1) * 4 + c], v);
+                EXPECT_EQ(image.pixels[((y + 1) * 40 + x) * 4 + c], v);
+            }
+    const testing::ImageDifference d = testing::compareImages(image, frame(scene()), 0.0);
+    EXPECT_GT(d.maxError, 0.0);
+    EXPECT_LT(d.meanError, 0.05) << "the same picture, coarser";
+}
+
+TEST_F(HybridRendererTest, TintShowsResampledBricksOnly) {
+    scene::Scene plain = scene(kMixedBudgetMib), tinted = scene(kMixedBudgetMib);
+    tinted.render.tint_resampled = true;
+    const io::RgbaImage a = frame(plain), b = frame(tinted);
+    double redder = 0.0;
+    for (size_t i = 0; i < a.pixels.size(); i += 4) redder += b.pixels[i] - a.pixels[i];
+    EXPECT_GT(redder, 0.1);
+    scene::Scene unbudgeted = scene(), unbudgetedTinted = scene();
+    unbudgetedTinted.render.tint_resampled = true;
+    EXPECT_EQ(testing::compareImages(frame(unbudgeted), frame(unbudgetedTinted), 0.0).maxError, 0.0);
+}
+
+TEST(HybridSceneKeys, BadValuesAreNamed) {
+    const auto parse = [](const std::string& render) {
+        return scene::parseScene(R"({"data": {"path": "gen:poly"}, "render": )" + render + "}", "bad.json");
+    };
+    EXPECT_EQ(parse(R"({"gpu_budget_mib": 12.5})").render.gpu_budget_mib, 12.5);
+    EXPECT_EQ(parse(R"({"quality": "low"})").render.quality, scene::Quality::Low);
+    for (const char* bad : {R"({"gpu_budget_mib": -1})", R"({"quality": "medium"})", R"({"resample_scale": 3})",
+                            R"({"tint_resampled": 1})"}) {
+        try {
+            parse(bad);
+            ADD_FAILURE() << bad;
+        } catch (const std::exception& e) {
+            EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("render."), std::string::npos) << e.what();
+        }
+    }
+}
+
+}  // namespace
+}  // namespace facetray::job
