@@ -69,7 +69,7 @@ Inputs makeInputs(const mesh::Mesh& mesh, const mesh::bricks::BrickedMesh& brick
 TEST_F(HybridRendererTest, BudgetIsAHardLimitOnBrickBytes) {
     const mesh::Mesh mesh = mesh::generateMesh("gen:poly?cells=6000&seed=2");
     const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(mesh, 1500);
-    const Inputs all = makeInputs(mesh, bricked, 2.0f), half = makeInputs(mesh, bricked, 0.5f);
+    const Inputs all = makeInputs(mesh, bricked, 2.0f), half = makeInputs(mesh, bricked, 0.3f);
     uint64_t unbudgeted = 0;
     {
         HybridBricks bricks(context(), bricked, volume::cellShapes(mesh), {});
@@ -86,7 +86,7 @@ TEST_F(HybridRendererTest, BudgetIsAHardLimitOnBrickBytes) {
         EXPECT_GT(bricks.counts().structured, 0u) << fraction;
         EXPECT_GT(bricks.counts().unstructured, 0u) << fraction;
         EXPECT_EQ(bricks.counts().empty, 0u);
-        // Another DOI: half the mesh of no interest, so some bricks become empty.
+        // Another DOI: most of the mesh of no interest, so some bricks become empty.
         bricks.classify({half.values, half.sampling, half.cells, {300.0f, 309.0f}});
         EXPECT_GT(bricks.counts().empty, 0u);
         EXPECT_GT(bricks.lastReuse().kept, 0u) << "bricks staying in their form stay resident";
