@@ -90,6 +90,14 @@ private:
 
 uint32_t bytesPerTexel(VkFormat format);
 
+// A storage buffer holding `values` (at least one element: empty buffers cannot be bound).
+template <typename T>
+Buffer deviceArray(Context& context, const std::vector<T>& values) {
+    Buffer buffer(context, (values.empty() ? 1 : values.size()) * sizeof(T));
+    if (!values.empty()) buffer.upload(values.data(), values.size() * sizeof(T));
+    return buffer;
+}
+
 // Bytes currently allocated through Buffer and Image on all contexts, and the most ever.
 struct AllocationCounter {
     static VkDeviceSize current();

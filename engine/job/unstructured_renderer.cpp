@@ -124,7 +124,12 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * maxLayers_ * sizeof(uint32_t)),
       pool_(context) {
     frameResources_.update(frame_, table_);
-    setField(field);
+    try {
+        setField(field);
+    } catch (const volume::BudgetError& e) {
+        const std::string sceneName = scene.file.empty() ? std::string("the scene") : scene.file.string();
+        throw volume::BudgetError(sceneName + ": render.gpu_budget_mib (or --gpu-budget): " + e.what());
+    }
 }
 
 void UnstructuredRenderer::setField(const SceneField& field) {

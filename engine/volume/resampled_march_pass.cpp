@@ -1,30 +1,17 @@
 #include "volume/resampled_march_pass.h"
 
-#include <algorithm>
-
 namespace facetray::volume {
 
 using graph::PassBuilder;
 using graph::PassContext;
 using graph::ResourceHandle;
 
-namespace {
-
-template <typename T>
-gpu::Buffer deviceArray(gpu::Context& context, const std::vector<T>& values) {
-    gpu::Buffer buffer(context, std::max<VkDeviceSize>(values.size(), 1) * sizeof(T));
-    if (!values.empty()) buffer.upload(values.data(), values.size() * sizeof(T));
-    return buffer;
-}
-
-}  // namespace
-
 ShellBuffers::ShellBuffers(gpu::Context& context, const BoundaryShell& shell)
-    : entryWords(deviceArray(context, shell.entry.tsfsl.words)),
-      exitWords(deviceArray(context, shell.exit.tsfsl.words)),
-      vertices(deviceArray(context, shell.entry.tsfsl.vertices)),
-      entryFaces(deviceArray(context, shell.entry.boundaryFaces)),
-      exitFaces(deviceArray(context, shell.exit.boundaryFaces)),
+    : entryWords(gpu::deviceArray(context, shell.entry.tsfsl.words)),
+      exitWords(gpu::deviceArray(context, shell.exit.tsfsl.words)),
+      vertices(gpu::deviceArray(context, shell.entry.tsfsl.vertices)),
+      entryFaces(gpu::deviceArray(context, shell.entry.boundaryFaces)),
+      exitFaces(gpu::deviceArray(context, shell.exit.boundaryFaces)),
       faceCount(uint32_t(shell.entry.boundaryFaces.size())) {}
 
 VkDeviceSize ShellBuffers::bytes() const {

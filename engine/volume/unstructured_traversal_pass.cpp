@@ -12,18 +12,6 @@ using graph::PassBuilder;
 using graph::PassContext;
 using graph::ResourceHandle;
 
-namespace {
-
-// A storage buffer holding `values` (at least one element: empty buffers cannot be bound).
-template <typename T>
-gpu::Buffer deviceArray(gpu::Context& context, const std::vector<T>& values) {
-    gpu::Buffer buffer(context, std::max<VkDeviceSize>(values.size(), 1) * sizeof(T));
-    if (!values.empty()) buffer.upload(values.data(), values.size() * sizeof(T));
-    return buffer;
-}
-
-}  // namespace
-
 UnstructuredVolume::UnstructuredVolume(gpu::Context& context, const mesh::bricks::BrickedMesh& bricked,
                                        const std::vector<BrickValues>& brickValues,
                                        const UnstructuredSampling& sampling)
@@ -46,9 +34,9 @@ UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context
             uint32_t(brick.globalCells.size()),
             brick.tsfsl.pointCount,
             uint32_t(brick.boundaryFaces.size()),
-            deviceArray(context, brick.tsfsl.words),
-            deviceArray(context, brick.tsfsl.vertices),
-            deviceArray(context, brick.boundaryFaces),
+            gpu::deviceArray(context, brick.tsfsl.words),
+            gpu::deviceArray(context, brick.tsfsl.vertices),
+            gpu::deviceArray(context, brick.boundaryFaces),
             {}};
 }
 
@@ -86,7 +74,7 @@ void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues,
                                         " values, its " + (constant ? "cells" : "points") + " need " +
                                         std::to_string(expected));
         if (brick.values.size() != std::max<size_t>(expected, 1) * sizeof(VertexValue))
-            brick.values = deviceArray(context_, brickValues[b]);
+            brick.values = gpu::deviceArray(context_, brickValues[b]);
         else if (expected > 0)
             brick.values.upload(brickValues[b].data(), expected * sizeof(VertexValue));
         brick.params.box_min.w = sampling[b].adaptiveThreshold;

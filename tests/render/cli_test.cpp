@@ -133,8 +133,26 @@ TEST_F(CommandLineTest, HelpTellsEveryVerb) {
     EXPECT_EQ(run.status, 0);
     for (const char* verb : {"render", "bench", "info", "export-boundary"}) EXPECT_NE(run.output.find(verb), std::string::npos) << run.output;
     CommandResult render = runFacetray("render --help");
-    for (const char* option : {"--output", "--timing", "--dump", "--data", "--field", "--time", "--size"})
+    for (const char* option : {"--output", "--timing", "--dump", "--data", "--field", "--time", "--size", "--gpu-budget"})
         EXPECT_NE(render.output.find(option), std::string::npos) << option;
+    EXPECT_NE(runFacetray("bench --help").output.find("--gpu-budget"), std::string::npos);
+}
+
+TEST_F(CommandLineTest, GpuBudgetReachesTheMemoryReport) {
+    auto scene = writeScene(R"({"data": {"path": "gen:poly?cells=6000&seed=2"},
+                                "render": {"size": [16, 16], "max_cells_per_brick": 1500}})");
+    CommandResult run = runFacetray("render " + scene + " -o " + (dir_ / "o.png").string() + " --gpu-budget 2.5 --timing " +
+                                    (dir_ / "t.json").string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    std::ifstream report(dir_ / "t.json");
+    const std::string text((std::istreambuf_iterator<char>(report)), {});
+    EXPECT_NE(text.find("\"budget_bytes\": 2621440"), std::string::npos) << text;
+    EXPECT_EQ(text.find("\"structured\": 0,"), std::string::npos) << "2.5 MiB cannot hold every brick's cells: " << text;
+    CommandResult tooSmall = runFacetray("render " + scene + " -o " + (dir_ / "p.png").string() + " --gpu-budget 0.1");
+    EXPECT_EQ(tooSmall.status, 1);
+    EXPECT_NE(tooSmall.output.find("holds not even the coarsest form"), std::string::npos) << tooSmall.output;
+    EXPECT_FALSE(std::filesystem::exists(dir_ / "p.png"));
+    EXPECT_EQ(runFacetray("render " + scene + " -o " + (dir_ / "q.png").string() + " --gpu-budget -3").status, 1);
 }
 
 }  // namespace
