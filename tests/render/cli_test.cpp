@@ -152,7 +152,9 @@ TEST_F(CommandLineTest, GpuBudgetReachesTheMemoryReport) {
     EXPECT_EQ(tooSmall.status, 1);
     EXPECT_NE(tooSmall.output.find("holds not even the coarsest form"), std::string::npos) << tooSmall.output;
     EXPECT_FALSE(std::filesystem::exists(dir_ / "p.png"));
-    EXPECT_EQ(runFacetray("render " + scene + " -o " + (dir_ / "q.png").string() + " --gpu-budget -3").status, 1);
+    CommandResult negative = runFacetray("render " + scene + " -o " + (dir_ / "q.png").string() + " --gpu-budget=-3");
+    EXPECT_NE(negative.status, 0);
+    EXPECT_NE(negative.output.find("--gpu-budget"), std::string::npos) << negative.output;
 }
 
 }  // namespace
