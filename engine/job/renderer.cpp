@@ -117,6 +117,7 @@ void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides) {
     if (overrides.time) scene.data.time = *overrides.time;
     if (overrides.width) scene.render.width = *overrides.width;
     if (overrides.height) scene.render.height = *overrides.height;
+    if (overrides.gpuBudgetMib) scene.render.gpu_budget_mib = *overrides.gpuBudgetMib;
 }
 
 volume::MarchSettings marchSettings(const scene::Scene& scene, float defaultStep) {
@@ -175,7 +176,8 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
         surfaces = sceneSurfaces(data.mesh, scene, data.field);
     }
     ProgressStep step("building bricks and TSFSL, uploading (" + std::to_string(data.mesh.cellCount) + " cells)");
-    return std::make_unique<UnstructuredRenderer>(context, scene, data.mesh, data.field, std::move(surfaces));
+    return std::make_unique<UnstructuredRenderer>(context, scene, std::make_shared<const mesh::Mesh>(std::move(data.mesh)),
+                                                  data.field, std::move(surfaces));
 }
 
 MeshScene loadMeshScene(gpu::Context& context, scene::Scene& scene) {

@@ -41,6 +41,8 @@ void requireDistributable(const scene::Scene& scene) {
         throw std::runtime_error(scene.data.path + ": only meshes render on several ranks; run it with one process");
     if (scene.render.mode == scene::CompositeMode::MaximumIntensity)
         throw std::runtime_error("render.mode \"mip\" (maximum intensity) is not composited across ranks; run it with one process");
+    if (scene.render.quality == scene::Quality::Low)
+        throw std::runtime_error(scene.data.path + ": render.quality \"low\" renders in one process only; run it without mpirun");
     if (scene.render.method == scene::RenderMethod::Splats || !scene.slices.empty() || !scene.context.empty())
         throw std::runtime_error(scene.data.path +
                                  ": the splat overview, slices and context geometry render in one process only; "
@@ -130,8 +132,9 @@ DistributedFrame renderDistributed(const MpiSession& session, const std::functio
         ownedCells = part.ownedCells;
         partCells = part.partCells;
         bricks = part.bricked.bricks.size();
-        renderer = std::make_unique<job::UnstructuredRenderer>(*context, scene, std::move(part.bricked), part.field,
-                                                               part.defaultStep);
+        renderer = std::make_unique<job::UnstructuredRenderer>(
+            *context, scene, std::make_shared<const mesh::Mesh>(std::move(part.mesh)), std::move(part.bricked), part.field,
+            part.defaultStep);
     });
     malloc_trim(0);  // the whole mesh's pages back to the system: a rank holds its part from here
     const double loadMs = millisecondsSince(loadStart);

@@ -48,6 +48,7 @@ RankPart cutRankPart(job::MeshScene whole, uint32_t rank, uint32_t ranks, uint32
     cut.sub.mesh.sourceName = whole.mesh.sourceName + " (rank " + std::to_string(rank) + ")";
     whole = {};  // the part's bricks are built without the whole mesh held
     part.bricked = mesh::bricks::buildBricks(cut.sub.mesh, maxCellsPerBrick, &cut.region);
+    part.mesh = std::move(cut.sub.mesh);
     return part;
 }
 

@@ -16,6 +16,7 @@ struct RankPart {
     mesh::bricks::KdTree rankTree;  // one leaf per rank: leaf r is rank r's box
     uint64_t ownedCells = 0;        // cells centred in this rank's box (its cost)
     uint64_t partCells = 0;         // cells the part holds: owned, and those reaching in
+    mesh::Mesh mesh;                // the part: its cells, faces and points
     mesh::bricks::BrickedMesh bricked;
     job::SceneField field;          // part-local cell and point order
     float defaultStep = 0.0f;       // of the whole mesh, so every part samples alike

@@ -68,4 +68,13 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
                                                         uint32_t maxLayers, unsigned threads = 1,
                                                         std::span<const SurfaceLayer> surfaces = {});
 
+// One brick (mesh brick `index`, for errors) of renderUnstructuredReference, composited into
+// `accumulation`, each ray limited to its interval (empty: the whole ray); returns the depth
+// layers run. The hybrid renderer's reference mixes these with renderResampledBrickReference.
+uint32_t renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint32_t index, const BrickValues& values,
+                                         const UnstructuredSampling& sampling, const MarchFrame& frame,
+                                         std::span<const glm::vec4> table, uint32_t maxLayers,
+                                         AccumulationImage& accumulation, unsigned threads = 1,
+                                         std::span<const glm::vec2> intervals = {});
+
 }  // namespace facetray::volume
