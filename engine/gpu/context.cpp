@@ -73,6 +73,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::debugCallback(VkDebugUtilsMessageSeverit
 Context::Context(const ContextOptions& options)
     : onValidationMessage_(options.onValidationMessage), watchdogSeconds_(options.watchdogSeconds) {
     createInstance(options);
+    if (options.presentation) surface_ = options.presentation->createSurface(instance_);
     pickPhysicalDevice(options.preferCpu);
     createDevice();
 }
@@ -87,6 +88,7 @@ Context::~Context() {
         vkDestroyCommandPool(device_, commandPool_, nullptr);
         vkDestroyDevice(device_, nullptr);
     }
+    if (surface_ && !lost_) vkDestroySurfaceKHR(instance_, surface_, nullptr);
     if (messenger_) {
         auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
@@ -117,6 +119,8 @@ void Context::createInstance(const ContextOptions& options) {
         layers.push_back("VK_LAYER_KHRONOS_validation");
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
+    if (options.presentation)
+        for (const std::string& name : options.presentation->instanceExtensions) extensions.push_back(name.c_str());
 
     VkDebugUtilsMessengerCreateInfoEXT messengerInfo{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
     messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
@@ -178,6 +182,8 @@ void Context::pickPhysicalDevice(bool preferCpu) {
     int bestRank = 1 << 30;
     for (VkPhysicalDevice candidate : devices) {
         if (!hasExtension(candidate, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)) continue;
+        if (surface_ && !hasExtension(candidate, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) continue;
+        if (!queueFamilyFor(candidate)) continue;
         VkPhysicalDeviceProperties props;
         vkGetPhysicalDeviceProperties(candidate, &props);
         int rank = deviceRank(props.deviceType, preferCpu);
@@ -186,28 +192,39 @@ void Context::pickPhysicalDevice(bool preferCpu) {
             physical_ = candidate;
         }
     }
+    if (!physical_ && surface_)
+        throw GpuError("no Vulkan device can both compute (with VK_KHR_push_descriptor) and present to the "
+                       "window", VK_ERROR_INCOMPATIBLE_DRIVER);
     if (!physical_)
-        throw GpuError("no Vulkan device with VK_KHR_push_descriptor was found "
+        throw GpuError("no Vulkan device with VK_KHR_push_descriptor and a compute queue was found "
                        "(install mesa-vulkan-drivers for the CPU device lavapipe)", VK_ERROR_INCOMPATIBLE_DRIVER);
     vkGetPhysicalDeviceProperties(physical_, &properties_);
     vkGetPhysicalDeviceMemoryProperties(physical_, &memoryProperties_);
     deviceName_ = properties_.deviceName;
 }
 
+std::optional<uint32_t> Context::queueFamilyFor(VkPhysicalDevice device) const {
+    uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &familyCount, nullptr);
+    std::vector<VkQueueFamilyProperties> families(familyCount);
+    vkGetPhysicalDeviceQueueFamilyProperties(device, &familyCount, families.data());
+    for (uint32_t i = 0; i < familyCount; ++i) {
+        if (!(families[i].queueFlags & VK_QUEUE_COMPUTE_BIT)) continue;
+        VkBool32 presents = VK_TRUE;
+        if (surface_) check(vkGetPhysicalDeviceSurfaceSupportKHR(device, i, surface_, &presents),
+                            "vkGetPhysicalDeviceSurfaceSupportKHR");
+        if (presents) return i;
+    }
+    return std::nullopt;
+}
+
 void Context::createDevice() {
+    queueFamily_ = *queueFamilyFor(physical_);
     uint32_t familyCount = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
     std::vector<VkQueueFamilyProperties> families(familyCount);
     vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, families.data());
-    bool found = false;
-    for (uint32_t i = 0; i < familyCount && !found; ++i) {
-        if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) {
-            queueFamily_ = i;
-            timestampValidBits_ = families[i].timestampValidBits;
-            found = true;
-        }
-    }
-    if (!found) throw GpuError("the Vulkan device " + deviceName_ + " has no compute queue", VK_ERROR_FEATURE_NOT_PRESENT);
+    timestampValidBits_ = families[queueFamily_].timestampValidBits;
 
     float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -215,7 +232,8 @@ void Context::createDevice() {
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
 
-    const char* extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    std::vector<const char*> extensions = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    if (surface_) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     VkPhysicalDeviceFeatures features{};
     VkPhysicalDeviceFeatures available;
     vkGetPhysicalDeviceFeatures(physical_, &available);
@@ -225,8 +243,8 @@ void Context::createDevice() {
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queueInfo;
-    info.enabledExtensionCount = 1;
-    info.ppEnabledExtensionNames = extensions;
+    info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     info.pEnabledFeatures = &features;
     check(vkCreateDevice(physical_, &info, nullptr, &device_), "vkCreateDevice");
     vkGetDeviceQueue(device_, queueFamily_, 0, &queue_);

@@ -1,5 +1,6 @@
 // The Vulkan instance, the chosen physical device, one compute queue and the command
-// pool everything else records into.
+// pool everything else records into. A windowed viewer asks for presentation as well: the
+// queue then also presents to its window's surface (ContextOptions::presentation).
 //
 // Device choice: FACETRAY_DEVICE=cpu (and every test) picks Mesa's lavapipe; otherwise
 // the best device (discrete > integrated > virtual > CPU). FACETRAY_VALIDATION=1 turns on
@@ -9,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,6 +54,16 @@ struct ContextOptions {
     // How long submitAndWait waits for one submission before it reports the device lost.
     double watchdogSeconds = 600.0;
 
+    // Presentation to a window, off for headless runs. The instance gets the window
+    // system's extensions, `createSurface` makes the window's surface once the instance
+    // exists, and the device is one whose compute queue can present to that surface, with
+    // VK_KHR_swapchain enabled.
+    struct Presentation {
+        std::vector<std::string> instanceExtensions;
+        std::function<VkSurfaceKHR(VkInstance)> createSurface;
+    };
+    std::optional<Presentation> presentation;
+
     // Options from the environment: FACETRAY_VALIDATION=1, FACETRAY_DEVICE=cpu,
     // FACETRAY_GPU_WATCHDOG_S=<seconds>.
     static ContextOptions fromEnvironment();
@@ -70,6 +82,8 @@ public:
     VkQueue queue() const { return queue_; }
     uint32_t queueFamily() const { return queueFamily_; }
     VkCommandPool commandPool() const { return commandPool_; }
+    // The window's surface; VK_NULL_HANDLE without presentation.
+    VkSurfaceKHR surface() const { return surface_; }
 
     const std::string& deviceName() const { return deviceName_; }
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
@@ -98,10 +112,13 @@ private:
                                                         void*);
     void createInstance(const ContextOptions& options);
     void pickPhysicalDevice(bool preferCpu);
+    // The first queue family that computes (and presents to the surface, if there is one).
+    std::optional<uint32_t> queueFamilyFor(VkPhysicalDevice device) const;
     void createDevice();
 
     VkInstance instance_ = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkSurfaceKHR surface_ = VK_NULL_HANDLE;
     VkPhysicalDevice physical_ = VK_NULL_HANDLE;
     VkDevice device_ = VK_NULL_HANDLE;
     VkQueue queue_ = VK_NULL_HANDLE;

@@ -24,12 +24,12 @@ ImageFormat formatForPath(const std::filesystem::path& path) {
     throw std::runtime_error(path.string() + ": unknown image type '" + ext + "' (use .png or .exr)");
 }
 
-namespace {
-
 uint8_t quantise(float v) {
     if (!(v > 0.0f)) return 0;  // NaN and negatives
     return static_cast<uint8_t>(std::lround(std::min(v, 1.0f) * 255.0f));
 }
+
+namespace {
 
 // The colour is already composited over the background, so the PNG is opaque RGB, as a
 // VTK or ParaView screenshot; coverage (alpha) is kept in the EXR.

@@ -24,6 +24,9 @@ enum class ImageFormat { Png, Exr };
 // Png for ".png", Exr for ".exr"; anything else is an error naming the path.
 ImageFormat formatForPath(const std::filesystem::path& path);
 
+// One channel as a PNG stores it (and a window shows it): [0, 1] to 0..255, no gamma curve.
+uint8_t quantise(float v);
+
 // Writes atomically (temporary file + rename).
 void writeImage(const std::filesystem::path& path, const RgbaImage& image);
 RgbaImage readImage(const std::filesystem::path& path);

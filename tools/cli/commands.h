@@ -17,8 +17,9 @@ Command addRenderCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
 Command addExportBoundaryCommand(CLI::App& app);
+Command addViewCommand(CLI::App& app);
 
-// --data, --field, --time and --size, shared by render and bench.
+// --data, --field, --time and --size, shared by render, bench and view.
 void addSceneOverrideOptions(CLI::App& command, job::SceneOverrides& overrides);
 
 // Loads the scene and applies the overrides; errors name the file and key.

@@ -1,0 +1,6 @@
+# The windowed viewer: GLFW window, Vulkan swapchain, camera interaction (facetray view).
+find_package(glfw3 3.3 REQUIRED)
+file(GLOB FACETRAY_VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(facetray_viewer STATIC ${FACETRAY_VIEWER_SOURCES})
+target_include_directories(facetray_viewer PUBLIC ${PROJECT_SOURCE_DIR}/engine)
+target_link_libraries(facetray_viewer PUBLIC facetray_job glfw)

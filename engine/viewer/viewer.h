@@ -1,0 +1,24 @@
+// `facetray view`: a scene in a window. Left drag orbits, middle or shift + left drag pans,
+// the wheel zooms; [ and ] step to the previous and next time step; P or F12 saves a
+// screenshot; Q or Escape closes. The picture is re-rendered whenever the view changes.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+
+#include "scene/scene.h"
+
+namespace facetray::viewer {
+
+struct ViewerOptions {
+    // Where screenshots go; empty: facetray-screenshot-<n>.png in the working directory.
+    std::filesystem::path screenshot;
+    // When > 0: show this many frames, save the last one shown to `screenshot`, and exit.
+    uint32_t frames = 0;
+};
+
+// Runs until the window is closed (or the frames are shown). Returns the number of
+// validation messages the Vulkan context saw (0 when validation is off).
+uint32_t runViewer(scene::Scene scene, const ViewerOptions& options);
+
+}  // namespace facetray::viewer
