@@ -15,8 +15,9 @@ struct CommandResult {
     std::string output;
 };
 
-inline CommandResult runFacetray(const std::string& arguments) {
-    std::string command = std::string(FACETRAY_BINARY) + " " + arguments + " 2>&1";
+// `launcher` goes before the binary (xvfb-run for the viewer, say).
+inline CommandResult runFacetray(const std::string& arguments, const std::string& launcher = "") {
+    std::string command = (launcher.empty() ? "" : launcher + " ") + std::string(FACETRAY_BINARY) + " " + arguments + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     std::string output;
     std::array<char, 4096> buffer{};
