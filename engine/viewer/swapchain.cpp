@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "gpu/context.h"
+#include "gpu/image_barrier.h"
 
 namespace facetray::viewer {
 
@@ -30,20 +31,6 @@ VkCompositeAlphaFlagBitsKHR chooseCompositeAlpha(VkCompositeAlphaFlagsKHR suppor
                                              VK_COMPOSITE_ALPHA_POST_MULTIPLIED_BIT_KHR})
         if (supported & mode) return mode;
     return VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
-}
-
-void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
-                  VkAccessFlags dstAccess, VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
-    VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    barrier.srcAccessMask = srcAccess;
-    barrier.dstAccessMask = dstAccess;
-    barrier.oldLayout = from;
-    barrier.newLayout = to;
-    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.image = image;
-    barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
 }
 
 }  // namespace
@@ -116,8 +103,9 @@ void Swapchain::create(VkExtent2D windowSize, VkSwapchainKHR old) {
 
 void Swapchain::recordCopy(VkCommandBuffer cmd, VkImage image, bool readBack) const {
     // The previous contents are not needed: every frame overwrites the whole image.
-    imageBarrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
-                 VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    gpu::recordImageBarrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+                            VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                            VK_PIPELINE_STAGE_TRANSFER_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent_.width, extent_.height, 1};
@@ -125,8 +113,9 @@ void Swapchain::recordCopy(VkCommandBuffer cmd, VkImage image, bool readBack) co
     VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
     VkAccessFlags written = VK_ACCESS_TRANSFER_WRITE_BIT;
     if (readBack) {
-        imageBarrier(cmd, image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, written, VK_ACCESS_TRANSFER_READ_BIT,
-                     VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+        gpu::recordImageBarrier(cmd, image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, written,
+                                VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                VK_PIPELINE_STAGE_TRANSFER_BIT);
         vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
         VkBufferMemoryBarrier toHost{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
         toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
@@ -140,8 +129,8 @@ void Swapchain::recordCopy(VkCommandBuffer cmd, VkImage image, bool readBack) co
         layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
         written = 0;
     }
-    imageBarrier(cmd, image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, written, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                 VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+    gpu::recordImageBarrier(cmd, image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, written, 0,
+                            VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
 }
 
 bool Swapchain::present(const io::RgbaImage& picture, io::RgbaImage* shown) {

@@ -13,23 +13,17 @@ namespace {
 using facetray::testing::CommandResult;
 using facetray::testing::runFacetray;
 
-class ViewerScreenshot : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir_ = facetray::testing::testOutputDir() / "viewer";
-        std::filesystem::create_directories(dir_);
-    }
-    // The viewer under xvfb-run, with a 24-bit screen (its default is 8-bit).
-    CommandResult runViewer(const std::string& arguments) {
-        return runFacetray("view " + arguments, std::string(FACETRAY_XVFB_RUN) + " -a -s '-screen 0 320x240x24'");
-    }
-    std::filesystem::path dir_;
-};
+// The viewer under xvfb-run, with a 24-bit screen (its default is 8-bit).
+CommandResult runViewer(const std::string& arguments) {
+    return runFacetray("view " + arguments, std::string(FACETRAY_XVFB_RUN) + " -a -s '-screen 0 320x240x24'");
+}
 
-TEST_F(ViewerScreenshot, MatchesTheRenderOfTheSameScene) {
+TEST(ViewerScreenshot, MatchesTheRenderOfTheSameScene) {
+    const auto dir = facetray::testing::testOutputDir() / "viewer";
+    std::filesystem::create_directories(dir);
     const std::string scene = std::string(FACETRAY_SOURCE_DIR) + "/scenes/gen_poly.json";
-    const auto rendered = dir_ / "gen_poly.render.png";
-    const auto shown = dir_ / "gen_poly.view.png";
+    const auto rendered = dir / "gen_poly.render.png";
+    const auto shown = dir / "gen_poly.view.png";
     std::filesystem::remove(shown);
 
     CommandResult render = runFacetray("render " + scene + " --size 96x80 -o " + rendered.string());
@@ -43,13 +37,14 @@ TEST_F(ViewerScreenshot, MatchesTheRenderOfTheSameScene) {
     // Both are the same frame quantised the same way; one step of 8 bits allows for a
     // float rounding on either side of a quantisation boundary.
     facetray::testing::expectImagesMatch("viewer_gen_poly", actual, expected, 1.5 / 255.0, 0.05 / 255.0);
-    // Not a blank window: the data covers part of the picture.
-    const auto blank = facetray::testing::compareImages(actual, facetray::io::RgbaImage{actual.width, actual.height,
-        std::vector<float>(actual.pixels.size(), 0.0f)}, 0.0);
-    EXPECT_GT(blank.pixelsOver, 0u);
+    // Not a window of background only: the data covers a good part of the picture.
+    facetray::io::RgbaImage background = actual;
+    for (size_t p = 0; p < background.pixels.size(); ++p) background.pixels[p] = actual.pixels[p % 4];  // the corner
+    const auto covered = facetray::testing::compareImages(actual, background, 2.0 / 255.0);
+    EXPECT_GT(covered.pixelsOver, size_t(actual.width) * actual.height / 20);
 }
 
-TEST_F(ViewerScreenshot, FramesNeedAScreenshotPath) {
+TEST(ViewerScreenshot, FramesNeedAScreenshotPath) {
     CommandResult view = runFacetray("view --frames 2");
     EXPECT_EQ(view.status, 1) << view.output;
     EXPECT_NE(view.output.find("--frames needs --screenshot"), std::string::npos) << view.output;
