@@ -103,6 +103,14 @@ float unitNumber(ObjectReader& object, const char* key) {
     return float(v);
 }
 
+// An RGB colour with every component in [0, 1].
+glm::vec3 unitColor(ObjectReader& object, const char* key) {
+    const glm::vec3 c = object.vec3(key);
+    if (glm::any(glm::lessThan(c, glm::vec3(0.0f))) || glm::any(glm::greaterThan(c, glm::vec3(1.0f))))
+        object.fail("must have components in [0, 1]", key);
+    return c;
+}
+
 BoundarySettings readBoundary(ObjectReader boundary) {
     BoundarySettings b;
     if (boundary.has("style"))
@@ -110,11 +118,7 @@ BoundarySettings readBoundary(ObjectReader boundary) {
                                                            {"silhouette", BoundaryStyle::Silhouette},
                                                            {"shaded", BoundaryStyle::Shaded},
                                                            {"shaded_back_silhouette_front", BoundaryStyle::ShadedBackSilhouetteFront}});
-    if (boundary.has("color")) {
-        b.color = boundary.vec3("color");
-        if (glm::any(glm::lessThan(b.color, glm::vec3(0.0f))) || glm::any(glm::greaterThan(b.color, glm::vec3(1.0f))))
-            boundary.fail("must have components in [0, 1]", "color");
-    }
+    if (boundary.has("color")) b.color = unitColor(boundary, "color");
     if (boundary.has("opacity")) b.opacity = unitNumber(boundary, "opacity");
     if (boundary.has("exponent")) {
         b.exponent = float(boundary.number("exponent"));
@@ -203,11 +207,7 @@ SplatSettings readSplats(ObjectReader splats) {
         s.radius_scale = float(splats.number("radius_scale"));
         if (!(s.radius_scale > 0.0f && s.radius_scale <= 10.0f)) splats.fail("must lie in (0, 10]", "radius_scale");
     }
-    if (splats.has("context_color")) {
-        s.context_color = splats.vec3("context_color");
-        if (glm::any(glm::lessThan(s.context_color, glm::vec3(0.0f))) || glm::any(glm::greaterThan(s.context_color, glm::vec3(1.0f))))
-            splats.fail("must have components in [0, 1]", "context_color");
-    }
+    if (splats.has("context_color")) s.context_color = unitColor(splats, "context_color");
     if (splats.has("context_opacity")) s.context_opacity = unitNumber(splats, "context_opacity");
     splats.rejectUnknownKeys();
     return s;
@@ -315,11 +315,7 @@ std::vector<ContextGeometry> readContext(ObjectReader& root, const std::filesyst
         if (geometry.path.is_relative() && origin.has_parent_path()) geometry.path = origin.parent_path() / geometry.path;
         const std::string extension = geometry.path.extension().string();
         if (extension != ".gltf" && extension != ".glb") entry.fail("must name a .gltf or .glb file", "path");
-        if (entry.has("color")) {
-            geometry.color = entry.vec3("color");
-            if (glm::any(glm::lessThan(*geometry.color, glm::vec3(0.0f))) || glm::any(glm::greaterThan(*geometry.color, glm::vec3(1.0f))))
-                entry.fail("must have components in [0, 1]", "color");
-        }
+        if (entry.has("color")) geometry.color = unitColor(entry, "color");
         if (entry.has("opacity")) {
             geometry.opacity = float(entry.number("opacity"));
             if (!(*geometry.opacity > 0.0f && *geometry.opacity <= 1.0f)) entry.fail("must lie in (0, 1]", "opacity");

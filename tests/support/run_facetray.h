@@ -26,8 +26,9 @@ inline CommandResult runCommand(const std::string& commandLine) {
     return {WEXITSTATUS(status), output};
 }
 
-inline CommandResult runFacetray(const std::string& arguments) {
-    return runCommand(std::string(FACETRAY_BINARY) + " " + arguments);
+// `launcher` goes before the binary (xvfb-run for the viewer, say).
+inline CommandResult runFacetray(const std::string& arguments, const std::string& launcher = "") {
+    return runCommand((launcher.empty() ? "" : launcher + " ") + std::string(FACETRAY_BINARY) + " " + arguments);
 }
 
 }  // namespace facetray::testing
