@@ -69,6 +69,8 @@ glm::vec4 TransferFunction::evaluate(float x) const {
 
 std::vector<glm::vec4> TransferFunction::sampleTable(size_t entries) const {
     if (entries < 2) throw TransferFunctionError("a transfer table needs at least 2 entries");
+    if (colors.empty() || opacity.empty())
+        throw TransferFunctionError("a transfer function needs at least one colour and one opacity point");
     std::vector<glm::vec4> table(entries);
     for (size_t i = 0; i < entries; ++i)
         table[i] = evaluate(static_cast<float>(static_cast<double>(i) / static_cast<double>(entries - 1)));

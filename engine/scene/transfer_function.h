@@ -47,6 +47,7 @@ struct TransferFunction {
     glm::vec4 evaluate(float x) const;
 
     // `entries` samples (at least 2), entry i at x = i / (entries - 1).
+    // Throws TransferFunctionError when either point list is empty.
     std::vector<glm::vec4> sampleTable(size_t entries = kDefaultTransferTableSize) const;
 };
 

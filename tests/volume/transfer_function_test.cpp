@@ -96,3 +96,8 @@ TEST(TransferFunction, ValidateNamesTheBadPoint) {
     no_distance.unit_distance = 0.0f;
     expectError(no_distance, "unit_distance");
 }
+
+TEST(TransferFunction, AnEmptyFunctionHasNoTableButAClearError) {
+    const TransferFunction empty;
+    EXPECT_THROW(empty.sampleTable(), TransferFunctionError);
+}
