@@ -6,6 +6,7 @@
 
 #include "job/frame_runner.h"
 #include "mesh/geometry.h"
+#include "mesh/point_interpolation.h"
 
 namespace facetray::job {
 
@@ -34,23 +35,10 @@ std::vector<glm::vec2> cellValues(const mesh::Mesh& mesh, const SceneField& fiel
             for (uint32_t c = 0; c < mesh.cellCount; ++c) values[c].y = field.cellDoi[c];
         return values;
     }
-    const mesh::CellFaces cellFaces = mesh::CellFaces::build(mesh);
-    std::vector<uint32_t> seen(mesh.points.size(), UINT32_MAX);
-    for (uint32_t c = 0; c < mesh.cellCount; ++c) {
-        double sum = 0.0, doi = 0.0;
-        uint32_t count = 0;
-        for (uint32_t k = cellFaces.offsets[c]; k < cellFaces.offsets[c + 1]; ++k) {
-            const uint32_t f = cellFaces.faces[k];
-            for (const uint32_t* v = mesh.faceBegin(f); v != mesh.faceBegin(f) + mesh.faceSize(f); ++v) {
-                if (seen[*v] == c) continue;
-                seen[*v] = c;
-                sum += field.point->values[*v];
-                doi += field.pointDoi.empty() ? 1.0 : field.pointDoi[*v];
-                ++count;
-            }
-        }
-        if (count > 0) values[c] = glm::vec2(float(sum / count), float(doi / count));
-    }
+    const std::vector<float> scalar = mesh::pointToCellMean(mesh, field.point->values);
+    const std::vector<float> doi =
+        field.pointDoi.empty() ? std::vector<float>() : mesh::pointToCellMean(mesh, field.pointDoi);
+    for (uint32_t c = 0; c < mesh.cellCount; ++c) values[c] = glm::vec2(scalar[c], doi.empty() ? 1.0f : doi[c]);
     return values;
 }
 

@@ -7,6 +7,7 @@
 
 #include "gpu/context.h"
 #include "job/frame_runner.h"
+#include "mesh/point_interpolation.h"
 #include "volume/optical_model.h"
 #include "volume/unstructured_reference.h"
 
@@ -48,26 +49,6 @@ std::vector<volume::BrickValues> brickValues(const mesh::bricks::BrickedMesh& br
     return values;
 }
 
-// Per mesh cell: the mean of its faces' vertex values (a vertex shared by several faces of
-// the cell counts once per face): cell values for splatting a point field.
-std::vector<float> cellMeans(const mesh::Mesh& mesh, std::span<const float> pointValues) {
-    std::vector<double> sums(mesh.cellCount, 0.0);
-    std::vector<uint32_t> counts(mesh.cellCount, 0);
-    for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
-        double sum = 0.0;
-        for (const uint32_t* v = mesh.faceBegin(f); v != mesh.faceBegin(f) + mesh.faceSize(f); ++v) sum += pointValues[*v];
-        for (int32_t c : {mesh.owner[f], mesh.neighbour[f]})
-            if (c >= 0) {
-                sums[c] += sum;
-                counts[c] += mesh.faceSize(f);
-            }
-    }
-    std::vector<float> means(mesh.cellCount, 0.0f);
-    for (uint32_t c = 0; c < mesh.cellCount; ++c)
-        if (counts[c] > 0) means[c] = float(sums[c] / counts[c]);
-    return means;
-}
-
 // Per brick, (scalar, DOI) per local cell: the cell field and DOI where they exist, cell
 // means of the point values otherwise.
 std::vector<volume::BrickValues> brickCellValues(const mesh::Mesh& mesh, const mesh::bricks::BrickedMesh& bricked,
@@ -78,8 +59,8 @@ std::vector<volume::BrickValues> brickCellValues(const mesh::Mesh& mesh, const m
         scalar = field.cell->values;
         doi = field.cellDoi;
     } else {
-        scalar = cellMeans(mesh, field.point->values);
-        if (!field.pointDoi.empty()) doi = cellMeans(mesh, field.pointDoi);
+        scalar = mesh::pointToCellMean(mesh, field.point->values);
+        if (!field.pointDoi.empty()) doi = mesh::pointToCellMean(mesh, field.pointDoi);
     }
     return volume::gatherBrickValues(bricked, scalar, mesh::FieldLocation::Cell, doi);
 }

@@ -1,35 +1,59 @@
 #include "mesh/point_interpolation.h"
 
 #include <algorithm>
+#include <string>
 
 #include "mesh/geometry.h"
 #include "mesh/mesh_error.h"
 
 namespace facetray::mesh {
 
+namespace {
+
+// Calls emit(point, cell) once for each distinct point of each cell, cells in order (a
+// point shared by several faces of a cell counts once).
+template <class Emit>
+void forEachDistinctCellPoint(const Mesh& mesh, const CellFaces& cellFaces, Emit&& emit) {
+    // lastCell marks a point already counted for the cell being visited.
+    std::vector<uint32_t> lastCell(mesh.points.size(), UINT32_MAX);
+    for (uint32_t c = 0; c < mesh.cellCount; ++c)
+        for (uint32_t k = cellFaces.offsets[c]; k < cellFaces.offsets[c + 1]; ++k) {
+            const uint32_t f = cellFaces.faces[k];
+            for (const uint32_t* v = mesh.faceBegin(f); v != mesh.faceBegin(f) + mesh.faceSize(f); ++v)
+                if (lastCell[*v] != c) {
+                    lastCell[*v] = c;
+                    emit(*v, c);
+                }
+        }
+}
+
+}  // namespace
+
 void buildPointCells(const Mesh& mesh, std::vector<uint32_t>& offsets, std::vector<uint32_t>& cells) {
     const CellFaces cellFaces = CellFaces::build(mesh);
     const size_t pointCount = mesh.points.size();
-    // lastCell marks a point already counted for the cell being visited (cells are visited in order).
-    std::vector<uint32_t> lastCell(pointCount, UINT32_MAX);
     offsets.assign(pointCount + 1, 0);
-    auto visit = [&](auto&& emit) {
-        std::fill(lastCell.begin(), lastCell.end(), UINT32_MAX);
-        for (uint32_t c = 0; c < mesh.cellCount; ++c)
-            for (uint32_t k = cellFaces.offsets[c]; k < cellFaces.offsets[c + 1]; ++k) {
-                const uint32_t f = cellFaces.faces[k];
-                for (const uint32_t* v = mesh.faceBegin(f); v != mesh.faceBegin(f) + mesh.faceSize(f); ++v)
-                    if (lastCell[*v] != c) {
-                        lastCell[*v] = c;
-                        emit(*v, c);
-                    }
-            }
-    };
-    visit([&](uint32_t p, uint32_t) { ++offsets[p + 1]; });
+    forEachDistinctCellPoint(mesh, cellFaces, [&](uint32_t p, uint32_t) { ++offsets[p + 1]; });
     for (size_t p = 0; p < pointCount; ++p) offsets[p + 1] += offsets[p];
     cells.resize(offsets.back());
     std::vector<uint32_t> cursor(offsets.begin(), offsets.end() - 1);
-    visit([&](uint32_t p, uint32_t c) { cells[cursor[p]++] = c; });
+    forEachDistinctCellPoint(mesh, cellFaces, [&](uint32_t p, uint32_t c) { cells[cursor[p]++] = c; });
+}
+
+std::vector<float> pointToCellMean(const Mesh& mesh, std::span<const float> pointValues) {
+    if (pointValues.size() != mesh.points.size())
+        throw MeshError(mesh.sourceName + ": " + std::to_string(pointValues.size()) + " point values for " +
+                        std::to_string(mesh.points.size()) + " points");
+    std::vector<double> sums(mesh.cellCount, 0.0);
+    std::vector<uint32_t> counts(mesh.cellCount, 0);
+    forEachDistinctCellPoint(mesh, CellFaces::build(mesh), [&](uint32_t p, uint32_t c) {
+        sums[c] += pointValues[p];
+        ++counts[c];
+    });
+    std::vector<float> means(mesh.cellCount, 0.0f);
+    for (uint32_t c = 0; c < mesh.cellCount; ++c)
+        if (counts[c] > 0) means[c] = float(sums[c] / counts[c]);
+    return means;
 }
 
 CellToPointInterpolator::CellToPointInterpolator(const Mesh& mesh, PointWeighting weighting) : cellCount_(mesh.cellCount) {

@@ -1,9 +1,10 @@
 // Cell-to-point interpolation, as ParaView's "Cell Data to Point Data": each point takes a
 // weighted mean of the cells that use it, so the smooth sampling modes can run on
-// cell-centred solver output.
+// cell-centred solver output; and the way back, a cell's mean of its points.
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "mesh/fields.h"
@@ -38,5 +39,9 @@ FieldData cellToPoint(const Mesh& mesh, const FieldData& cellField, PointWeighti
 
 // For each point, the distinct cells that use it (compressed rows: offsets has points + 1).
 void buildPointCells(const Mesh& mesh, std::vector<uint32_t>& offsets, std::vector<uint32_t>& cells);
+
+// Per cell, the mean of a scalar point field over the cell's distinct points (what constant
+// sampling and the splat overview show of point data).
+std::vector<float> pointToCellMean(const Mesh& mesh, std::span<const float> pointValues);
 
 }  // namespace facetray::mesh

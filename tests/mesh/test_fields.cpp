@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "mesh/cell_builder.h"
 #include "mesh/generators/generate.h"
 #include "mesh/geometry.h"
 #include "mesh/point_interpolation.h"
@@ -79,6 +81,37 @@ TEST(CellToPoint, RejectsAFieldOfAnotherMesh) {
     const Mesh m = unequalPair();
     EXPECT_NE(errorOf([&] { cellToPoint(m, cellField(m, {1, 2, 3}), PointWeighting::Average); }).find("not a cell field of this mesh"),
               std::string::npos);
+}
+
+TEST(PointToCellMean, EveryPointOfTheCellCountsOnce) {
+    // A pyramid's apex lies on four faces and each base corner on three: a mean over face
+    // vertices would weight them unequally.
+    CellBuilder builder("pyramid");
+    const uint32_t ids[] = {0, 1, 2, 3, 4};
+    builder.addCell(VtkCellType::Pyramid, ids);
+    const Mesh m = builder.finish({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 1}});
+    const std::vector<float> values = {1.0f, 2.0f, 3.0f, 4.0f, 10.0f};
+    EXPECT_FLOAT_EQ(pointToCellMean(m, values).at(0), 4.0f);
+    EXPECT_NE(errorOf([&] { pointToCellMean(m, std::vector<float>(4, 0.0f)); }).find("4 point values for 5 points"),
+              std::string::npos);
+}
+
+TEST(PointToCellMean, ALinearFieldGivesItsValueAtTheVertexMeanOfEveryCell) {
+    const Mesh m = generateMesh("gen:mixed?nx=4&ny=4&nz=4");
+    const CellFaces cellFaces = CellFaces::build(m);
+    std::vector<float> values;
+    for (const glm::dvec3& p : m.points) values.push_back(float(1.0 + 2.0 * p.x - 3.0 * p.y + 0.5 * p.z));
+    const std::vector<float> means = pointToCellMean(m, values);
+    for (uint32_t c = 0; c < m.cellCount; ++c) {
+        std::vector<uint32_t> points;
+        for (uint32_t k = cellFaces.offsets[c]; k < cellFaces.offsets[c + 1]; ++k)
+            for (uint32_t i = 0; i < m.faceSize(cellFaces.faces[k]); ++i) points.push_back(m.faceBegin(cellFaces.faces[k])[i]);
+        std::sort(points.begin(), points.end());
+        points.erase(std::unique(points.begin(), points.end()), points.end());
+        glm::dvec3 mean(0.0);
+        for (uint32_t p : points) mean += m.points[p] / double(points.size());
+        EXPECT_NEAR(means[c], 1.0 + 2.0 * mean.x - 3.0 * mean.y + 0.5 * mean.z, 1e-5) << "cell " << c;
+    }
 }
 
 TEST(FieldCatalog, DerivedScalarsOfVectors) {
