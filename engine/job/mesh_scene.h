@@ -21,4 +21,12 @@ struct MeshScene {
 // scene.data.path must name a mesh (not a regular volume, not a line plot).
 MeshScene loadMeshScene(gpu::Context& context, scene::Scene& scene);
 
+// The scalar the scene asks for: its cell values where it is cell data (constant sampling,
+// and sub-pixel bricks), and point values (interpolated from cells if need be) for the smooth
+// sampling modes.
+SceneField loadSceneField(const mesh::Mesh& mesh, scene::Scene& scene);
+
+// Camera and transfer range the scene left open are taken from the data.
+void fitSceneToData(scene::Scene& scene, const glm::vec3& boundsMin, const glm::vec3& boundsMax, glm::vec2 range);
+
 }  // namespace facetray::job

@@ -23,6 +23,23 @@ namespace facetray::job {
 
 namespace {
 
+glm::vec2 finiteRange(const std::vector<float>& values) {
+    glm::vec2 range(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest());
+    for (float v : values)
+        if (std::isfinite(v)) range = glm::vec2(std::min(range.x, v), std::max(range.y, v));
+    return range.x <= range.y ? range : glm::vec2(0.0f, 1.0f);
+}
+
+volume::BoundaryStyle boundaryStyle(scene::BoundaryStyle style) {
+    switch (style) {
+        case scene::BoundaryStyle::None: return volume::BoundaryStyle::None;
+        case scene::BoundaryStyle::Silhouette: return volume::BoundaryStyle::Silhouette;
+        case scene::BoundaryStyle::Shaded: return volume::BoundaryStyle::Shaded;
+        case scene::BoundaryStyle::ShadedBackSilhouetteFront: return volume::BoundaryStyle::ShadedBackSilhouetteFront;
+    }
+    return volume::BoundaryStyle::None;
+}
+
 // The view a scene without a camera gets: an oblique look from the front-right-top.
 scene::Camera defaultCamera() {
     scene::Camera camera;
@@ -32,7 +49,8 @@ scene::Camera defaultCamera() {
     return camera;
 }
 
-// Camera and transfer range the scene left open are taken from the data.
+}  // namespace
+
 void fitSceneToData(scene::Scene& scene, const glm::vec3& boundsMin, const glm::vec3& boundsMax, glm::vec2 range) {
     if (!scene.cameraGiven) {
         scene.camera = defaultCamera();
@@ -50,16 +68,6 @@ void fitSceneToData(scene::Scene& scene, const glm::vec3& boundsMin, const glm::
     }
 }
 
-glm::vec2 finiteRange(const std::vector<float>& values) {
-    glm::vec2 range(std::numeric_limits<float>::max(), std::numeric_limits<float>::lowest());
-    for (float v : values)
-        if (std::isfinite(v)) range = glm::vec2(std::min(range.x, v), std::max(range.y, v));
-    return range.x <= range.y ? range : glm::vec2(0.0f, 1.0f);
-}
-
-// The scalar the scene asks for: its cell values where it is cell data (constant sampling,
-// and sub-pixel bricks), and point values (interpolated from cells if need be) for the smooth
-// sampling modes.
 SceneField loadSceneField(const mesh::Mesh& mesh, scene::Scene& scene) {
     const std::string& source = scene.data.path;
     if (mesh.fields.timeSteps.empty() || mesh.fields.fields.empty())
@@ -88,18 +96,6 @@ SceneField loadSceneField(const mesh::Mesh& mesh, scene::Scene& scene) {
     field.cell = std::move(loaded);
     return field;
 }
-
-volume::BoundaryStyle boundaryStyle(scene::BoundaryStyle style) {
-    switch (style) {
-        case scene::BoundaryStyle::None: return volume::BoundaryStyle::None;
-        case scene::BoundaryStyle::Silhouette: return volume::BoundaryStyle::Silhouette;
-        case scene::BoundaryStyle::Shaded: return volume::BoundaryStyle::Shaded;
-        case scene::BoundaryStyle::ShadedBackSilhouetteFront: return volume::BoundaryStyle::ShadedBackSilhouetteFront;
-    }
-    return volume::BoundaryStyle::None;
-}
-
-}  // namespace
 
 void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides) {
     if (overrides.data) {

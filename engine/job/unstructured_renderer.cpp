@@ -86,9 +86,11 @@ std::vector<volume::BrickValues> brickCellValues(const mesh::Mesh& mesh, const m
 
 }  // namespace
 
-float defaultUnstructuredStep(const mesh::Mesh& mesh) {
-    const glm::dvec3 extent = mesh::meshBounds(mesh).extent();
-    const double cellVolume = extent.x * extent.y * extent.z / std::max<uint32_t>(mesh.cellCount, 1);
+float defaultUnstructuredStep(const mesh::Mesh& mesh) { return defaultUnstructuredStep(mesh::meshBounds(mesh), mesh.cellCount); }
+
+float defaultUnstructuredStep(const mesh::Bounds& bounds, uint64_t cellCount) {
+    const glm::dvec3 extent = bounds.extent();
+    const double cellVolume = extent.x * extent.y * extent.z / double(std::max<uint64_t>(cellCount, 1));
     return float(0.5 * std::cbrt(cellVolume));
 }
 

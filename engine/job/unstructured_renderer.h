@@ -107,5 +107,7 @@ private:
 
 // The sample step a scene without one gets: half the edge of a cube of the mean cell volume.
 float defaultUnstructuredStep(const mesh::Mesh& mesh);
+// The same from the mesh's bounds and cell count, where the mesh is not held whole.
+float defaultUnstructuredStep(const mesh::Bounds& bounds, uint64_t cellCount);
 
 }  // namespace facetray::job

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include <fstream>
+#include <iostream>
 
 #include <malloc.h>
 #include <sys/resource.h>
@@ -118,23 +119,42 @@ DistributedFrame renderDistributed(const MpiSession& session, const std::functio
 
     std::optional<gpu::Context> context;
     std::unique_ptr<job::UnstructuredRenderer> renderer;
-    mesh::bricks::KdTree rankTree;
-    uint64_t ownedCells = 0, partCells = 0;
-    size_t bricks = 0;
+    scene::Scene scene;
+    RankPart part;
+    std::optional<ReadRankPart> read;  // the part of an OpenFOAM case, read in part
     const Clock::time_point loadStart = Clock::now();
     runOnEveryRank(world, [&] {
-        scene::Scene scene = loadScene();
+        scene = loadScene();
         requireDistributable(scene);
         context.emplace();
-        RankPart part = cutRankPart(job::loadMeshScene(*context, scene), uint32_t(rank), uint32_t(ranks),
-                                    scene.render.max_cells_per_brick);
-        rankTree = std::move(part.rankTree);
-        ownedCells = part.ownedCells;
-        partCells = part.partCells;
-        bricks = part.bricked.bricks.size();
+        const std::string whole = wholeMeshReason(scene);
+        if (whole.empty()) {
+            read = readRankPart(scene, uint32_t(rank), uint32_t(ranks), scene.render.max_cells_per_brick);
+            part = std::move(read->part);
+            return;
+        }
+        if (rank == 0 && !std::getenv("FACETRAY_QUIET"))
+            std::cerr << "every rank reads the whole mesh and cuts its part: " << whole << std::endl;
+        part = cutRankPart(job::loadMeshScene(*context, scene), uint32_t(rank), uint32_t(ranks), scene.render.max_cells_per_brick);
+    });
+    if (read) {
+        // A rank read its part alone: the scene is framed by the case's bounds and the field's
+        // range over every part (each cell lies in one part at least), alike on every rank.
+        glm::vec2 range = read->fieldRange;
+        float low = range.x, high = range.y;
+        MPI_Allreduce(&range.x, &low, 1, MPI_FLOAT, MPI_MIN, world);
+        MPI_Allreduce(&range.y, &high, 1, MPI_FLOAT, MPI_MAX, world);
+        range = low <= high ? glm::vec2(low, high) : glm::vec2(0.0f, 1.0f);
+        job::fitSceneToData(scene, glm::vec3(read->wholeBounds.lo), glm::vec3(read->wholeBounds.hi), range);
+    }
+    const mesh::bricks::KdTree rankTree = std::move(part.rankTree);
+    const uint64_t ownedCells = part.ownedCells, partCells = part.partCells;
+    const size_t bricks = part.bricked.bricks.size();
+    runOnEveryRank(world, [&] {
         renderer = std::make_unique<job::UnstructuredRenderer>(
             *context, scene, std::make_shared<const mesh::Mesh>(std::move(part.mesh)), std::move(part.bricked), part.field,
             part.defaultStep);
+        part = {};
     });
     malloc_trim(0);  // the whole mesh's pages back to the system: a rank holds its part from here
     const double loadMs = millisecondsSince(loadStart);
@@ -154,6 +174,8 @@ DistributedFrame renderDistributed(const MpiSession& session, const std::functio
             {"view_position", std::find(order.begin(), order.end(), uint32_t(rank)) - order.begin()},
             {"cells_owned", ownedCells},
             {"cells_held", partCells},
+            {"mesh_read", read ? "part" : "whole"},
+            {"read_peak_bytes", read ? read->readPeakBytes : 0},
             {"bricks", bricks},
             {"load_ms", loadMs},
             {"render_ms", frame.frameMs},

@@ -97,8 +97,9 @@ TEST_F(HostileOpenFoam, AMeshBiggerThanTheLimitIsRefusedFromItsOwnerNote) {
     EXPECT_NE(e.find("a mesh of 900000000 points and 800000000 cells"), std::string::npos) << e;
 }
 
-TEST_F(HostileOpenFoam, AGzipBombStopsAtTheLimit) {
-    // 64 MiB of spaces compress to about 64 KiB.
+TEST_F(HostileOpenFoam, AGzipBombIsStreamedThroughAWindowBelowTheLimit) {
+    // 64 MiB of spaces compress to about 64 KiB; the reader holds a window of the inflated
+    // file, never the file, so a 16 MiB limit reads through to the real problem at its end.
     fs::remove(file("points"));
     gzFile out = gzopen((file("points").string() + ".gz").c_str(), "wb9");
     const std::string head = foamHeader("vectorField", "points") + "1\n(\n";
@@ -108,8 +109,9 @@ TEST_F(HostileOpenFoam, AGzipBombStopsAtTheLimit) {
     gzclose(out);
     ScopedMemoryLimit limit("16M");
     const std::string e = testing::errorOf([&] { readOpenFoamCase(dir_); });
-    expectMemoryRefusal(e, file("points").string() + ".gz");
-    EXPECT_NE(e.find("inflating it"), std::string::npos) << e;
+    EXPECT_EQ(e.rfind(file("points").string() + ".gz:", 0), 0u) << e;
+    EXPECT_NE(e.find("ends unexpectedly (is it truncated?)"), std::string::npos) << e;
+    EXPECT_EQ(e.find("of memory"), std::string::npos) << e;
 }
 
 class HostileVtk : public ::testing::Test {

@@ -1,8 +1,11 @@
 // `mpirun -np K facetray render` on localhost (docs/architecture.md, "Rendering with MPI"):
 // the composited image of 2 and 4 ranks equals the one-process render within tolerance, on a
-// generated polyhedral mesh and on the hot-room case; -np 1 renders exactly as no mpirun; the
-// report holds every rank; a rank that cannot load its part stops every rank, with its error
-// printed once and a nonzero exit, and no hang (every run is under `timeout`).
+// generated polyhedral mesh (generated whole and cut on every rank) and on the hot-room case
+// (each rank reads its part alone, framed by the whole case's bounds and field range where
+// the scene leaves camera and range open); -np 1 renders exactly as no mpirun; the report
+// holds every rank; a rank that cannot load its part, or a case whose faces file is cut short,
+// stops every rank, with its error printed once and a nonzero exit, and no hang (every run
+// is under `timeout`).
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +26,8 @@ constexpr const char* kPolyScene =
 // Bricks of other boxes than the one-process run's (each rank bricks its own part) change where
 // float rounding falls; no pixel may move by a step of the 8-bit image.
 constexpr double kOneByteStep = 1.0 / 255.0;
+
+std::filesystem::path hotRoomDual() { return std::filesystem::path(FACETRAY_SHARED_DATA_DIR) / "hotRoomDual"; }
 
 class MpiRenderTest : public ::testing::Test {
 protected:
@@ -51,7 +56,9 @@ protected:
         return "-np " + std::to_string(count) + " " + FACETRAY_BINARY + " " + arguments;
     }
     // Renders `scene` in one process and on 2 and 4 ranks; the images must agree.
-    void expectRanksMatchOneProcess(const std::string& scene, const std::string& extra, double maxError, double meanError) {
+    // meshRead: how every rank is to read the mesh ("part" or "whole").
+    void expectRanksMatchOneProcess(const std::string& scene, const std::string& extra, double maxError, double meanError,
+                                    const std::string& meshRead) {
         const auto one = dir_ / "one.exr";
         CommandResult single = facetray::testing::runFacetray("render " + scene + " -o " + one.string() + extra);
         ASSERT_EQ(single.status, 0) << single.output;
@@ -74,6 +81,8 @@ protected:
                 positions.at(rank["view_position"].get<size_t>()) = true;
                 owned += rank["cells_owned"].get<uint64_t>();
                 EXPECT_GT(rank["peak_rss_bytes"].get<uint64_t>(), 0u);
+                EXPECT_EQ(rank["mesh_read"], meshRead);
+                EXPECT_EQ(rank["read_peak_bytes"].get<uint64_t>() > 0, meshRead == "part");
                 EXPECT_FALSE(rank["passes"].empty());
             }
             EXPECT_EQ(std::count(positions.begin(), positions.end(), true), count) << "view positions are not a permutation";
@@ -86,12 +95,39 @@ protected:
 };
 
 TEST_F(MpiRenderTest, TwoAndFourRanksMatchOneProcessOnAGeneratedPolyhedralMesh) {
-    expectRanksMatchOneProcess(writeScene(kPolyScene), "", kOneByteStep, 1e-4);
+    expectRanksMatchOneProcess(writeScene(kPolyScene), "", kOneByteStep, 1e-4, "whole");
 }
 
 TEST_F(MpiRenderTest, TwoAndFourRanksMatchOneProcessOnTheHotRoom) {
     const std::string scene = std::string(FACETRAY_SOURCE_DIR) + "/scenes/hotroom_temperature.json";
-    expectRanksMatchOneProcess(scene, " --size 64x64", kOneByteStep, 1e-4);
+    expectRanksMatchOneProcess(scene, " --size 64x64", kOneByteStep, 1e-4, "part");
+}
+
+TEST_F(MpiRenderTest, TwoAndFourRanksReadingTheirPartsFrameTheHotRoomAsOneProcess) {
+    const std::string scene = writeScene(R"({"data": {"path": ")" + hotRoomDual().string() +
+                                         R"(", "field": "T", "time": 500}, "render": {"size": [48, 48]}})");
+    expectRanksMatchOneProcess(scene, "", kOneByteStep, 1e-4, "part");
+}
+
+TEST_F(MpiRenderTest, ACaseWithATruncatedFacesFileStopsEveryRankWithTheReadersErrorOnce) {
+    namespace fs = std::filesystem;
+    const fs::path copy = dir_ / "case";
+    fs::create_directories(copy / "constant");
+    fs::copy(hotRoomDual() / "constant" / "polyMesh", copy / "constant" / "polyMesh");
+    fs::create_directories(copy / "500");
+    fs::copy_file(hotRoomDual() / "500" / "T", copy / "500" / "T");
+    const fs::path faces = copy / "constant" / "polyMesh" / "faces";
+    fs::resize_file(faces, fs::file_size(faces) / 2);
+    const std::string scene = writeScene(R"({"data": {"path": ")" + copy.string() + R"(", "field": "T"}, "render": {"size": [16, 16]}})");
+    const auto out = dir_ / "out.exr";
+    CommandResult run = mpirun(ranks(2, "render " + scene + " -o " + out.string()));
+    EXPECT_NE(run.status, 0) << run.output;
+    EXPECT_NE(run.status, 124) << "the ranks hung: " << run.output;
+    const size_t first = run.output.find("facetray: ranks 0-1 of 2: " + faces.string() + ":");
+    EXPECT_NE(first, std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("(is it truncated?)", first), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("facetray:", first + 1), std::string::npos) << "printed more than once: " << run.output;
+    EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(MpiRenderTest, OneRankRendersExactlyAsNoMpirun) {

@@ -17,6 +17,7 @@ Command addRenderCommand(CLI::App& app);
 Command addBenchCommand(CLI::App& app);
 Command addInfoCommand(CLI::App& app);
 Command addExportBoundaryCommand(CLI::App& app);
+Command addExportFoamCommand(CLI::App& app);
 Command addViewCommand(CLI::App& app);
 
 // --data, --field, --time and --size, shared by render, bench and view.

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     add(facetray::cli::addBenchCommand);
     add(facetray::cli::addInfoCommand);
     add(facetray::cli::addExportBoundaryCommand);
+    add(facetray::cli::addExportFoamCommand);
     add(facetray::cli::addViewCommand);
     try {
         app.parse(argc, argv);

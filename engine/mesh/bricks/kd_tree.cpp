@@ -137,7 +137,8 @@ std::vector<Bounds> cellBounds(const Mesh& mesh) {
     return boxes;
 }
 
-Bounds kdRootBox(const Mesh& mesh) { return paddedBounds(meshBounds(mesh)); }
+Bounds kdRootBox(const Mesh& mesh) { return kdRootBox(meshBounds(mesh)); }
+Bounds kdRootBox(const Bounds& meshBounds) { return paddedBounds(meshBounds); }
 
 bool boxesOverlap(const Bounds& a, const Bounds& b) {
     for (int i = 0; i < 3; ++i)

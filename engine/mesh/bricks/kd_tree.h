@@ -50,6 +50,8 @@ std::vector<Bounds> cellBounds(const Mesh& mesh);
 // The root box of a mesh's tree: its bounds with a small margin, so that faces on the bounds
 // lie strictly inside a leaf box.
 Bounds kdRootBox(const Mesh& mesh);
+// The same from the bounds of the mesh's points (meshBounds), where the mesh is not held.
+Bounds kdRootBox(const Bounds& meshBounds);
 
 // Open boxes overlap (touching is not overlapping): the rule that puts a cell in a submesh.
 bool boxesOverlap(const Bounds& a, const Bounds& b);

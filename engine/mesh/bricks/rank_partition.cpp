@@ -69,10 +69,18 @@ RankPartition partitionForRanks(const std::vector<Bounds>& cellBoxes, const Boun
     return RankSplitter(cellBoxes, std::max(ranks, 1u)).run(root);
 }
 
-MeshPart extractPart(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, const Bounds& box) {
+std::vector<uint32_t> cellsReaching(const std::vector<Bounds>& cellBoxes, const Bounds& box) {
     std::vector<uint32_t> cells;
-    for (uint32_t c = 0; c < mesh.cellCount; ++c)
+    for (uint32_t c = 0; c < cellBoxes.size(); ++c)
         if (boxesOverlap(cellBoxes[c], box)) cells.push_back(c);
+    return cells;
+}
+
+MeshPart extractPart(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, const Bounds& box) {
+    return extractPart(mesh, cellsReaching(cellBoxes, box), box);
+}
+
+MeshPart extractPart(const Mesh& mesh, std::span<const uint32_t> cells, const Bounds& box) {
     MeshPart part;
     part.sub = extractSubmesh(mesh, CellFaces::build(mesh), cells);
     part.region.box = box;

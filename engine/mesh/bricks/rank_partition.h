@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "mesh/bricks/bricked_mesh.h"
@@ -32,5 +33,11 @@ struct MeshPart {
 };
 
 MeshPart extractPart(const Mesh& mesh, const std::vector<Bounds>& cellBoxes, const Bounds& box);
+// The part of the given cells (increasing): those reaching `box` (cellsReaching), of a mesh
+// that may hold more cells than the part (openfoam_part_reader.h reads them so).
+MeshPart extractPart(const Mesh& mesh, std::span<const uint32_t> cells, const Bounds& box);
+
+// The cells of a rank's part: every cell whose box overlaps the rank's box, increasing.
+std::vector<uint32_t> cellsReaching(const std::vector<Bounds>& cellBoxes, const Bounds& box);
 
 }  // namespace facetray::mesh::bricks

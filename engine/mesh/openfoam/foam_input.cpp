@@ -1,9 +1,11 @@
 #include "mesh/openfoam/foam_input.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <utility>
 
 #include <zlib.h>
 
@@ -11,61 +13,82 @@
 #include "mesh/mesh_error.h"
 
 namespace facetray::mesh::openfoam {
+
+// Fills a window from the file: read() gives up to `max` bytes, 0 at the end.
+class ByteSource {
+public:
+    virtual ~ByteSource() = default;
+    virtual size_t read(char* out, size_t max) = 0;
+};
+
 namespace {
 
 constexpr size_t kHeaderPeekBytes = 16 * 1024;  // banners and headers take about 1 KB
+constexpr size_t kWindowBytes = 1 << 20;         // what one refill reads
+constexpr uint64_t kDeflateMaxRatio = 1032;      // deflate expands no byte further
 
 bool isGzipName(const std::filesystem::path& path) { return path.extension() == ".gz"; }
 
-// Up to `limit` bytes of the file, gunzipped when it is named .gz.
-std::string readBytes(const std::filesystem::path& path, size_t limit) {
-    const std::string name = path.string();
-    if (!isGzipName(path)) {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) throw MeshError(name + ": cannot be opened for reading.");
-        std::string data;
-        const auto size = std::min<uintmax_t>(std::filesystem::file_size(path), limit);
-        requireMemory(name, size, "reading it");
-        data.resize(size);
-        in.read(data.data(), std::streamsize(size));
-        if (in.gcount() != std::streamsize(size)) throw MeshError(name + ": could not be read to its end.");
-        return data;
+class PlainFile : public ByteSource {
+public:
+    explicit PlainFile(const std::filesystem::path& path) : name_(path.string()), in_(path, std::ios::binary) {
+        if (!in_) throw MeshError(name_ + ": cannot be opened for reading.");
     }
-    {
-        std::ifstream in(path, std::ios::binary);
-        unsigned char magic[2] = {0, 0};
-        in.read(reinterpret_cast<char*>(magic), 2);
-        if (!in || magic[0] != 0x1f || magic[1] != 0x8b) throw MeshError(name + ": is named .gz but does not hold gzip data.");
+    size_t read(char* out, size_t max) override {
+        in_.read(out, std::streamsize(max));
+        if (in_.bad()) throw MeshError(name_ + ": could not be read to its end.");
+        return size_t(in_.gcount());
     }
-    // Compressed data can claim any size: inflating stops at the memory limit.
-    const uint64_t memoryLimit = memoryLimitBytes();
-    gzFile file = gzopen(name.c_str(), "rb");
-    if (!file) throw MeshError(name + ": cannot be opened for reading.");
-    gzbuffer(file, 256 * 1024);
-    std::string data;
-    char chunk[256 * 1024];
-    while (data.size() < limit) {
-        const int got = gzread(file, chunk, sizeof chunk);
+
+private:
+    std::string name_;
+    std::ifstream in_;
+};
+
+class GzipFile : public ByteSource {
+public:
+    explicit GzipFile(const std::filesystem::path& path) : name_(path.string()) {
+        {
+            std::ifstream in(path, std::ios::binary);
+            unsigned char magic[2] = {0, 0};
+            in.read(reinterpret_cast<char*>(magic), 2);
+            if (!in || magic[0] != 0x1f || magic[1] != 0x8b)
+                throw MeshError(name_ + ": is named .gz but does not hold gzip data.");
+        }
+        file_ = gzopen(name_.c_str(), "rb");
+        if (!file_) throw MeshError(name_ + ": cannot be opened for reading.");
+        gzbuffer(file_, 256 * 1024);
+    }
+    ~GzipFile() override {
+        if (file_) gzclose(file_);
+    }
+    size_t read(char* out, size_t max) override {
+        if (!file_) return 0;
+        const int got = gzread(file_, out, unsigned(std::min<size_t>(max, INT32_MAX)));
         if (got < 0) {
             int code = 0;
-            const std::string why = gzerror(file, &code);
-            gzclose(file);
-            throw MeshError(name + ": is corrupt gzip data (" + why + ").");
+            const std::string why = gzerror(file_, &code);
+            throw MeshError(name_ + ": is corrupt gzip data (" + why + ").");
         }
-        if (got == 0) break;
-        if (data.size() + size_t(got) > memoryLimit) {
-            gzclose(file);
-            throw MeshError(name + ": " + memoryLimitExcess(data.size() + size_t(got), "inflating it") + ".");
-        }
-        data.append(chunk, size_t(got));
+        if (got > 0) return size_t(got);
+        const int closed = gzclose(std::exchange(file_, nullptr));
+        if (closed != Z_OK) throw MeshError(name_ + ": is truncated gzip data (it ends inside the compressed stream).");
+        return 0;
     }
-    const bool complete = data.size() < limit;
-    const int closed = gzclose(file);
-    if (complete && closed != Z_OK) throw MeshError(name + ": is truncated gzip data (it ends inside the compressed stream).");
-    return data;
-}
 
-bool isDelimiter(char c) { return std::strchr(" \t\r\n\f\v;{}()[]\"", c) != nullptr; }
+private:
+    std::string name_;
+    gzFile file_ = nullptr;
+};
+
+constexpr std::array<bool, 256> kDelimiters = [] {
+    std::array<bool, 256> table{};
+    for (const char c : std::string_view(" \t\r\n\f\v;{}()[]\"")) table[static_cast<unsigned char>(c)] = true;
+    return table;
+}();
+
+bool isDelimiter(char c) { return kDelimiters[static_cast<unsigned char>(c)]; }
+bool isSpace(char c) { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 }  // namespace
 
@@ -78,12 +101,24 @@ std::optional<std::filesystem::path> findFoamFile(const std::filesystem::path& p
     return std::nullopt;
 }
 
+FoamInput::FoamInput() = default;
+FoamInput::FoamInput(FoamInput&&) noexcept = default;
+FoamInput& FoamInput::operator=(FoamInput&&) noexcept = default;
+FoamInput::~FoamInput() = default;
+
 FoamInput FoamInput::open(const std::filesystem::path& path) {
     const std::optional<std::filesystem::path> found = findFoamFile(path);
     if (!found) throw MeshError(path.string() + ": does not exist (nor does " + path.string() + ".gz).");
     FoamInput input;
     input.fileName_ = found->string();
-    input.text_ = readBytes(*found, SIZE_MAX);
+    const uint64_t fileBytes = std::filesystem::file_size(*found);
+    if (isGzipName(*found)) {
+        input.source_ = std::make_unique<GzipFile>(*found);
+        input.sizeBound_ = saturatingProduct(fileBytes, kDeflateMaxRatio);
+    } else {
+        input.source_ = std::make_unique<PlainFile>(*found);
+        input.sizeBound_ = fileBytes;
+    }
     input.parseHeader();
     return input;
 }
@@ -94,7 +129,11 @@ std::optional<FoamHeader> FoamInput::peekHeader(const std::filesystem::path& pat
     try {
         FoamInput input;
         input.fileName_ = found->string();
-        input.text_ = readBytes(*found, kHeaderPeekBytes);
+        if (isGzipName(*found))
+            input.source_ = std::make_unique<GzipFile>(*found);
+        else
+            input.source_ = std::make_unique<PlainFile>(*found);
+        input.readLimit_ = kHeaderPeekBytes;
         input.parseHeader();
         return input.header_;
     } catch (const MeshError&) {
@@ -102,27 +141,66 @@ std::optional<FoamHeader> FoamInput::peekHeader(const std::filesystem::path& pat
     }
 }
 
+bool FoamInput::ensure(size_t bytes) {
+    if (text_.size() - pos_ >= bytes) return true;
+    if (exhausted_) return false;
+    if (pos_ > 0) {
+        if (!header_.binary) linesConsumed_ += uint64_t(std::count(text_.begin(), text_.begin() + ptrdiff_t(pos_), '\n'));
+        consumed_ += pos_;
+        text_.erase(0, pos_);
+        pos_ = 0;
+    }
+    while (text_.size() < bytes && !exhausted_) {
+        const uint64_t allowed = readLimit_ - std::min(readLimit_, consumed_ + text_.size());
+        const size_t want = size_t(std::min<uint64_t>(std::max(kWindowBytes, bytes - text_.size()), allowed));
+        const size_t held = text_.size();
+        text_.resize(held + want);
+        const size_t got = want ? source_->read(text_.data() + held, want) : 0;
+        text_.resize(held + got);
+        if (got == 0) exhausted_ = true;
+    }
+    return text_.size() >= bytes;
+}
+
 void FoamInput::fail(const std::string& what) const {
     const size_t at = std::min(pos_, text_.size());
-    if (header_.binary)
-        throw MeshError(fileName_ + ": at byte " + std::to_string(at) + ": " + what);
-    const size_t line = 1 + size_t(std::count(text_.begin(), text_.begin() + at, '\n'));
+    if (header_.binary) throw MeshError(fileName_ + ": at byte " + std::to_string(consumed_ + at) + ": " + what);
+    const uint64_t line = 1 + linesConsumed_ + uint64_t(std::count(text_.begin(), text_.begin() + ptrdiff_t(at), '\n'));
     throw MeshError(fileName_ + ":" + std::to_string(line) + ": " + what);
 }
 
+void FoamInput::skipLine() {
+    while (true) {
+        const size_t end = text_.find('\n', pos_);
+        if (end != std::string::npos) {
+            pos_ = end;
+            return;
+        }
+        pos_ = text_.size();
+        if (!ensure(1)) return;
+    }
+}
+
 void FoamInput::skipSpace() {
-    const size_t n = text_.size();
-    while (pos_ < n) {
-        const char c = text_[pos_];
-        if (c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
-            ++pos_;
-        } else if (c == '/' && pos_ + 1 < n && text_[pos_ + 1] == '/') {
-            pos_ = text_.find('\n', pos_);
-            if (pos_ == std::string::npos) pos_ = n;
-        } else if (c == '/' && pos_ + 1 < n && text_[pos_ + 1] == '*') {
-            const size_t end = text_.find("*/", pos_ + 2);
-            if (end == std::string::npos) fail("a /* comment is never closed.");
-            pos_ = end + 2;
+    while (ensure(1)) {
+        while (pos_ < text_.size() && isSpace(text_[pos_])) ++pos_;
+        if (pos_ < text_.size() && text_[pos_] != '/') return;
+        if (pos_ == text_.size()) continue;
+        if (!ensure(2)) return;
+        const char next = text_[pos_ + 1];
+        if (next == '/') {
+            skipLine();
+        } else if (next == '*') {
+            pos_ += 2;
+            while (true) {
+                const size_t end = text_.find("*/", pos_);
+                if (end != std::string::npos) {
+                    pos_ = end + 2;
+                    break;
+                }
+                pos_ = std::max(pos_, text_.size() - 1);  // a '*' at the end may start the "*/"
+                if (!ensure(2)) fail("a /* comment is never closed.");
+            }
         } else {
             return;
         }
@@ -131,12 +209,12 @@ void FoamInput::skipSpace() {
 
 bool FoamInput::atEnd() {
     skipSpace();
-    return pos_ >= text_.size();
+    return !ensure(1);
 }
 
 char FoamInput::peek() {
     skipSpace();
-    if (pos_ >= text_.size()) fail("the file ends unexpectedly (is it truncated?).");
+    if (!ensure(1)) fail("the file ends unexpectedly (is it truncated?).");
     return text_[pos_];
 }
 
@@ -147,53 +225,64 @@ void FoamInput::expect(char c, std::string_view context) {
     ++pos_;
 }
 
+size_t FoamInput::tokenLength() {
+    size_t length = 0;
+    while (true) {
+        while (pos_ + length < text_.size() && !isDelimiter(text_[pos_ + length])) ++length;
+        if (pos_ + length < text_.size() || !ensure(length + 1)) return length;
+    }
+}
+
 std::string FoamInput::readWord() {
     const char first = peek();
     if (first == '"') {
-        const size_t end = text_.find('"', pos_ + 1);
-        if (end == std::string::npos) fail("a quoted string is never closed.");
+        size_t end;
+        while ((end = text_.find('"', pos_ + 1)) == std::string::npos)
+            if (!ensure(text_.size() - pos_ + 1)) fail("a quoted string is never closed.");
         std::string word = text_.substr(pos_ + 1, end - pos_ - 1);
         pos_ = end + 1;
         return word;
     }
-    const size_t start = pos_;
-    while (pos_ < text_.size() && !isDelimiter(text_[pos_])) ++pos_;
-    if (pos_ == start) fail("expected a word but found '" + std::string(1, first) + "'.");
-    return text_.substr(start, pos_ - start);
+    const size_t length = tokenLength();
+    if (length == 0) fail("expected a word but found '" + std::string(1, first) + "'.");
+    std::string word = text_.substr(pos_, length);
+    pos_ += length;
+    return word;
 }
 
 int64_t FoamInput::readLabel() {
     skipSpace();
+    if (!ensure(1)) fail("the file ends where an integer was expected (is it truncated?).");
+    const size_t length = tokenLength();
     int64_t value = 0;
     const char* begin = text_.data() + pos_;
-    const char* end = text_.data() + text_.size();
-    auto [next, ec] = std::from_chars(begin, end, value);
-    if (ec != std::errc() || (next < end && !isDelimiter(*next))) {
-        if (pos_ >= text_.size()) fail("the file ends where an integer was expected (is it truncated?).");
-        fail("expected an integer but found '" + std::string(begin, std::min<size_t>(20, size_t(end - begin))) + "'.");
+    auto [next, ec] = std::from_chars(begin, begin + length, value);
+    if (ec != std::errc() || next != begin + length) {
+        ensure(20);
+        fail("expected an integer but found '" + text_.substr(pos_, 20) + "'.");
     }
-    pos_ = size_t(next - text_.data());
+    pos_ += length;
     return value;
 }
 
 double FoamInput::readScalar() {
     skipSpace();
+    if (!ensure(1)) fail("the file ends where a number was expected (is it truncated?).");
+    const size_t length = tokenLength();
     double value = 0;
     const char* begin = text_.data() + pos_;
-    const char* end = text_.data() + text_.size();
-    auto [next, ec] = std::from_chars(begin, end, value);
+    auto [next, ec] = std::from_chars(begin, begin + length, value);
     if (ec == std::errc::result_out_of_range) fail("a number is out of the range of a double.");
-    if (ec != std::errc() || (next < end && !isDelimiter(*next))) {
-        if (pos_ >= text_.size()) fail("the file ends where a number was expected (is it truncated?).");
-        fail("expected a number but found '" + std::string(begin, std::min<size_t>(20, size_t(end - begin))) + "'.");
+    if (ec != std::errc() || next != begin + length) {
+        ensure(20);
+        fail("expected a number but found '" + text_.substr(pos_, 20) + "'.");
     }
-    pos_ = size_t(next - text_.data());
+    pos_ += length;
     return value;
 }
-
 void FoamInput::parseHeader() {
     skipSpace();
-    if (pos_ >= text_.size() || readWord() != "FoamFile") {
+    if (atEnd() || readWord() != "FoamFile") {
         pos_ = 0;
         fail("is not an OpenFOAM file (it does not start with a FoamFile header).");
     }
@@ -237,8 +326,7 @@ void FoamInput::skipValue() {
             continue;
         }
         if (c == '#') {  // directives such as #include run to the end of their line
-            pos_ = text_.find('\n', pos_);
-            if (pos_ == std::string::npos) pos_ = text_.size();
+            skipLine();
             if (depth == 0) return;
             continue;
         }
@@ -276,8 +364,9 @@ size_t FoamInput::readCount(std::string_view what) {
 void FoamInput::checkCountFits(size_t count, std::string_view what) const {
     // Every listed entry takes at least one byte, so a count beyond the file is corrupt (and
     // must not be allocated).
-    if (count > text_.size() - std::min(pos_, text_.size()))
-        fail("the " + std::string(what) + " list claims " + std::to_string(count) + " entries, more than the rest of the file can hold (is it truncated?).");
+    if (count > sizeBound_ - std::min(sizeBound_, offset()))
+        fail("the " + std::string(what) + " list claims " + std::to_string(count) +
+             " entries, more than the rest of the file can hold (is it truncated?).");
 }
 
 void FoamInput::requireListMemory(size_t count, size_t bytesEach, std::string_view what) const {
@@ -286,7 +375,7 @@ void FoamInput::requireListMemory(size_t count, size_t bytesEach, std::string_vi
 }
 
 const char* FoamInput::readRaw(size_t bytes, std::string_view what) {
-    if (pos_ + bytes > text_.size())
+    if (!ensure(bytes))
         fail("the binary " + std::string(what) + " list needs " + std::to_string(bytes) + " bytes but the file ends after " +
              std::to_string(text_.size() - pos_) + " (is it truncated?).");
     const char* p = text_.data() + pos_;
@@ -323,116 +412,98 @@ uint32_t FoamInput::checkedLabel(int64_t value, std::string_view what) const {
     return uint32_t(value);
 }
 
-std::vector<uint32_t> FoamInput::readLabelList(std::string_view what) {
-    const size_t count = readCount(what);
-    std::vector<uint32_t> labels;
-    const char open = peek();
-    if (open == '{') {  // uniform: every entry the same
-        requireListMemory(count, sizeof(uint32_t), what);
+FoamInput::ListStart FoamInput::beginList(std::string_view what) {
+    ListStart list{readCount(what), false};
+    if (peek() == '{') {
         ++pos_;
-        const int64_t value = header_.binary ? readLabelBinary(readRaw(size_t(header_.labelBytes), what)) : readLabel();
-        labels.assign(count, checkedLabel(value, what));
-        expect('}', "after a uniform list value");
-        return labels;
+        list.uniform = true;
+        return list;
     }
     expect('(', "to open the " + std::string(what) + " list");
-    checkCountFits(count, what);
-    labels.resize(count);
+    checkCountFits(list.count, what);
+    return list;
+}
+
+uint32_t FoamInput::nextLabel(std::string_view what) {
+    const int64_t value = header_.binary ? readLabelBinary(readRaw(size_t(header_.labelBytes), what)) : readLabel();
+    return checkedLabel(value, what);
+}
+
+void FoamInput::nextTuple(double* out, int components, std::string_view what) {
     if (header_.binary) {
-        if (count) {
-            const char* raw = readRaw(count * size_t(header_.labelBytes), what);
-            for (size_t i = 0; i < count; ++i) labels[i] = checkedLabel(readLabelBinary(raw + i * header_.labelBytes), what);
-        }
-    } else {
-        for (size_t i = 0; i < count; ++i) labels[i] = checkedLabel(readLabel(), what);
+        const char* raw = readRaw(size_t(components * header_.scalarBytes), what);
+        for (int c = 0; c < components; ++c) out[c] = readScalarBinary(raw + c * header_.scalarBytes);
+        return;
+    }
+    if (components == 1) {
+        out[0] = readScalar();
+        return;
+    }
+    if (peek() != '(') fail("expected '(' to open a vector in the " + std::string(what) + " list.");
+    ++pos_;
+    for (int c = 0; c < components; ++c) out[c] = readScalar();
+    if (peek() != ')') fail("expected ')' to close a vector in the " + std::string(what) + " list.");
+    ++pos_;
+}
+
+void FoamInput::endList(const ListStart& list, std::string_view what) {
+    if (list.uniform) {
+        expect('}', "after a uniform list value");
+        return;
     }
     if (peek() != ')')
-        fail("the " + std::string(what) + " list has more than the " + std::to_string(count) + " entries its size says, or a bad entry.");
+        fail("the " + std::string(what) + " list has more than the " + std::to_string(list.count) +
+             " entries its size says, or a bad entry.");
     ++pos_;
+}
+
+std::vector<uint32_t> FoamInput::readLabelList(std::string_view what) {
+    LabelStream stream(*this, std::string(what));
+    requireListMemory(stream.size(), sizeof(uint32_t), what);
+    std::vector<uint32_t> labels(stream.size());
+    for (uint32_t& label : labels) label = stream.next();
+    stream.finish();
     return labels;
 }
 
 std::vector<double> FoamInput::readScalarList(int components, std::string_view what) {
-    const size_t count = readCount(what);
-    const size_t tuple = size_t(components);
-    if (peek() != '{') checkCountFits(count, what);
-    requireListMemory(count, tuple * sizeof(double), what);
-    std::vector<double> values(count * tuple);
-    auto readTupleAscii = [&](double* out) {
-        if (components == 1) {
-            out[0] = readScalar();
-            return;
-        }
-        if (peek() != '(') fail("expected '(' to open a vector in the " + std::string(what) + " list.");
-        ++pos_;
-        for (size_t c = 0; c < tuple; ++c) out[c] = readScalar();
-        if (peek() != ')') fail("expected ')' to close a vector in the " + std::string(what) + " list.");
-        ++pos_;
-    };
-    const char open = peek();
-    if (open == '{') {
-        ++pos_;
-        std::vector<double> one(tuple);
-        if (header_.binary) {
-            const char* raw = readRaw(tuple * header_.scalarBytes, what);
-            for (size_t c = 0; c < tuple; ++c) one[c] = readScalarBinary(raw + c * header_.scalarBytes);
-        } else {
-            readTupleAscii(one.data());
-        }
-        expect('}', "after a uniform list value");
-        for (size_t i = 0; i < count; ++i) std::copy(one.begin(), one.end(), values.begin() + i * tuple);
-        return values;
-    }
-    expect('(', "to open the " + std::string(what) + " list");
-    if (header_.binary) {
-        if (count) {
-            const char* raw = readRaw(values.size() * header_.scalarBytes, what);
-            for (size_t i = 0; i < values.size(); ++i) values[i] = readScalarBinary(raw + i * header_.scalarBytes);
-        }
-    } else {
-        for (size_t i = 0; i < count; ++i) readTupleAscii(values.data() + i * tuple);
-    }
-    if (peek() != ')')
-        fail("the " + std::string(what) + " list has more than the " + std::to_string(count) + " entries its size says, or a bad entry.");
-    ++pos_;
+    TupleStream stream(*this, components, std::string(what));
+    requireListMemory(stream.size(), size_t(components) * sizeof(double), what);
+    std::vector<double> values(stream.size() * size_t(components));
+    for (size_t i = 0; i < stream.size(); ++i) stream.next(values.data() + i * size_t(components));
+    stream.finish();
     return values;
 }
 
-void FoamInput::readFaces(std::vector<uint32_t>& offsets, std::vector<uint32_t>& vertices) {
-    if (header_.className == "faceCompactList") {
-        offsets = readLabelList("face offsets");
-        vertices = readLabelList("face vertices");
-        if (offsets.empty() || offsets.front() != 0 || offsets.back() != vertices.size())
-            fail("the face offsets do not run from 0 to the " + std::to_string(vertices.size()) + " face vertices.");
-        for (size_t i = 1; i < offsets.size(); ++i)
-            if (offsets[i] < offsets[i - 1]) fail("face " + std::to_string(i - 1) + " has a decreasing offset.");
-        return;
+LabelStream::LabelStream(FoamInput& in, std::string what) : in_(in), what_(std::move(what)), list_(in.beginList(what_)) {
+    if (list_.uniform) {
+        value_ = in_.nextLabel(what_);
+        in_.endList(list_, what_);
     }
-    if (header_.className != "faceList") fail("has class '" + header_.className + "' where faceList or faceCompactList was expected.");
-    const size_t count = readCount("faces");
-    expect('(', "to open the face list");
-    checkCountFits(count, "face");
-    offsets.assign(1, 0);
-    offsets.reserve(count + 1);
-    vertices.clear();
-    vertices.reserve(count * 4);
-    for (size_t f = 0; f < count; ++f) {
-        if (header_.binary) {
-            const std::vector<uint32_t> face = readLabelList("face");
-            vertices.insert(vertices.end(), face.begin(), face.end());
-        } else {
-            const int64_t n = readLabel();
-            if (n < 0) fail("face " + std::to_string(f) + " has a negative vertex count.");
-            if (peek() != '(') fail("expected '(' to open face " + std::to_string(f) + ".");
-            ++pos_;
-            for (int64_t i = 0; i < n; ++i) vertices.push_back(checkedLabel(readLabel(), "face"));
-            if (peek() != ')') fail("face " + std::to_string(f) + " has more vertices than its count " + std::to_string(n) + ", or a bad entry.");
-            ++pos_;
-        }
-        offsets.push_back(uint32_t(vertices.size()));
+}
+
+void LabelStream::finish() {
+    if (!list_.uniform) in_.endList(list_, what_);
+}
+
+TupleStream::TupleStream(FoamInput& in, int components, std::string what)
+    : in_(in), components_(components), what_(std::move(what)), list_(in.beginList(what_)) {
+    if (list_.uniform) {
+        uniform_.resize(size_t(components));
+        in_.nextTuple(uniform_.data(), components_, what_);
+        in_.endList(list_, what_);
     }
-    if (peek() != ')') fail("the face list has more than the " + std::to_string(count) + " faces its size says, or a bad entry.");
-    ++pos_;
+}
+
+void TupleStream::next(double* out) {
+    if (list_.uniform)
+        std::copy(uniform_.begin(), uniform_.end(), out);
+    else
+        in_.nextTuple(out, components_, what_);
+}
+
+void TupleStream::finish() {
+    if (!list_.uniform) in_.endList(list_, what_);
 }
 
 }  // namespace facetray::mesh::openfoam
