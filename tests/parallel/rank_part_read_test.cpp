@@ -2,7 +2,7 @@
 // mesh/openfoam/openfoam_part_reader.h) gives exactly the part cut from the whole mesh
 // (cutRankPart): the same rank tree, cells, faces, points, field values and bricks, for
 // K = 1, 2, 4 and every rank, on hotRoomDual and on cases the project's writer makes from
-// generated meshes (ASCII and binary), with and without the cells round the part's points
+// generated meshes (ASCII, binary and gzipped binary), with and without the cells round the part's points
 // that cell-to-point interpolation needs. A truncated faces file gives the whole-case
 // reader's error, and a part never holds the whole mesh's faces.
 #include <algorithm>
@@ -35,11 +35,11 @@ fs::path scratch(const std::string& name) {
 }
 
 // A generated mesh written as an OpenFOAM case with its cell scalar and vector at time 2.
-fs::path writeCase(const std::string& spec, mesh::FoamFormat format, const std::string& name) {
+fs::path writeCase(const std::string& spec, mesh::FoamFormat format, const std::string& name, bool gzip = false) {
     const fs::path dir = scratch(name);
     const mesh::Mesh mesh = mesh::generateMesh(spec);
-    mesh::writeOpenFoamMesh(mesh, dir, {format, false});
-    for (const char* field : {"pressure", "velocity"}) mesh::writeOpenFoamField(mesh, dir, mesh.fields.load(mesh, field, "2"), {format, false});
+    mesh::writeOpenFoamMesh(mesh, dir, {format, gzip});
+    for (const char* field : {"pressure", "velocity"}) mesh::writeOpenFoamField(mesh, dir, mesh.fields.load(mesh, field, "2"), {format, gzip});
     return dir;
 }
 
@@ -128,6 +128,7 @@ TEST(RankPartRead, WrittenPolyhedralCasesPartsAreTheCutParts) {
 TEST(RankPartRead, WrittenMixedCellCasesPartsAreTheCutParts) {
     expectPartsReadAsCut(writeCase("gen:mixed", mesh::FoamFormat::Ascii, "mixed_ascii"), "velocity", "2");
     expectPartsReadAsCut(writeCase("gen:mixed", mesh::FoamFormat::Binary, "mixed_binary"), "pressure", "2");
+    expectPartsReadAsCut(writeCase("gen:mixed", mesh::FoamFormat::Binary, "mixed_binary_gz", true), "velocity", "2");
 }
 
 TEST(RankPartRead, ATruncatedFacesFileGivesTheReadersError) {
