@@ -154,14 +154,8 @@ void UnstructuredRenderer::setField(const SceneField& field) {
     cellValues_ = brickCellValues(*mesh_, bricked_, field);
     bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_});
     order_.clear();
-    for (uint32_t b : volume::brickOrder(bricked_.tree, frame_.camera)) {
-        if (!bricks_.drawn(b)) continue;
-        // The resampled marcher does not take a ray interval yet.
-        if (!surfaces_.empty() && bricks_.kind(b) != volume::BrickKind::Unstructured)
-            throw std::runtime_error("slices and context geometry render with every brick unstructured; "
-                                     "raise render.gpu_budget_mib or leave out all_resampled");
-        order_.push_back(b);
-    }
+    for (uint32_t b : volume::brickOrder(bricked_.tree, frame_.camera))
+        if (bricks_.drawn(b)) order_.push_back(b);
 }
 
 uint32_t UnstructuredRenderer::surfaceLayerCount() const {
@@ -183,7 +177,8 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
             if (kind != volume::BrickKind::Unstructured) {
                 const volume::ResampledLayer out = volume::addResampledLayer(
                     graph, setupPipelines_, resampledPipeline_, frameResources_, bricks_.shell(b), bricks_.voxels(b),
-                    bricks_.params(b, tint_ && kind == volume::BrickKind::Structured), view, previousExit, accumulation);
+                    bricks_.params(b, tint_ && kind == volume::BrickKind::Structured), view, previousExit, interval,
+                    accumulation);
                 accumulation = out.accumulation;
                 previousExit = out.nextStart;
                 continue;
@@ -319,7 +314,7 @@ void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned thread
             else
                 volume::renderResampledBrickReference(bricks_.hostShell(b), bricks_.downloadVoxels(b),
                                                       bricks_.params(b, tint_ && kind == volume::BrickKind::Structured),
-                                                      frame_, table_, maxLayers_, accumulation);
+                                                      frame_, table_, maxLayers_, accumulation, intervals);
         }
         if (segment < layers.size()) volume::compositeSurfaceLayer(accumulation, layers[segment]);
     }

@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include "mesh/tsfsl/layout.h"
+#include "volume/ray_setup_reference.h"
 #include "volume/memory_manager.h"
 
 namespace facetray::volume {
@@ -27,27 +28,23 @@ std::vector<uint32_t> faceData(const mesh::bricks::Brick& brick, uint32_t addres
 // Indices of the vertex words of a record (the radius word of a fan is not one).
 bool isVertexWord(size_t i, bool fan) { return !(fan && i == 1); }
 
-// The same triangles turned around: for plain faces the first vertex stays and the rest
-// reverse (quads keep their diagonal), for fans the ring reverses.
-void turnAround(std::vector<uint32_t>& data, bool fan) {
-    std::reverse(data.begin() + (fan ? 2 : 1), data.end());
-}
-
 }  // namespace
 
 uint64_t shellBytes(uint64_t words, uint64_t faces, uint64_t vertices) {
-    return 2 * bufferBytes(words, sizeof(uint32_t)) + 2 * bufferBytes(faces, sizeof(uint32_t)) +
+    return bufferBytes(words, sizeof(uint32_t)) + 2 * bufferBytes(faces, sizeof(uint32_t)) +
            bufferBytes(3 * vertices, sizeof(float));
 }
 
 BoundaryShell makeBoundaryShell(const mesh::bricks::Brick& brick) {
     BoundaryShell shell;
+    mesh::bricks::Brick& entry = shell.entry;
+    entry.box = brick.box;
+    entry.maxCellDiameter = brick.maxCellDiameter;
+    std::vector<uint32_t>& words = entry.tsfsl.words;
+    std::vector<float>& vertices = entry.tsfsl.vertices;
     std::unordered_map<uint32_t, uint32_t> local;  // brick vertex -> shell vertex
-    std::vector<float> vertices;
-    std::vector<std::vector<uint32_t>> records;
-    std::vector<bool> onBoundary;
-    for (uint32_t entry : brick.boundaryFaces) {
-        const uint32_t address = tsfsl::linkOf(entry);
+    for (uint32_t boundaryEntry : brick.boundaryFaces) {
+        const uint32_t address = tsfsl::linkOf(boundaryEntry);
         std::vector<uint32_t> data = faceData(brick, address);
         const bool fan = tsfsl::isFan(brick.tsfsl.words[address]);
         for (size_t i = 0; i < data.size(); ++i) {
@@ -60,27 +57,14 @@ BoundaryShell makeBoundaryShell(const mesh::bricks::Brick& brick) {
             if (added) vertices.insert(vertices.end(), brick.tsfsl.vertices.begin() + 3 * v, brick.tsfsl.vertices.begin() + 3 * v + 3);
             data[i] = it->second;
         }
-        records.push_back(std::move(data));
-        onBoundary.push_back(tsfsl::onMeshBoundary(entry));
+        entry.boundaryFaces.push_back(
+            tsfsl::encodeBoundaryEntry(uint32_t(words.size()), true, tsfsl::onMeshBoundary(boundaryEntry)));
+        words.push_back(tsfsl::encodeHeader(tsfsl::kNoLink, uint32_t(data.size()), false, true));
+        words.insert(words.end(), data.begin(), data.end());
     }
-    for (mesh::bricks::Brick* part : {&shell.entry, &shell.exit}) {
-        part->box = brick.box;
-        part->maxCellDiameter = brick.maxCellDiameter;
-        part->tsfsl.vertices = vertices;
-        part->tsfsl.pointCount = uint32_t(vertices.size() / 3);
-    }
-    for (size_t f = 0; f < records.size(); ++f) {
-        const bool fan = records[f].size() > tsfsl::kMaxPlainVertices;
-        std::vector<uint32_t> turned = records[f];
-        turnAround(turned, fan);
-        for (auto [part, data] : {std::pair{&shell.entry, &records[f]}, std::pair{&shell.exit, &turned}}) {
-            std::vector<uint32_t>& words = part->tsfsl.words;
-            const uint32_t address = uint32_t(words.size());
-            words.push_back(tsfsl::encodeHeader(tsfsl::kNoLink, uint32_t(data->size()), false, true));
-            words.insert(words.end(), data->begin(), data->end());
-            part->boundaryFaces.push_back(tsfsl::encodeBoundaryEntry(address, true, onBoundary[f]));
-        }
-    }
+    entry.tsfsl.pointCount = uint32_t(vertices.size() / 3);
+    shell.exit = entry;
+    for (uint32_t& e : shell.exit.boundaryFaces) e |= kBoundaryEntryTurnedAroundBit;
     return shell;
 }
 

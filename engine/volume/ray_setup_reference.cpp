@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "mesh/tsfsl/layout.h"
 #include "volume/ray_face_intersection.h"
@@ -64,7 +65,8 @@ std::vector<BoundaryTriangle> boundaryTriangles(const mesh::bricks::Brick& brick
             throw std::runtime_error("ray setup: boundary entry " + std::to_string(e) + " names face address " +
                                      std::to_string(address) + " whose header holds fewer than 3 vertex words");
         for (uint32_t i = 0; i < faceTriangleCount(header); ++i) {
-            const glm::uvec3 v = faceTriangle(tsfsl.words, address, header, i);
+            glm::uvec3 v = faceTriangle(tsfsl.words, address, header, i);
+            if (entry & kBoundaryEntryTurnedAroundBit) std::swap(v[1], v[2]);
             triangles.push_back({vertexAt(tsfsl, v[0], e), vertexAt(tsfsl, v[1], e), vertexAt(tsfsl, v[2], e), reference});
         }
     }

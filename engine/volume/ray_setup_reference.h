@@ -29,6 +29,10 @@ inline constexpr uint32_t kFaceReferenceAddressMask = 0x00FFFFFFu;
 inline constexpr uint32_t kFaceReferenceFlagBit = 1u << 30;
 inline constexpr uint32_t kFaceReferenceOnMeshBoundaryBit = 1u << 31;
 
+// In a boundaryFaces entry: rasterise the face's triangles turned around (normals out of the
+// submesh). Boundary shells set it on their exit list, so that one face array serves both.
+inline constexpr uint32_t kBoundaryEntryTurnedAroundBit = 1u << 29;
+
 // The face reference a ray entering through a boundaryFaces entry starts with.
 constexpr uint32_t entryFaceReference(uint32_t boundaryEntry) {
     return boundaryEntry & (kFaceReferenceAddressMask | kFaceReferenceFlagBit | kFaceReferenceOnMeshBoundaryBit);
@@ -46,7 +50,8 @@ struct RaySetupLayer {
 RaySetupLayer referenceRaySetup(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera, uint32_t width,
                                 uint32_t height, std::span<const float> tMin);
 
-// One triangle of a boundary entry face, in the stored orientation (normal into the submesh).
+// One triangle of a boundary entry face, in the stored orientation (normal into the submesh),
+// or turned around where the entry says so.
 struct BoundaryTriangle {
     glm::vec3 p0, p1, p2;
     uint32_t faceReference;

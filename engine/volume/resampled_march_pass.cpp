@@ -7,15 +7,14 @@ using graph::PassContext;
 using graph::ResourceHandle;
 
 ShellBuffers::ShellBuffers(gpu::Context& context, const BoundaryShell& shell)
-    : entryWords(gpu::deviceArray(context, shell.entry.tsfsl.words)),
-      exitWords(gpu::deviceArray(context, shell.exit.tsfsl.words)),
+    : words(gpu::deviceArray(context, shell.entry.tsfsl.words)),
       vertices(gpu::deviceArray(context, shell.entry.tsfsl.vertices)),
       entryFaces(gpu::deviceArray(context, shell.entry.boundaryFaces)),
       exitFaces(gpu::deviceArray(context, shell.exit.boundaryFaces)),
       faceCount(uint32_t(shell.entry.boundaryFaces.size())) {}
 
 VkDeviceSize ShellBuffers::bytes() const {
-    return entryWords.size() + exitWords.size() + vertices.size() + entryFaces.size() + exitFaces.size();
+    return words.size() + vertices.size() + entryFaces.size() + exitFaces.size();
 }
 
 ResampledMarchPipeline::ResampledMarchPipeline(gpu::Context& context)
@@ -25,14 +24,14 @@ ResampledMarchPipeline::ResampledMarchPipeline(gpu::Context& context)
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
-                        gpu::BindingType::StorageImage},
+                        gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
                        sizeof(ResampledBrickParams)}) {}
 
 ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelines& setup,
                                  const ResampledMarchPipeline& pipeline, const VolumeFrameResources& frame,
                                  const ShellBuffers& shell, const gpu::Buffer& voxels,
                                  const ResampledBrickParams& params, const RaySetupView& view,
-                                 ResourceHandle previousExit, ResourceHandle accumulation) {
+                                 ResourceHandle previousExit, ResourceHandle rayInterval, ResourceHandle accumulation) {
     const RaySetupImages entry = addRaySetup(graph, setup, shell.entry(), view, previousExit);
     RaySetupView exitView = view;
     exitView.startUlps = kShellGapUlps;
@@ -48,17 +47,18 @@ ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelin
             b.read(entry.entryDepth);
             b.read(exit.entryFace);
             b.read(exit.entryDepth);
+            b.read(rayInterval);
             out.accumulation = b.modify(accumulation);
             out.nextStart = b.write(out.nextStart);
         },
-        [&pipeline, &frame, &shell, &voxels, entry, exit, acc = out.accumulation, next = out.nextStart, push,
-         rect](PassContext& ctx) {
+        [&pipeline, &frame, &shell, &voxels, entry, exit, rayInterval, acc = out.accumulation, next = out.nextStart,
+         push, rect](PassContext& ctx) {
             gpu::BoundResource resources[] = {frame.frameBuffer(),        voxels,
-                                              frame.tableBuffer(),        shell.entryWords,
+                                              frame.tableBuffer(),        shell.words,      
                                               shell.vertices,             ctx.image(entry.entryFace),
                                               ctx.image(entry.entryDepth), ctx.image(exit.entryFace),
                                               ctx.image(exit.entryDepth), ctx.image(acc),
-                                              ctx.image(next)};
+                                              ctx.image(next),            ctx.image(rayInterval)};
             pipeline.march().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
                                       gpu::groupCount(rect.height(), 8));
         });

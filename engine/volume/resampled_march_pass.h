@@ -2,7 +2,7 @@
 // brick's boundary shell on the device, and per depth layer the ray setups on its entry and
 // exit shells followed by "march_resampled" (shaders/comp/march_resampled.comp), which marches
 // the voxels between them and composites into the accumulation image that the unstructured
-// bricks share. The mathematics is marchResampledLayer (resampled_march_reference.h).
+// bricks share. The mathematics is renderResampledBrickReference (resampled_march_reference.h).
 #pragma once
 
 #include <cstdint>
@@ -19,13 +19,14 @@
 
 namespace facetray::volume {
 
-// A boundary shell resident on the device: both face arrays share one vertex buffer.
+// A boundary shell resident on the device: one face and one vertex array, entered through
+// the entry list and left through the exit list (the same faces, marked turned around).
 struct ShellBuffers {
     ShellBuffers(gpu::Context& context, const BoundaryShell& shell);
-    gpu::Buffer entryWords, exitWords, vertices, entryFaces, exitFaces;
+    gpu::Buffer words, vertices, entryFaces, exitFaces;
     uint32_t faceCount = 0;
-    RaySetupBrick entry() const { return {entryWords, vertices, entryFaces, faceCount}; }
-    RaySetupBrick exit() const { return {exitWords, vertices, exitFaces, faceCount}; }
+    RaySetupBrick entry() const { return {words, vertices, entryFaces, faceCount}; }
+    RaySetupBrick exit() const { return {words, vertices, exitFaces, faceCount}; }
     VkDeviceSize bytes() const;
 };
 
@@ -45,11 +46,13 @@ struct ResampledLayer {
 
 // Adds one depth layer of a resampled or empty brick: ray setup on the entry shell from
 // previousExit (invalid: layer 0), ray setup on the exit shell from that entry, then the march
-// over view.rect. voxels: any buffer for an empty brick.
+// over view.rect, each ray limited to the rg32f rayInterval (surface_pass.h: addRayInterval,
+// addClearRayInterval). voxels: any buffer for an empty brick.
 ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelines& setup,
                                  const ResampledMarchPipeline& pipeline, const VolumeFrameResources& frame,
                                  const ShellBuffers& shell, const gpu::Buffer& voxels,
                                  const ResampledBrickParams& params, const RaySetupView& view,
-                                 graph::ResourceHandle previousExit, graph::ResourceHandle accumulation);
+                                 graph::ResourceHandle previousExit, graph::ResourceHandle rayInterval,
+                                 graph::ResourceHandle accumulation);
 
 }  // namespace facetray::volume

@@ -4,11 +4,13 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
 #include "volume/optical_model.h"
 #include "volume/ray_setup_reference.h"
+#include "volume/unstructured_traversal.h"
 
 namespace facetray::volume {
 
@@ -76,9 +78,11 @@ glm::vec2 sampleResampled(std::span<const glm::vec2> voxels, const ResampledBric
 uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<const glm::vec2> voxels,
                                        const ResampledBrickParams& params, const MarchFrame& frame,
                                        std::span<const glm::vec4> table, uint32_t maxLayers,
-                                       AccumulationImage& accumulation) {
+                                       AccumulationImage& accumulation, std::span<const glm::vec2> intervals) {
     const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
     const size_t pixels = size_t(width) * height;
+    if (!intervals.empty() && intervals.size() != pixels)
+        throw std::invalid_argument("the ray interval image differs in size from the accumulation image");
     const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
     const float termination = frame.background_and_termination.w;
     const float infinity = std::numeric_limits<float>::infinity();
@@ -106,7 +110,12 @@ uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<con
             if (entry.entryFace[i] == kNoFaceReference || !std::isfinite(tEntry)) continue;
             const scene::Ray ray = scene::packedCameraRay(frame.camera, uint32_t(i % width), uint32_t(i / width));
             float tb0, tb1;
-            if (!intersectBrick(ray, box, tb0, tb1) || tEntry >= tb1) continue;
+            if (!intersectBrick(ray, box, tb0, tb1)) continue;
+            // Only the part of the ray before the next surface layer and behind the last one.
+            const glm::vec2 interval = intervals.empty() ? kWholeRay : intervals[i];
+            tb0 = std::max(tb0, interval.x);
+            tb1 = std::min(tb1, interval.y);
+            if (tEntry >= tb1) continue;
             const bool exitFound = exit.entryFace[i] != kNoFaceReference && std::isfinite(exit.entryT[i]);
             const float tExit = exitFound ? exit.entryT[i] : tb1;
             glm::vec4& acc = accumulation.pixels[i];

@@ -43,11 +43,12 @@ ResampledBrickParams makeResampledBrickParams(const mesh::Bounds& box, const Res
 // Trilinear (scalar, DOI) of vertex-centred voxels (x fastest) at p, clamped to the grid.
 glm::vec2 sampleResampled(std::span<const glm::vec2> voxels, const ResampledBrickParams& params, const glm::vec3& p);
 
-// Composites one brick's layers into the accumulation image; returns the layers run.
-// voxels: empty for an empty brick.
+// Composites one brick's layers into the accumulation image, each ray limited to its
+// interval (surface_layers.h: rayIntervals; empty: the whole ray) as the unstructured
+// traversal limits it; returns the layers run. voxels: empty for an empty brick.
 uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<const glm::vec2> voxels,
                                        const ResampledBrickParams& params, const MarchFrame& frame,
                                        std::span<const glm::vec4> table, uint32_t maxLayers,
-                                       AccumulationImage& accumulation);
+                                       AccumulationImage& accumulation, std::span<const glm::vec2> intervals = {});
 
 }  // namespace facetray::volume

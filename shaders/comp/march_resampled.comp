@@ -7,8 +7,9 @@
 // follow the unstructured traversal's rule (compositeSegment of unstructured_traverse.comp):
 // ceil(length / step) samples at the midpoints of equal parts, so the optical depth of a segment
 // does not depend on the brick type and brick transitions do not show. Mesh boundary faces are
-// drawn where the ray enters and leaves the mesh inside the box. The specification is
-// marchResampledLayer in engine/volume/resampled_march_reference.cpp.
+// drawn where the ray enters and leaves the mesh inside the box. Each ray is limited to its
+// interval (near, far) before the next surface layer, as in the unstructured traversal. The
+// specification is renderResampledBrickReference in engine/volume/resampled_march_reference.cpp.
 //
 // Descriptor set 0 (mirrored in engine/volume/resampled_march_pass.h):
 //   binding 0   uniform buffer  MarchFrame (std140, 160 bytes)
@@ -22,6 +23,7 @@
 //   binding 8   storage image   r32ui exit_depth
 //   binding 9   storage image   rgba32f accumulation (read and written)
 //   binding 10  storage image   r32ui next_start  where the next layer starts (written in the rect)
+//   binding 11  storage image   rg32f ray_interval (near, far): samples only there
 //   push constants              ResampledBrickParams (std430, 80 bytes)
 // Local size 8x8x1; dispatch over pixel_rect.
 
@@ -41,6 +43,7 @@ layout(set = 0, binding = 7, r32ui) uniform readonly uimage2D exit_face_image;
 layout(set = 0, binding = 8, r32ui) uniform readonly uimage2D exit_depth_image;
 layout(set = 0, binding = 9, rgba32f) uniform image2D accumulation_image;
 layout(set = 0, binding = 10, r32ui) uniform writeonly uimage2D next_start_image;
+layout(set = 0, binding = 11, rg32f) uniform readonly image2D ray_interval_image;
 
 layout(push_constant, std430) uniform ResampledBrickParams {
     vec4 bounds_min;   // xyz: brick box; w: 1 with voxels, 0 for an empty brick (boundary only)
@@ -125,7 +128,12 @@ void main() {
     if (isnan(tEntry) || isinf(tEntry)) return;
     const Ray ray = cameraRay(frame.camera, pixel);
     float tb0, tb1;
-    if (!intersectBox(ray, tb0, tb1) || tEntry >= tb1) return;
+    if (!intersectBox(ray, tb0, tb1)) return;
+    // Only the part of the ray before the next surface layer and behind the last one.
+    const vec2 interval = imageLoad(ray_interval_image, texel).xy;
+    tb0 = max(tb0, interval.x);
+    tb1 = min(tb1, interval.y);
+    if (tEntry >= tb1) return;
     // A closed shell always has an exit beyond an entry; without one the box ends the layer.
     const bool exitFound = exitFace != NO_FACE && !isnan(tExitShell) && !isinf(tExitShell);
     const float tExit = exitFound ? tExitShell : tb1;

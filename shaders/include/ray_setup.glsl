@@ -10,7 +10,8 @@
 // Descriptor set 0, shared by ray_setup_depth.comp and ray_setup_face.comp:
 //   binding 0  storage buffer  uint words[]          the brick's TSFSL array
 //   binding 1  storage buffer  float vertices[]      x, y, z per vertex, tightly packed
-//   binding 2  storage buffer  uint boundaryFaces[]  the brick's boundary entries
+//   binding 2  storage buffer  uint boundaryFaces[]  the brick's boundary entries (faces marked
+//                                                    turned around are rasterised reversed)
 //   binding 3  storage image   r32ui start depth     floatBitsToUint(tMin); not finite (0xFFFFFFFF): skip
 //   push constants             RaySetupPush (engine/volume/ray_setup_pass.h, 112 bytes)
 // Local size 64; dispatch ceil(boundary faces / 64) groups.
@@ -41,6 +42,8 @@ const float EYE_PLANE_TOLERANCE = 1e-6;
 const int MAX_CLIPPED_VERTICES = 7;  // a triangle clipped by four planes
 const float BACK_FACING_COSINE = 1e-3;
 const float NEAREST_T_MARGIN = 1e-3;
+// kBoundaryEntryTurnedAroundBit: rasterise the face turned around (a boundary shell's exit list).
+const uint BOUNDARY_ENTRY_TURNED_AROUND_BIT = 0x20000000u;
 
 void recordHit(ivec2 pixel, uint tBits, uint faceReference);
 // Whether a hit with t bits >= tLowerBits could still change the pixel (an early-z test
@@ -163,7 +166,9 @@ void rasteriseBoundaryFace(uint entryIndex) {
     // Fans need no bounding-sphere test here: each triangle's projected box culls pixels.
     for (uint i = 0u; i < faceTriangleCount(header); ++i) {
         const uvec3 v = faceTriangle(address, header, i);
-        rasteriseTriangle(vertexPosition(v.x), vertexPosition(v.y), vertexPosition(v.z), faceReference);
+        const bool turned = (entry & BOUNDARY_ENTRY_TURNED_AROUND_BIT) != 0u;
+        rasteriseTriangle(vertexPosition(v.x), vertexPosition(turned ? v.z : v.y), vertexPosition(turned ? v.y : v.z),
+                          faceReference);
     }
 }
 

@@ -40,6 +40,13 @@ TEST(BoundaryShell, EntryShellIsEnteredWhereTheSubmeshIs) {
         const BoundaryShell shell = makeBoundaryShell(brick);
         EXPECT_EQ(shell.entry.boundaryFaces.size(), brick.boundaryFaces.size());
         EXPECT_EQ(shell.bytes(), boundaryShellBytes(brick));
+        // One face array for both shells: the exit entries name the same faces, turned around.
+        EXPECT_EQ(shell.exit.tsfsl.words, shell.entry.tsfsl.words);
+        ASSERT_EQ(shell.exit.boundaryFaces.size(), shell.entry.boundaryFaces.size());
+        for (size_t f = 0; f < shell.exit.boundaryFaces.size(); ++f)
+            EXPECT_EQ(shell.exit.boundaryFaces[f], shell.entry.boundaryFaces[f] | kBoundaryEntryTurnedAroundBit);
+        EXPECT_EQ(shell.bytes(), 4 * shell.entry.tsfsl.words.size() + 8 * shell.entry.boundaryFaces.size() +
+                                     4 * shell.entry.tsfsl.vertices.size());
         EXPECT_LT(shell.bytes(), 2 * brick.deviceBytes()) << "a shell is far smaller than its brick";
         const RaySetupLayer original = referenceRaySetup(brick, camera(size), size, size, zero);
         const RaySetupLayer entry = referenceRaySetup(shell.entry, camera(size), size, size, zero);

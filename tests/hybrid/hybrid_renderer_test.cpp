@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "gpu/memory.h"
 #include "job/hybrid_bricks.h"
@@ -26,7 +27,7 @@ constexpr const char* kSceneJson = R"({
   "render": {"size": [40, 40], "max_cells_per_brick": 1500, "boundary": {"style": "silhouette"}}
 })";
 
-// The scene's mesh takes 4.1 MiB unbudgeted and 1.8 MiB with every brick resampled: this
+// The scene's mesh takes 4.1 MiB unbudgeted and 1.3 MiB with every brick resampled: this
 // budget mixes the two.
 constexpr double kMixedBudgetMib = 2.9;
 
@@ -125,13 +126,103 @@ TEST_F(HybridRendererTest, BudgetedFrameMatchesTheReference) {
     testing::expectImagesMatch("hybrid_budgeted", image, reference, 5e-4, 1e-5);
 }
 
+// Whether a ray crosses the face two kD-leaf boxes share (a split plane clipped to both).
+bool crossesSharedFace(const scene::Ray& ray, const mesh::Bounds& a, const mesh::Bounds& b) {
+    for (int k = 0; k < 3; ++k) {
+        const double plane = a.hi[k] == b.lo[k] ? a.hi[k] : b.hi[k] == a.lo[k] ? a.lo[k] : std::nan("");
+        if (std::isnan(plane) || ray.direction[k] == 0.0f) continue;
+        const double t = (plane - ray.origin[k]) / ray.direction[k];
+        if (t <= 0.0) continue;
+        bool inside = true;
+        for (int j = 0; j < 3; ++j) {
+            if (j == k) continue;
+            const double x = ray.origin[j] + t * ray.direction[j];
+            inside = inside && x >= std::max(a.lo[j], b.lo[j]) && x <= std::min(a.hi[j], b.hi[j]);
+        }
+        if (inside) return true;
+    }
+    return false;
+}
+
+bool hitsBox(const scene::Ray& ray, const mesh::Bounds& box) {
+    double t0 = 0.0, t1 = 1e30;
+    for (int k = 0; k < 3; ++k) {
+        const double inverse = 1.0 / ray.direction[k];
+        const double a = (box.lo[k] - ray.origin[k]) * inverse, b = (box.hi[k] - ray.origin[k]) * inverse;
+        t0 = std::max(t0, std::min(a, b));
+        t1 = std::min(t1, std::max(a, b));
+    }
+    return t0 < t1;
+}
+
+// Pixels of the transitions between kinds of bricks: those whose ray crosses a face shared by
+// an unstructured and a resampled brick, and every pixel within `margin` of one.
+struct TransitionMask {
+    std::vector<bool> nearTransition;  // per pixel
+    std::vector<bool> throughResampled;  // per pixel: the ray crosses a resampled brick's box
+};
+
+TransitionMask transitionMask(const mesh::bricks::BrickedMesh& bricked, const HybridBricks& bricks,
+                              const scene::PackedCamera& camera, uint32_t width, uint32_t height, int margin) {
+    std::vector<std::pair<uint32_t, uint32_t>> pairs;
+    for (uint32_t a = 0; a < bricked.bricks.size(); ++a)
+        for (uint32_t b = 0; b < bricked.bricks.size(); ++b)
+            if (bricks.kind(a) == volume::BrickKind::Unstructured && bricks.kind(b) == volume::BrickKind::Structured)
+                pairs.emplace_back(a, b);
+    std::vector<bool> crossing(size_t(width) * height, false);
+    TransitionMask mask{std::vector<bool>(crossing.size(), false), std::vector<bool>(crossing.size(), false)};
+    for (uint32_t y = 0; y < height; ++y)
+        for (uint32_t x = 0; x < width; ++x) {
+            const scene::Ray ray = scene::packedCameraRay(camera, x, y);
+            for (auto [a, b] : pairs)
+                if (crossesSharedFace(ray, bricked.bricks[a].box, bricked.bricks[b].box)) crossing[y * width + x] = true;
+            for (uint32_t b = 0; b < bricked.bricks.size(); ++b)
+                if (bricks.kind(b) == volume::BrickKind::Structured && hitsBox(ray, bricked.bricks[b].box))
+                    mask.throughResampled[y * width + x] = true;
+        }
+    for (int y = 0; y < int(height); ++y)
+        for (int x = 0; x < int(width); ++x)
+            for (int dy = -margin; dy <= margin; ++dy)
+                for (int dx = -margin; dx <= margin; ++dx) {
+                    const int u = x + dx, v = y + dy;
+                    if (u >= 0 && v >= 0 && u < int(width) && v < int(height) && crossing[size_t(v) * width + u])
+                        mask.nearTransition[size_t(y) * width + x] = true;
+                }
+    return mask;
+}
+
+// Mean and largest RGBA difference of the pixels where `select` is true.
+struct MaskedDifference {
+    double mean = 0.0, largest = 0.0;
+    size_t pixels = 0;
+};
+
+MaskedDifference maskedDifference(const io::RgbaImage& a, const io::RgbaImage& b, const std::vector<bool>& select) {
+    MaskedDifference d;
+    double sum = 0.0;
+    for (size_t p = 0; p < select.size(); ++p) {
+        if (!select[p]) continue;
+        ++d.pixels;
+        for (size_t c = 0; c < 4; ++c) {
+            const double e = std::abs(double(a.pixels[4 * p + c]) - double(b.pixels[4 * p + c]));
+            sum += e;
+            d.largest = std::max(d.largest, e);
+        }
+    }
+    d.mean = d.pixels ? sum / (4.0 * double(d.pixels)) : 0.0;
+    return d;
+}
+
 TEST_F(HybridRendererTest, BrickTransitionsDoNotShow) {
     // Resampled finely, the structured bricks converge to the original cells: the march inside
-    // the mesh and its sampling match the unstructured traversal's. A mix of original and
-    // resampled bricks then differs from the original by no more than resampling every brick
-    // does: the transitions between brick types add nothing.
+    // the mesh and its sampling (the same step, window_and_step.w of the frame, in both
+    // marchers) match the unstructured traversal's. Along the faces where an unstructured and a
+    // resampled brick meet, a mix of the two then differs from the original by no more than
+    // resampling every brick does there, and no more than elsewhere in the resampled bricks:
+    // the transitions between brick types add nothing.
     scene::Scene original = scene();
     original.render.boundary.style = scene::BoundaryStyle::None;
+    original.render.width = original.render.height = 64;
     scene::Scene fine = original, resampled = original, mixed = original;
     fine.render.all_resampled = true;
     fine.render.resample_scale = 4;
@@ -147,12 +238,33 @@ TEST_F(HybridRendererTest, BrickTransitionsDoNotShow) {
     mixedRenderer->renderFrame(d, false);
     const testing::ImageDifference toFine = testing::compareImages(a, b, 0.0);
     const testing::ImageDifference toResampled = testing::compareImages(a, c, 0.0);
-    const testing::ImageDifference toMixed = testing::compareImages(a, d, 0.0);
     ASSERT_GT(toResampled.meanError, 0.0) << "resampling must change something, or the test proves nothing";
     EXPECT_LT(toFine.meanError, toResampled.meanError) << "finer voxels come closer to the cells";
     EXPECT_LT(toFine.maxError, 0.1);
+
+    const auto& hybrid = dynamic_cast<const UnstructuredRenderer&>(*mixedRenderer);
+    const mesh::Mesh mesh = mesh::generateMesh("gen:poly?cells=6000&seed=2");
+    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(mesh, mixed.render.max_cells_per_brick);
+    ASSERT_EQ(bricked.bricks.size(), hybrid.bricks().counts().unstructured + hybrid.bricks().counts().structured);
+    const TransitionMask mask = transitionMask(bricked, hybrid.bricks(), hybrid.camera(), 64, 64, 2);
+    std::vector<bool> elsewhere(mask.nearTransition.size());
+    for (size_t p = 0; p < elsewhere.size(); ++p) elsewhere[p] = mask.throughResampled[p] && !mask.nearTransition[p];
+    const MaskedDifference mixedAtTransitions = maskedDifference(a, d, mask.nearTransition);
+    const MaskedDifference resampledAtTransitions = maskedDifference(a, c, mask.nearTransition);
+    const MaskedDifference mixedElsewhere = maskedDifference(a, d, elsewhere);
+    ASSERT_GT(mixedAtTransitions.pixels, 64u * 64u / 10) << "the transitions cover part of the image";
+    ASSERT_GT(mixedElsewhere.pixels, 64u * 64u / 20) << "so do the resampled bricks away from them";
+    ASSERT_GT(mixedElsewhere.mean, 0.0);
+    EXPECT_LE(mixedAtTransitions.largest, resampledAtTransitions.largest + 0.01);
+    EXPECT_LE(mixedAtTransitions.mean, resampledAtTransitions.mean);
+    // Rays near a transition cross resampled voxels for part of their way only; a seam would
+    // raise their difference above that of rays through resampled bricks alone.
+    constexpr double kTransitionFactor = 1.5;
+    EXPECT_LE(mixedAtTransitions.mean, kTransitionFactor * mixedElsewhere.mean)
+        << "near transitions " << mixedAtTransitions.mean << " over " << mixedAtTransitions.pixels
+        << " pixels, elsewhere " << mixedElsewhere.mean << " over " << mixedElsewhere.pixels;
+    const testing::ImageDifference toMixed = testing::compareImages(a, d, 0.0);
     EXPECT_LE(toMixed.maxError, toResampled.maxError + 0.01);
-    EXPECT_LE(toMixed.meanError, toResampled.meanError);
 }
 
 TEST_F(HybridRendererTest, ProgressiveDisplayEveryNBricks) {
