@@ -5,6 +5,7 @@
 
 #include "volume/boundary_shell.h"
 #include "volume/brick_importance.h"
+#include "volume/empty_space.h"
 
 namespace facetray::job {
 
@@ -35,6 +36,8 @@ HybridBricks::HybridBricks(gpu::Context& context, const mesh::bricks::BrickedMes
       hostShells_(bricked.bricks.size()),
       shells_(bricked.bricks.size()),
       voxels_(bricked.bricks.size()),
+      occupancy_(bricked.bricks.size()),
+      occupancyWords_(bricked.bricks.size()),
       grids_(bricked.bricks.size()),
       sampledHash_(bricked.bricks.size(), 0),
       resamplePipelines_(context) {
@@ -79,6 +82,8 @@ void HybridBricks::classify(const BrickInputs& inputs) {
         const volume::BrickPlan& p = next.bricks[b];
         if (p.kind != BrickKind::Structured || (grids_[b] && grids_[b]->resolution != p.resolution)) {
             voxels_[b] = {};
+            occupancy_[b] = {};
+            occupancyWords_[b].clear();
             grids_[b].reset();
         }
         if (!needsShell(p)) shells_[b].reset();
@@ -106,6 +111,7 @@ void HybridBricks::classify(const BrickInputs& inputs) {
         if (fresh) {
             grids_[b] = gridOf(bricked_.bricks[b], p.resolution);
             voxels_[b] = gpu::Buffer(context_, volume::bufferBytes(volume::voxelCount(p.resolution), volume::kBytesPerVoxel));
+            occupancy_[b] = gpu::Buffer(context_, volume::bufferBytes(volume::occupancyWordCount(p.resolution), sizeof(uint32_t)));
         }
         const uint64_t hash = hashValues(inputs.cellValues[b]);
         if (fresh || hash != sampledHash_[b]) {
@@ -117,6 +123,18 @@ void HybridBricks::classify(const BrickInputs& inputs) {
     }
     notePeak();
     resample(toSample, inputs);
+    updateOccupancy(inputs);
+}
+
+void HybridBricks::updateOccupancy(const BrickInputs& inputs) {
+    for (size_t b = 0; b < bricked_.bricks.size(); ++b) {
+        occupancyWords_[b].clear();
+        if (kind(uint32_t(b)) != BrickKind::Structured || !inputs.frame) continue;
+        const volume::ResampledBrickParams p = params(uint32_t(b), false);
+        occupancyWords_[b] = volume::resampledOccupancyWords(downloadVoxels(uint32_t(b)), glm::uvec3(p.resolution),
+                                                             glm::vec3(p.voxelScale), *inputs.frame, inputs.table);
+        occupancy_[b].upload<uint32_t>(occupancyWords_[b]);
+    }
 }
 
 void HybridBricks::resample(const std::vector<uint32_t>& bricks, const BrickInputs& inputs) {
@@ -150,6 +168,10 @@ const gpu::Buffer& HybridBricks::voxels(uint32_t brick) const {
     return kind(brick) == BrickKind::Structured ? voxels_[brick] : shells_[brick]->vertices;
 }
 
+const gpu::Buffer& HybridBricks::occupancy(uint32_t brick) const {
+    return occupancyWords_[brick].empty() ? voxels(brick) : occupancy_[brick];
+}
+
 std::vector<glm::vec2> HybridBricks::downloadVoxels(uint32_t brick) const {
     if (kind(brick) != BrickKind::Structured) return {};
     return voxels_[brick].download<glm::vec2>();
@@ -157,13 +179,16 @@ std::vector<glm::vec2> HybridBricks::downloadVoxels(uint32_t brick) const {
 
 volume::ResampledBrickParams HybridBricks::params(uint32_t brick, bool tint) const {
     const mesh::Bounds& box = bricked_.bricks[brick].box;
-    return volume::makeResampledBrickParams(box, grids_[brick] ? &*grids_[brick] : nullptr, tint);
+    volume::ResampledBrickParams p = volume::makeResampledBrickParams(box, grids_[brick] ? &*grids_[brick] : nullptr, tint);
+    p.resolution.w = occupancyWords_[brick].empty() ? 0u : 1u;
+    return p;
 }
 
 VkDeviceSize HybridBricks::residentBytes() const {
     VkDeviceSize total = unstructured_.residentBytes();
     for (const auto& s : shells_) total += s ? s->bytes() : 0;
     for (const gpu::Buffer& v : voxels_) total += v.size();
+    for (const gpu::Buffer& o : occupancy_) total += o.size();
     return total;
 }
 

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "gpu/context.h"
@@ -32,6 +33,10 @@ struct BrickInputs {
     const std::vector<volume::UnstructuredSampling>& sampling;
     const std::vector<volume::BrickValues>& cellValues;
     glm::vec2 scalarRange;  // the field's, for the scalar histogram
+    // The frame's optical model and transfer table, for the macro cells of resampled bricks
+    // whose samples all have alpha 0 (empty-space skipping); null: no skipping.
+    const volume::MarchFrame* frame = nullptr;
+    std::span<const glm::vec4> table = {};
 };
 
 class HybridBricks {
@@ -58,6 +63,12 @@ public:
     // The voxels of a structured brick; for an empty one a buffer the march does not read.
     const gpu::Buffer& voxels(uint32_t brick) const;
     std::vector<glm::vec2> downloadVoxels(uint32_t brick) const;
+    // The macro-cell occupancy of a structured brick's voxels (empty_space.h:
+    // resampledOccupancyWords; empty where classify had no frame, and for other bricks), and
+    // the buffer march_resampled reads it from (a buffer it does not read where it is empty).
+    std::span<const uint32_t> occupancyWords(uint32_t brick) const { return occupancyWords_[brick]; }
+    const gpu::Buffer& occupancy(uint32_t brick) const;
+    // resolution.w is 1 where the brick has occupancy words (the march skips empty space).
     volume::ResampledBrickParams params(uint32_t brick, bool tint) const;
 
     uint64_t budgetBytes() const { return settings_.budgetBytes; }
@@ -75,6 +86,7 @@ public:
 private:
     std::vector<volume::BrickDemand> demand(const BrickInputs& inputs) const;
     void resample(const std::vector<uint32_t>& bricks, const BrickInputs& inputs);
+    void updateOccupancy(const BrickInputs& inputs);
     void notePeak(VkDeviceSize extra = 0);
 
     gpu::Context& context_;
@@ -87,6 +99,8 @@ private:
     std::vector<std::unique_ptr<volume::BoundaryShell>> hostShells_;
     std::vector<std::unique_ptr<volume::ShellBuffers>> shells_;
     std::vector<gpu::Buffer> voxels_;
+    std::vector<gpu::Buffer> occupancy_;  // allocated with the voxels (the plan counts them)
+    std::vector<std::vector<uint32_t>> occupancyWords_;
     std::vector<std::optional<volume::ResampleGrid>> grids_;
     std::vector<uint64_t> sampledHash_;  // of the cell values the voxels were resampled from
     volume::ResamplePipelines resamplePipelines_;

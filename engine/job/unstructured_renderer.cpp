@@ -152,7 +152,7 @@ void UnstructuredRenderer::setField(const SceneField& field) {
     sampling_ = brickSampling(bricked_, field, requested_, frame_.camera);
     brickValues_ = brickValues(bricked_, field, sampling_);
     cellValues_ = brickCellValues(*mesh_, bricked_, field);
-    bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_});
+    bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_, &frame_, table_});
     order_.clear();
     for (uint32_t b : volume::brickOrder(bricked_.tree, frame_.camera))
         if (bricks_.drawn(b)) order_.push_back(b);
@@ -177,8 +177,8 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
             if (kind != volume::BrickKind::Unstructured) {
                 const volume::ResampledLayer out = volume::addResampledLayer(
                     graph, setupPipelines_, resampledPipeline_, frameResources_, bricks_.shell(b), bricks_.voxels(b),
-                    bricks_.params(b, tint_ && kind == volume::BrickKind::Structured), view, previousExit, interval,
-                    accumulation);
+                    bricks_.occupancy(b), bricks_.params(b, tint_ && kind == volume::BrickKind::Structured), view,
+                    previousExit, interval, accumulation);
                 accumulation = out.accumulation;
                 previousExit = out.nextStart;
                 continue;
@@ -314,7 +314,8 @@ void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned thread
             else
                 volume::renderResampledBrickReference(bricks_.hostShell(b), bricks_.downloadVoxels(b),
                                                       bricks_.params(b, tint_ && kind == volume::BrickKind::Structured),
-                                                      frame_, table_, maxLayers_, accumulation, intervals);
+                                                      frame_, table_, maxLayers_, accumulation, intervals,
+                                                      bricks_.occupancyWords(b));
         }
         if (segment < layers.size()) volume::compositeSurfaceLayer(accumulation, layers[segment]);
     }

@@ -64,4 +64,27 @@ std::vector<uint32_t> occupancyWords(const MacroCellGrid& grid, const MarchBrick
     return words;
 }
 
+uint64_t occupancyWordCount(const glm::uvec3& resolution) {
+    const glm::uvec3 dims = (resolution - 1u + kMacroCellVoxels - 1u) / kMacroCellVoxels;
+    return 8 + uint64_t(dims.x) * dims.y * dims.z;
+}
+
+std::vector<uint32_t> resampledOccupancyWords(std::span<const glm::vec2> voxels, const glm::uvec3& resolution,
+                                              const glm::vec3& voxelScale, const MarchFrame& frame,
+                                              std::span<const glm::vec4> table) {
+    std::vector<float> scalar(voxels.size()), doi(voxels.size());
+    for (size_t i = 0; i < voxels.size(); ++i) {
+        scalar[i] = voxels[i].x;
+        doi[i] = voxels[i].y;
+    }
+    MarchBrick brick{};
+    brick.voxel_scale = glm::vec4(voxelScale, 0.0f);
+    std::vector<uint32_t> words = occupancyWords(buildMacroCells(scalar, resolution), brick, frame, table);
+    const MacroCellGrid interest = buildMacroCells(doi, resolution);
+    const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
+    for (size_t m = 0; m < interest.range.size(); ++m)
+        if (!mip && !(interest.range[m].y > 0.0f)) words[8 + m] = 0u;
+    return words;
+}
+
 }  // namespace facetray::volume

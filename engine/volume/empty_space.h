@@ -1,4 +1,5 @@
-// Empty-space skipping for the structured marcher: each brick is divided into macro cells
+// Empty-space skipping for the structured marcher and resampled hybrid bricks: each brick is
+// divided into macro cells
 // of kMacroCellVoxels^3 voxel cells with the range of the voxels they touch; for one
 // transfer function a macro cell is empty when every value in that range maps to zero
 // opacity. Samples there add nothing (alpha 0 leaves colour and transparency unchanged), so
@@ -35,5 +36,15 @@ bool rangeMayBeVisible(float lo, float hi, float s_min, float inverse_window_wid
 // and one word per macro cell, 1 where it may be visible.
 std::vector<uint32_t> occupancyWords(const MacroCellGrid& grid, const MarchBrick& brick, const MarchFrame& frame,
                                      std::span<const glm::vec4> table);
+
+// How many words occupancyWords writes for a brick of this many voxels per axis (>= 2).
+uint64_t occupancyWordCount(const glm::uvec3& resolution);
+
+// The same words for the (scalar, DOI) voxels (x fastest) of a resampled hybrid brick: a
+// macro cell is also empty where its DOI is 0 throughout, since the opacity is scaled by it.
+// voxelScale: (resolution - 1) / extent.
+std::vector<uint32_t> resampledOccupancyWords(std::span<const glm::vec2> voxels, const glm::uvec3& resolution,
+                                              const glm::vec3& voxelScale, const MarchFrame& frame,
+                                              std::span<const glm::vec4> table);
 
 }  // namespace facetray::volume

@@ -4,12 +4,16 @@
 #include <numeric>
 #include <string>
 
+#include "volume/empty_space.h"
+
 namespace facetray::volume {
 
 namespace {
 
+// The shell, the voxels and their macro-cell occupancy (empty_space.h).
 uint64_t structuredBytes(const BrickDemand& d, glm::uvec3 resolution) {
-    return d.shellBytes + bufferBytes(voxelCount(resolution), kBytesPerVoxel);
+    return d.shellBytes + bufferBytes(voxelCount(resolution), kBytesPerVoxel) +
+           bufferBytes(occupancyWordCount(resolution), sizeof(uint32_t));
 }
 
 uint64_t scratchBytes(const BrickDemand& d, glm::uvec3 resolution) {

@@ -24,12 +24,13 @@ ResampledMarchPipeline::ResampledMarchPipeline(gpu::Context& context)
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
-                        gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
+                        gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
+                        gpu::BindingType::StorageBuffer},
                        sizeof(ResampledBrickParams)}) {}
 
 ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelines& setup,
                                  const ResampledMarchPipeline& pipeline, const VolumeFrameResources& frame,
-                                 const ShellBuffers& shell, const gpu::Buffer& voxels,
+                                 const ShellBuffers& shell, const gpu::Buffer& voxels, const gpu::Buffer& occupancy,
                                  const ResampledBrickParams& params, const RaySetupView& view,
                                  ResourceHandle previousExit, ResourceHandle rayInterval, ResourceHandle accumulation) {
     const RaySetupImages entry = addRaySetup(graph, setup, shell.entry(), view, previousExit);
@@ -51,14 +52,15 @@ ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelin
             out.accumulation = b.modify(accumulation);
             out.nextStart = b.write(out.nextStart);
         },
-        [&pipeline, &frame, &shell, &voxels, entry, exit, rayInterval, acc = out.accumulation, next = out.nextStart,
-         push, rect](PassContext& ctx) {
-            gpu::BoundResource resources[] = {frame.frameBuffer(),        voxels,
-                                              frame.tableBuffer(),        shell.words,      
-                                              shell.vertices,             ctx.image(entry.entryFace),
+        [&pipeline, &frame, &shell, &voxels, &occupancy, entry, exit, rayInterval, acc = out.accumulation,
+         next = out.nextStart, push, rect](PassContext& ctx) {
+            gpu::BoundResource resources[] = {frame.frameBuffer(),         voxels,
+                                              frame.tableBuffer(),         shell.words,
+                                              shell.vertices,              ctx.image(entry.entryFace),
                                               ctx.image(entry.entryDepth), ctx.image(exit.entryFace),
-                                              ctx.image(exit.entryDepth), ctx.image(acc),
-                                              ctx.image(next),            ctx.image(rayInterval)};
+                                              ctx.image(exit.entryDepth),  ctx.image(acc),
+                                              ctx.image(next),             ctx.image(rayInterval),
+                                              occupancy};
             pipeline.march().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
                                       gpu::groupCount(rect.height(), 8));
         });

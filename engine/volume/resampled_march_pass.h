@@ -47,10 +47,11 @@ struct ResampledLayer {
 // Adds one depth layer of a resampled or empty brick: ray setup on the entry shell from
 // previousExit (invalid: layer 0), ray setup on the exit shell from that entry, then the march
 // over view.rect, each ray limited to the rg32f rayInterval (surface_pass.h: addRayInterval,
-// addClearRayInterval). voxels: any buffer for an empty brick.
+// addClearRayInterval). voxels and their occupancy words (empty_space.h:
+// resampledOccupancyWords): any buffers for an empty brick.
 ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelines& setup,
                                  const ResampledMarchPipeline& pipeline, const VolumeFrameResources& frame,
-                                 const ShellBuffers& shell, const gpu::Buffer& voxels,
+                                 const ShellBuffers& shell, const gpu::Buffer& voxels, const gpu::Buffer& occupancy,
                                  const ResampledBrickParams& params, const RaySetupView& view,
                                  graph::ResourceHandle previousExit, graph::ResourceHandle rayInterval,
                                  graph::ResourceHandle accumulation);

@@ -41,6 +41,28 @@ void compositeBoundary(PixelState& s, const MarchFrame& frame, const glm::vec3& 
     s.transmittance *= 1.0f - c.a;
 }
 
+// The macro cell (empty_space.h) of the voxel cell sampleResampled reads at p.
+glm::uvec3 macroCellOf(const ResampledBrickParams& params, std::span<const uint32_t> occupancy, const glm::vec3& p) {
+    const glm::vec3 last = glm::vec3(glm::uvec3(params.resolution) - 1u);
+    const glm::vec3 g = glm::clamp((p - glm::vec3(params.boundsMin)) * glm::vec3(params.voxelScale), glm::vec3(0.0f), last);
+    return glm::uvec3(glm::min(glm::floor(g), last - 1.0f)) / occupancy[3];
+}
+
+// Where the ray leaves macro cell m (its world box from the occupancy header).
+float macroCellExit(const ResampledBrickParams& params, std::span<const uint32_t> occupancy, const scene::Ray& ray,
+                    const glm::uvec3& m) {
+    const glm::vec3 voxel(std::bit_cast<float>(occupancy[4]), std::bit_cast<float>(occupancy[5]),
+                          std::bit_cast<float>(occupancy[6]));
+    const glm::vec3 lo = glm::vec3(params.boundsMin) + glm::vec3(m * occupancy[3]) * voxel;
+    const glm::vec3 hi = glm::min(lo + float(occupancy[3]) * voxel, glm::vec3(params.boundsMax));
+    float t = 3.0e38f;  // FAR_AWAY of the shader
+    for (int k = 0; k < 3; ++k) {
+        if (ray.direction[k] > 0.0f) t = std::min(t, (hi[k] - ray.origin[k]) / ray.direction[k]);
+        if (ray.direction[k] < 0.0f) t = std::min(t, (lo[k] - ray.origin[k]) / ray.direction[k]);
+    }
+    return t;
+}
+
 }  // namespace
 
 float nextEntryStart(float tExit) {
@@ -78,7 +100,8 @@ glm::vec2 sampleResampled(std::span<const glm::vec2> voxels, const ResampledBric
 uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<const glm::vec2> voxels,
                                        const ResampledBrickParams& params, const MarchFrame& frame,
                                        std::span<const glm::vec4> table, uint32_t maxLayers,
-                                       AccumulationImage& accumulation, std::span<const glm::vec2> intervals) {
+                                       AccumulationImage& accumulation, std::span<const glm::vec2> intervals,
+                                       std::span<const uint32_t> occupancy) {
     const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
     const size_t pixels = size_t(width) * height;
     if (!intervals.empty() && intervals.size() != pixels)
@@ -133,7 +156,19 @@ uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<con
                 const float h = (b - a) / n;
                 const float exponent = h * frame.window_and_step.z / step;
                 for (float j = 0.0f; j < n; j += 1.0f) {
-                    const glm::vec2 here = sampleResampled(voxels, params, ray.origin + (a + (j + 0.5f) * h) * ray.direction);
+                    const glm::vec3 p = ray.origin + (a + (j + 0.5f) * h) * ray.direction;
+                    if (!occupancy.empty()) {
+                        const glm::uvec3 m = macroCellOf(params, occupancy, p);
+                        if (occupancy[8 + m.x + occupancy[0] * (m.y + occupancy[1] * m.z)] == 0u) {
+                            // Every sample up to the macro cell's exit has alpha 0 and changes
+                            // nothing: resume two samples before the exit (a margin for
+                            // rounding), at least one on.
+                            const float next = std::floor((macroCellExit(params, occupancy, ray, m) - a) / h - 0.5f) - 2.0f;
+                            j = std::max(j, next);  // the loop adds one
+                            continue;
+                        }
+                    }
+                    const glm::vec2 here = sampleResampled(voxels, params, p);
                     const float value = scene::windowScalar(here.x, frame.window_and_step.x, frame.window_and_step.y);
                     sampled = true;
                     if (mip) {

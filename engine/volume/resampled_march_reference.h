@@ -31,7 +31,7 @@ struct ResampledBrickParams {
     glm::vec4 boundsMin;   // xyz; w: 1 with voxels, 0 for an empty brick
     glm::vec4 boundsMax;   // xyz; w: 1 to tint samples (the resampled-brick view)
     glm::vec4 voxelScale;  // xyz: (resolution - 1) / extent
-    glm::uvec4 resolution; // xyz
+    glm::uvec4 resolution; // xyz; w: 1 where the march skips empty macro cells (set by the caller)
     glm::ivec4 pixelRect;  // set per dispatch
 };
 static_assert(sizeof(ResampledBrickParams) == 80);
@@ -46,9 +46,12 @@ glm::vec2 sampleResampled(std::span<const glm::vec2> voxels, const ResampledBric
 // Composites one brick's layers into the accumulation image, each ray limited to its
 // interval (surface_layers.h: rayIntervals; empty: the whole ray) as the unstructured
 // traversal limits it; returns the layers run. voxels: empty for an empty brick.
+// occupancy: resampledOccupancyWords (empty_space.h) of the voxels, whose empty macro cells
+// the march jumps over (their samples have alpha 0: the image is the same); empty: none.
 uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<const glm::vec2> voxels,
                                        const ResampledBrickParams& params, const MarchFrame& frame,
                                        std::span<const glm::vec4> table, uint32_t maxLayers,
-                                       AccumulationImage& accumulation, std::span<const glm::vec2> intervals = {});
+                                       AccumulationImage& accumulation, std::span<const glm::vec2> intervals = {},
+                                       std::span<const uint32_t> occupancy = {});
 
 }  // namespace facetray::volume

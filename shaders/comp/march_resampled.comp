@@ -8,8 +8,10 @@
 // ceil(length / step) samples at the midpoints of equal parts, so the optical depth of a segment
 // does not depend on the brick type and brick transitions do not show. Mesh boundary faces are
 // drawn where the ray enters and leaves the mesh inside the box. Each ray is limited to its
-// interval (near, far) before the next surface layer, as in the unstructured traversal. The
-// specification is renderResampledBrickReference in engine/volume/resampled_march_reference.cpp.
+// interval (near, far) before the next surface layer, as in the unstructured traversal.
+// Samples in macro cells whose samples all have alpha 0 (engine/volume/empty_space.h) are
+// jumped over, which leaves the image as it is. The specification is
+// renderResampledBrickReference in engine/volume/resampled_march_reference.cpp.
 //
 // Descriptor set 0 (mirrored in engine/volume/resampled_march_pass.h):
 //   binding 0   uniform buffer  MarchFrame (std140, 160 bytes)
@@ -24,6 +26,7 @@
 //   binding 9   storage image   rgba32f accumulation (read and written)
 //   binding 10  storage image   r32ui next_start  where the next layer starts (written in the rect)
 //   binding 11  storage image   rg32f ray_interval (near, far): samples only there
+//   binding 12  storage buffer  uint occupancy[]  macro-cell header and flags (read where resolution.w is 1)
 //   push constants              ResampledBrickParams (std430, 80 bytes)
 // Local size 8x8x1; dispatch over pixel_rect.
 
@@ -44,12 +47,19 @@ layout(set = 0, binding = 8, r32ui) uniform readonly uimage2D exit_depth_image;
 layout(set = 0, binding = 9, rgba32f) uniform image2D accumulation_image;
 layout(set = 0, binding = 10, r32ui) uniform writeonly uimage2D next_start_image;
 layout(set = 0, binding = 11, rg32f) uniform readonly image2D ray_interval_image;
+// Header: macro cells per axis, voxel cells per macro cell, world size of one voxel (float
+// bits); then one flag per macro cell, 0 where every sample has zero opacity.
+layout(std430, set = 0, binding = 12) readonly buffer Occupancy {
+    uvec4 macro_dims;
+    uvec4 voxel_size_bits;
+    uint occupied[];
+};
 
 layout(push_constant, std430) uniform ResampledBrickParams {
     vec4 bounds_min;   // xyz: brick box; w: 1 with voxels, 0 for an empty brick (boundary only)
     vec4 bounds_max;   // xyz: brick box; w: 1 to tint the samples (the resampled-brick view)
     vec4 voxel_scale;  // xyz: (resolution - 1) / (bounds_max - bounds_min)
-    uvec4 resolution;  // xyz: voxels per axis
+    uvec4 resolution;  // xyz: voxels per axis; w: 1 to skip the empty macro cells of binding 12
     ivec4 pixel_rect;  // x0, y0, x1, y1 inclusive
 } brick;
 
@@ -93,6 +103,26 @@ vec2 sampleVoxels(vec3 p) {
     const vec2 x01 = mix(voxels[base + slice], voxels[base + slice + 1u], f.x);
     const vec2 x11 = mix(voxels[base + slice + row], voxels[base + slice + row + 1u], f.x);
     return mix(mix(x00, x10, f.y), mix(x01, x11, f.y), f.z);
+}
+
+// The macro cell of the voxel cell sampleVoxels reads at p.
+uvec3 macroCellOf(vec3 p) {
+    const vec3 last = vec3(brick.resolution.xyz - 1u);
+    const vec3 g = clamp((p - brick.bounds_min.xyz) * brick.voxel_scale.xyz, vec3(0.0), last);
+    return uvec3(min(floor(g), last - 1.0)) / macro_dims.w;
+}
+
+// Where the ray leaves macro cell m (its world box from the header).
+float macroCellExit(Ray ray, uvec3 m) {
+    const vec3 voxel = uintBitsToFloat(voxel_size_bits.xyz);
+    const vec3 lo = brick.bounds_min.xyz + vec3(m * macro_dims.w) * voxel;
+    const vec3 hi = min(lo + float(macro_dims.w) * voxel, brick.bounds_max.xyz);
+    float t = FAR_AWAY;
+    for (int a = 0; a < 3; ++a) {
+        if (ray.direction[a] > 0.0) t = min(t, (hi[a] - ray.origin[a]) / ray.direction[a]);
+        if (ray.direction[a] < 0.0) t = min(t, (lo[a] - ray.origin[a]) / ray.direction[a]);
+    }
+    return t;
 }
 
 // The area normal of a shell face (its sign does not matter to the boundary models).
@@ -158,8 +188,17 @@ void main() {
         const float n = min(max(1.0, ceil((b - a) / step)), MAX_SUB_STEPS);
         const float h = (b - a) / n;
         const float exponent = h * frame.window_and_step.z / step;
+        const bool skipping = brick.resolution.w != 0u;
         for (float j = 0.0; j < n; j += 1.0) {
-            const vec2 here = sampleVoxels(ray.origin + (a + (j + 0.5) * h) * ray.direction);
+            const vec3 p = ray.origin + (a + (j + 0.5) * h) * ray.direction;
+            const uvec3 m = skipping ? macroCellOf(p) : uvec3(0u);
+            if (skipping && occupied[m.x + macro_dims.x * (m.y + macro_dims.y * m.z)] == 0u) {
+                // Every sample up to the macro cell's exit has alpha 0 and changes nothing:
+                // resume two samples before the exit (a margin for rounding), at least one on.
+                j = max(j, floor((macroCellExit(ray, m) - a) / h - 0.5) - 2.0);  // the loop adds one
+                continue;
+            }
+            const vec2 here = sampleVoxels(p);
             const float value = windowScalar(here.x, frame.window_and_step.x, frame.window_and_step.y);
             sampled = true;
             if (mip) {

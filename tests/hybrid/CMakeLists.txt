@@ -1,3 +1,3 @@
 facetray_add_test(hybrid_plan_test SOURCES brick_importance_test.cpp memory_manager_test.cpp LIBS facetray_volume_core)
-facetray_add_test(hybrid_resample_test SOURCES resample_splat_test.cpp boundary_shell_test.cpp LIBS facetray_volume)
+facetray_add_test(hybrid_resample_test SOURCES resample_splat_test.cpp boundary_shell_test.cpp resampled_skipping_test.cpp LIBS facetray_volume)
 facetray_add_test(hybrid_renderer_test SOURCES hybrid_renderer_test.cpp hybrid_surfaces_test.cpp LIBS facetray_job)

@@ -126,6 +126,29 @@ TEST_F(HybridRendererTest, BudgetedFrameMatchesTheReference) {
     testing::expectImagesMatch("hybrid_budgeted", image, reference, 5e-4, 1e-5);
 }
 
+TEST_F(HybridRendererTest, EmptySpaceSkippingMatchesTheReference) {
+    // No opacity in the lower half of the range: the resampled bricks have empty macro cells,
+    // which march_resampled jumps over, as the reference does.
+    scene::Scene s = scene(kMixedBudgetMib);
+    s.transfer.opacity = {{0.0f, 0.0f}, {0.5f, 0.0f}, {1.0f, 0.9f}};
+    auto r = renderer(s);
+    const HybridBricks& bricks = dynamic_cast<const UnstructuredRenderer&>(*r).bricks();
+    size_t empty = 0, occupied = 0;
+    for (uint32_t b = 0; b < bricks.counts().unstructured + bricks.counts().structured; ++b) {
+        const std::span<const uint32_t> words = bricks.occupancyWords(b);
+        ASSERT_EQ(words.empty(), bricks.kind(b) != volume::BrickKind::Structured) << "brick " << b;
+        if (words.empty()) continue;
+        empty += size_t(std::count(words.begin() + 8, words.end(), 0u));
+        occupied += size_t(std::count(words.begin() + 8, words.end(), 1u));
+    }
+    ASSERT_GT(empty, 0u);
+    ASSERT_GT(occupied, 0u);
+    io::RgbaImage image, reference;
+    r->renderFrame(image, false);
+    r->renderReference(reference, 2);
+    testing::expectImagesMatch("hybrid_empty_space", image, reference, 5e-4, 1e-5);
+}
+
 // Whether a ray crosses the face two kD-leaf boxes share (a split plane clipped to both).
 bool crossesSharedFace(const scene::Ray& ray, const mesh::Bounds& a, const mesh::Bounds& b) {
     for (int k = 0; k < 3; ++k) {

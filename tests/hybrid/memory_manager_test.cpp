@@ -15,12 +15,13 @@ BrickDemand brick(float importance, uint64_t unstructured, bool interest = true)
     d.importance = importance;
     d.unstructuredBytes = unstructured;
     d.shellBytes = 100;
-    d.resolution = glm::uvec3(8);  // 512 voxels: 4096 bytes, scratch 6144 + 32 per cell
+    d.resolution = glm::uvec3(8);  // 512 voxels: 4096 bytes, one macro cell, scratch 6144 + 32 per cell
     d.cells = 10;
     return d;
 }
 
-constexpr uint64_t kStructured = 100 + 512 * kBytesPerVoxel;
+// The shell, the voxels and the occupancy words of one macro cell (a header of 8 and its flag).
+constexpr uint64_t kStructured = 100 + 512 * kBytesPerVoxel + 9 * sizeof(uint32_t);
 constexpr uint64_t kScratch = 512 * kScratchBytesPerVoxel + 10 * kScratchBytesPerCell;
 
 TEST(MemoryManager, WithoutBudgetEveryInterestingBrickKeepsItsCells) {
