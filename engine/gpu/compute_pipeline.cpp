@@ -4,6 +4,7 @@
 
 #include "gpu/context.h"
 #include "gpu/memory.h"
+#include "gpu/texel_buffer.h"
 #include "shader_registry.h"
 
 namespace facetray::gpu {
@@ -15,6 +16,7 @@ VkDescriptorType descriptorType(BindingType type) {
         case BindingType::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
         case BindingType::UniformBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
         case BindingType::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+        case BindingType::UniformTexelBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
     }
     return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
@@ -83,6 +85,7 @@ void ComputePipeline::dispatch(VkCommandBuffer cmd, std::span<const BoundResourc
                                     " resources but the pipeline declares " + std::to_string(desc_.bindings.size()));
     std::vector<VkDescriptorBufferInfo> bufferInfos(resources.size());
     std::vector<VkDescriptorImageInfo> imageInfos(resources.size());
+    std::vector<VkBufferView> texelViews(resources.size());
     std::vector<VkWriteDescriptorSet> writes;
     for (uint32_t i = 0; i < resources.size(); ++i) {
         VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -93,6 +96,11 @@ void ComputePipeline::dispatch(VkCommandBuffer cmd, std::span<const BoundResourc
             if (!resources[i].image) throw std::invalid_argument(desc_.shader + ": binding " + std::to_string(i) + " needs an image");
             imageInfos[i] = {VK_NULL_HANDLE, resources[i].image->view(), VK_IMAGE_LAYOUT_GENERAL};
             write.pImageInfo = &imageInfos[i];
+        } else if (desc_.bindings[i] == BindingType::UniformTexelBuffer) {
+            if (!resources[i].texels)
+                throw std::invalid_argument(desc_.shader + ": binding " + std::to_string(i) + " needs a texel buffer");
+            texelViews[i] = resources[i].texels->view();
+            write.pTexelBufferView = &texelViews[i];
         } else {
             if (!resources[i].buffer) throw std::invalid_argument(desc_.shader + ": binding " + std::to_string(i) + " needs a buffer");
             bufferInfos[i] = {resources[i].buffer->handle(), 0, VK_WHOLE_SIZE};

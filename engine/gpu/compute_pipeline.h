@@ -14,8 +14,9 @@ namespace facetray::gpu {
 class Context;
 class Buffer;
 class Image;
+class TexelBuffer;
 
-enum class BindingType { StorageBuffer, UniformBuffer, StorageImage };
+enum class BindingType { StorageBuffer, UniformBuffer, StorageImage, UniformTexelBuffer };
 
 struct ComputePipelineDesc {
     std::string shader;                 // file name in shaders/comp, e.g. "march_structured.comp"
@@ -23,12 +24,14 @@ struct ComputePipelineDesc {
     uint32_t pushConstantBytes = 0;
 };
 
-// One resource bound to one binding of a dispatch: exactly one of the two is set.
+// One resource bound to one binding of a dispatch: exactly one of the three is set.
 struct BoundResource {
     const Buffer* buffer = nullptr;
     const Image* image = nullptr;
+    const TexelBuffer* texels = nullptr;
     BoundResource(const Buffer& b) : buffer(&b) {}
     BoundResource(const Image& i) : image(&i) {}
+    BoundResource(const TexelBuffer& t) : texels(&t) {}
 };
 
 class ComputePipeline {

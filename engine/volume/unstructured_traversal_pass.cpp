@@ -12,6 +12,22 @@ using graph::PassBuilder;
 using graph::PassContext;
 using graph::ResourceHandle;
 
+namespace {
+
+// `values` in a texel buffer of `format`, `components` of them to a texel.
+template <typename T>
+gpu::TexelBuffer texelArray(gpu::Context& context, VkFormat format, uint32_t components, std::span<const T> values) {
+    gpu::TexelBuffer texels(context, format, values.size() / components);
+    if (!values.empty()) texels.buffer().upload(values);
+    return texels;
+}
+
+gpu::TexelBuffer valueTexels(gpu::Context& context, const BrickValues& values) {
+    return texelArray(context, VK_FORMAT_R32G32_SFLOAT, 1, std::span<const VertexValue>(values));
+}
+
+}  // namespace
+
 UnstructuredVolume::UnstructuredVolume(gpu::Context& context, const mesh::bricks::BrickedMesh& bricked,
                                        const std::vector<BrickValues>& brickValues,
                                        const UnstructuredSampling& sampling)
@@ -34,8 +50,8 @@ UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context
             uint32_t(brick.globalCells.size()),
             brick.tsfsl.pointCount,
             uint32_t(brick.boundaryFaces.size()),
-            gpu::deviceArray(context, brick.tsfsl.words),
-            gpu::deviceArray(context, brick.tsfsl.vertices),
+            texelArray(context, VK_FORMAT_R32_UINT, 1, std::span<const uint32_t>(brick.tsfsl.words)),
+            texelArray(context, VK_FORMAT_R32G32B32_SFLOAT, 3, std::span<const float>(brick.tsfsl.vertices)),
             gpu::deviceArray(context, brick.boundaryFaces),
             {}};
 }
@@ -73,10 +89,10 @@ void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues,
             throw std::invalid_argument("brick " + std::to_string(b) + " has " + std::to_string(brickValues[b].size()) +
                                         " values, its " + (constant ? "cells" : "points") + " need " +
                                         std::to_string(expected));
-        if (brick.values.size() != std::max<size_t>(expected, 1) * sizeof(VertexValue))
-            brick.values = gpu::deviceArray(context_, brickValues[b]);
+        if (brick.values.buffer().size() != std::max<size_t>(expected, 1) * sizeof(VertexValue))
+            brick.values = valueTexels(context_, brickValues[b]);
         else if (expected > 0)
-            brick.values.upload(brickValues[b].data(), expected * sizeof(VertexValue));
+            brick.values.buffer().upload(brickValues[b].data(), expected * sizeof(VertexValue));
         brick.params.box_min.w = sampling[b].adaptiveThreshold;
         brick.params.mode_counts.x = uint32_t(sampling[b].mode);
     }
@@ -84,20 +100,20 @@ void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues,
 
 RaySetupBrick UnstructuredVolume::raySetupBrick(uint32_t brick) const {
     const DeviceBrick& b = bricks_[brick];
-    return {b.words, b.vertices, b.boundaryFaces, b.boundaryFaceCount};
+    return {b.words.buffer(), b.vertices.buffer(), b.boundaryFaces, b.boundaryFaceCount};
 }
 
 VkDeviceSize UnstructuredVolume::residentBytes() const {
     VkDeviceSize total = 0;
     for (const DeviceBrick& b : bricks_)
-        total += b.words.size() + b.vertices.size() + b.boundaryFaces.size() + b.values.size();
+        total += b.words.buffer().size() + b.vertices.buffer().size() + b.boundaryFaces.size() + b.values.buffer().size();
     return total;
 }
 
 UnstructuredPipelines::UnstructuredPipelines(gpu::Context& context)
     : traverse_(context, {"unstructured_traverse.comp",
-                          {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer,
-                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
+                          {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
+                           gpu::BindingType::UniformTexelBuffer, gpu::BindingType::UniformTexelBuffer,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},

@@ -18,6 +18,7 @@
 
 #include "gpu/compute_pipeline.h"
 #include "gpu/memory.h"
+#include "gpu/texel_buffer.h"
 #include "graph/frame_graph.h"
 #include "mesh/bricks/bricked_mesh.h"
 #include "volume/ray_setup_pass.h"
@@ -53,10 +54,12 @@ public:
     void update(const std::vector<BrickValues>& brickValues, const std::vector<UnstructuredSampling>& sampling);
 
     const UnstructuredBrickParams& params(uint32_t brick) const { return bricks_[brick].params; }
-    const gpu::Buffer& words(uint32_t brick) const { return bricks_[brick].words; }
-    const gpu::Buffer& vertices(uint32_t brick) const { return bricks_[brick].vertices; }
+    // The traversal reads words, vertices and values through texel buffers, the ray setup
+    // the same words and vertices as storage buffers.
+    const gpu::TexelBuffer& words(uint32_t brick) const { return bricks_[brick].words; }
+    const gpu::TexelBuffer& vertices(uint32_t brick) const { return bricks_[brick].vertices; }
     const gpu::Buffer& boundaryFaces(uint32_t brick) const { return bricks_[brick].boundaryFaces; }
-    const gpu::Buffer& values(uint32_t brick) const { return bricks_[brick].values; }
+    const gpu::TexelBuffer& values(uint32_t brick) const { return bricks_[brick].values; }
     // What the ray setup passes read of the brick.
     RaySetupBrick raySetupBrick(uint32_t brick) const;
     VkDeviceSize residentBytes() const;
@@ -65,7 +68,9 @@ private:
     struct DeviceBrick {
         UnstructuredBrickParams params{};
         uint32_t cellCount = 0, pointCount = 0, boundaryFaceCount = 0;
-        gpu::Buffer words, vertices, boundaryFaces, values;
+        gpu::TexelBuffer words, vertices;
+        gpu::Buffer boundaryFaces;
+        gpu::TexelBuffer values;
     };
     static DeviceBrick upload(gpu::Context& context, const mesh::bricks::Brick& brick);
     gpu::Context& context_;

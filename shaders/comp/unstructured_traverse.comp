@@ -9,9 +9,9 @@
 //
 // Descriptor set 0 (mirrored in engine/volume/unstructured_params.h):
 //   binding 0  uniform buffer  MarchFrame (std140, 160 bytes)
-//   binding 1  storage buffer  uint words[]         the brick's TSFSL array
-//   binding 2  storage buffer  float vertices[]     x, y, z per vertex
-//   binding 3  storage buffer  vec2 values[]        (scalar, DOI) per local cell (constant) or point
+//   binding 1  uniform texel buffer  r32ui    the brick's TSFSL array
+//   binding 2  uniform texel buffer  rgb32f   x, y, z per vertex
+//   binding 3  uniform texel buffer  rg32f    (scalar, DOI) per local cell (constant) or point
 //   binding 4  storage buffer  vec4 transfer_table[]
 //   binding 5  storage image   r32ui entry_face     (readonly)
 //   binding 6  storage image   r32ui entry_depth    (readonly)
@@ -30,9 +30,13 @@
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
-layout(std430, set = 0, binding = 1) readonly buffer Words { uint words[]; };
-layout(std430, set = 0, binding = 2) readonly buffer Vertices { float vertices[]; };
-layout(std430, set = 0, binding = 3) readonly buffer Values { vec2 values[]; };
+// Texel buffers rather than storage buffers: on llvmpipe a storage-buffer load at an address
+// that differs per lane is a loop over the lanes, a texel fetch one gather.
+layout(set = 0, binding = 1) uniform usamplerBuffer wordTexels;
+layout(set = 0, binding = 2) uniform samplerBuffer vertexTexels;
+layout(set = 0, binding = 3) uniform samplerBuffer valueTexels;
+#define TSFSL_WORD(i) texelFetch(wordTexels, int(i)).r
+#define TSFSL_VERTEX(v) texelFetch(vertexTexels, int(v)).xyz
 layout(set = 0, binding = 5, r32ui) uniform readonly uimage2D entry_face_image;
 layout(set = 0, binding = 6, r32ui) uniform readonly uimage2D entry_depth_image;
 layout(set = 0, binding = 7, rgba32f) uniform image2D accumulation_image;
@@ -113,17 +117,19 @@ bool intersectBox(Ray ray, out float t_enter, out float t_exit) {
     return t_enter < t_exit;
 }
 
+vec2 storedValue(uint i) { return texelFetch(valueTexels, int(i)).xy; }
+
 vec2 vertexValue(uint address, uint header, uint v) {
-    if (v < brick.mode_counts.y) return values[v];
+    if (v < brick.mode_counts.y) return storedValue(v);
     const uint ring = tsfslSize(header) - TSFSL_FAN_EXTRA_WORDS;
     vec2 sum = vec2(0.0);
-    for (uint i = 0u; i < ring; ++i) sum += values[words[address + 3u + i]];
+    for (uint i = 0u; i < ring; ++i) sum += storedValue(TSFSL_WORD(address + 3u + i));
     return sum / float(ring);
 }
 
 vec2 hitValue(ShearedRay sheared, FaceHit hit) {
     const uint address = hitAddress(hit);
-    const uint header = words[address];
+    const uint header = TSFSL_WORD(address);
     const uvec3 tri = faceTriangle(address, header, hit.triangle);
     const vec3 w = triangleWeights(sheared, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z));
     return w.x * vertexValue(address, header, tri.x) + w.y * vertexValue(address, header, tri.y) +
@@ -136,15 +142,15 @@ vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
     FaceRef face = start;
     uint faces = 0u;
     do {
-        const uint header = words[face.address];
+        const uint header = TSFSL_WORD(face.address);
         const float orientation = face.cellInFront ? 1.0 : -1.0;
         const uint triangles = faceTriangleCount(header);
         const vec2 centroidValue = triangles > 2u ? vertexValue(face.address, header, brick.mode_counts.y) : vec2(0.0);
         for (uint i = 0u; i < triangles; ++i) {
             const uvec3 tri = faceTriangle(face.address, header, i);
-            const vec2 f0 = triangles > 2u ? centroidValue : values[tri.x];
+            const vec2 f0 = triangles > 2u ? centroidValue : storedValue(tri.x);
             addMeanValueTriangle(sums, x, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z), f0,
-                                 values[tri.y], values[tri.z], orientation, vertexEpsilon);
+                                 storedValue(tri.y), storedValue(tri.z), orientation, vertexEpsilon);
         }
         face = nextFace(face, header, unusedCell);
     } while (face.address != start.address && !sums.exact && ++faces < brick.mode_counts.w);
@@ -164,7 +170,7 @@ vec2 segmentValue(Segment s, float t) {
 // The normal of the hit triangle as stored (its sign does not matter to the boundary models).
 vec3 hitNormal(FaceHit hit) {
     const uint address = hitAddress(hit);
-    const uvec3 tri = faceTriangle(address, words[address], hit.triangle);
+    const uvec3 tri = faceTriangle(address, TSFSL_WORD(address), hit.triangle);
     const vec3 p0 = vertexPosition(tri.x);
     return cross(vertexPosition(tri.y) - p0, vertexPosition(tri.z) - p0);
 }
@@ -261,7 +267,7 @@ void main() {
         uint cellIndex = 0u, faces = 0u;
         FaceRef face = cell;
         do {
-            const uint header = words[face.address];
+            const uint header = TSFSL_WORD(face.address);
             const uint size = tsfslSize(header);
             const bool fan = size > TSFSL_MAX_PLAIN_VERTICES;
             const uint triangles = fan ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
@@ -269,14 +275,14 @@ void main() {
             const uint faceWord = face.address | (face.cellInFront ? TSFSL_FLAG_BIT : 0u);
             // Triangle i is (apex, ring[i], ring[i + 1]) (faceTriangle); each vertex is sheared
             // once per face. A fan's apex is its centroid, the centre of its bounding sphere.
-            const vec3 apexPosition = vertexPosition(words[data]);
-            if (!fan || raySphereMayHit(ray, apexPosition, uintBitsToFloat(words[data + 1u]))) {
+            const vec3 apexPosition = vertexPosition(TSFSL_WORD(data));
+            if (!fan || raySphereMayHit(ray, apexPosition, uintBitsToFloat(TSFSL_WORD(data + 1u)))) {
                 const uint ring = fan ? data + 2u : data + 1u;
                 const vec3 apex = shearVertex(sheared, apexPosition);
-                vec3 b = shearVertex(sheared, vertexPosition(words[ring]));
+                vec3 b = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring)));
                 for (uint i = 0u; i < triangles; ++i) {
                     const uint next = fan && i + 1u == triangles ? 0u : i + 1u;
-                    const vec3 c = shearVertex(sheared, vertexPosition(words[ring + next]));
+                    const vec3 c = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring + next)));
                     // (apex, q1, q2) winds with its normal out of the current cell.
                     const vec3 q1 = face.cellInFront ? c : b;
                     const vec3 q2 = face.cellInFront ? b : c;
@@ -312,7 +318,7 @@ void main() {
 
         Segment s = Segment(tCur, max(exitHit.t, tCur), vec2(0.0), vec2(0.0), vec2(0.0), false);
         if (mode == SAMPLING_CONSTANT) {
-            s.s0 = values[cellIndex];
+            s.s0 = storedValue(cellIndex);
             s.s1 = s.s0;
         } else {
             s.s1 = hitValue(sheared, exitHit);
@@ -333,7 +339,7 @@ void main() {
                              inverseUnitDistance) ||
             s.t1 >= tb1)
             break;
-        if (hitCellInFront(exitHit) && (words[hitAddress(exitHit)] & TSFSL_LINK_MASK) == TSFSL_NO_LINK) {
+        if (hitCellInFront(exitHit) && (TSFSL_WORD(hitAddress(exitHit)) & TSFSL_LINK_MASK) == TSFSL_NO_LINK) {
             // Faces without a cell behind them inside the box lie on the mesh boundary.
             if (boundary && s.t1 >= tb0) compositeBoundary(color, transmittance, sampled, ray, exitHit, false);
             exitDepth = floatBitsToUint(s.t1);

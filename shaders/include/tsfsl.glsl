@@ -1,9 +1,17 @@
 // Reading a brick's packed TSFSL array (docs/tsfsl-layout.md) in GLSL: the same operations
 // as engine/mesh/tsfsl/layout.h, engine/volume/unstructured_face_geometry.cpp and the
 // nextFace step of engine/volume/unstructured_traversal.cpp. The including shader declares
-// `uint words[]` and `float vertices[]` (x, y, z per vertex, tightly packed) first.
+// `uint words[]` and `float vertices[]` (x, y, z per vertex, tightly packed) first, or
+// defines TSFSL_WORD(i) and TSFSL_VERTEX(v) to read them another way (texel buffers).
 #ifndef FACETRAY_TSFSL_GLSL
 #define FACETRAY_TSFSL_GLSL
+
+#ifndef TSFSL_WORD
+#define TSFSL_WORD(i) words[i]
+#endif
+#ifndef TSFSL_VERTEX
+#define TSFSL_VERTEX(v) vec3(vertices[3u * (v)], vertices[3u * (v) + 1u], vertices[3u * (v) + 2u])
+#endif
 
 const uint TSFSL_LINK_MASK = 0x00FFFFFFu;
 const uint TSFSL_NO_LINK = 0x00FFFFFFu;
@@ -29,8 +37,8 @@ FaceRef nextFace(FaceRef face, uint header, inout uint cellIndex) {
     if (!face.cellInFront) return FaceRef(header & TSFSL_LINK_MASK, (header & TSFSL_FLAG_BIT) != 0u);
     const uint after = face.address + 1u + tsfslSize(header);
     if ((header & TSFSL_LAST_BIT) == 0u) return FaceRef(after, true);
-    const uint terminator = words[after];
-    cellIndex = words[after + 1u];
+    const uint terminator = TSFSL_WORD(after);
+    cellIndex = TSFSL_WORD(after + 1u);
     return FaceRef(terminator & TSFSL_LINK_MASK, (terminator & TSFSL_FLAG_BIT) != 0u);
 }
 
@@ -45,12 +53,12 @@ uint faceTriangleCount(uint header) {
 uvec3 faceTriangle(uint address, uint header, uint i) {
     const uint size = tsfslSize(header);
     const uint data = address + 1u;
-    if (size <= TSFSL_MAX_PLAIN_VERTICES) return uvec3(words[data], words[data + i + 1u], words[data + i + 2u]);
+    if (size <= TSFSL_MAX_PLAIN_VERTICES) return uvec3(TSFSL_WORD(data), TSFSL_WORD(data + i + 1u), TSFSL_WORD(data + i + 2u));
     const uint ring = size - TSFSL_FAN_EXTRA_WORDS;
     const uint next = i + 1u == ring ? 0u : i + 1u;
-    return uvec3(words[data], words[data + 2u + i], words[data + 2u + next]);
+    return uvec3(TSFSL_WORD(data), TSFSL_WORD(data + 2u + i), TSFSL_WORD(data + 2u + next));
 }
 
-vec3 vertexPosition(uint v) { return vec3(vertices[3u * v], vertices[3u * v + 1u], vertices[3u * v + 2u]); }
+vec3 vertexPosition(uint v) { return TSFSL_VERTEX(v); }
 
 #endif
