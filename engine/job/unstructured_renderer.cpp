@@ -134,7 +134,8 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       deviceSurfaces_(context, surfaces_),
       accumulation_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
       color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
-      traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * maxLayers_ * sizeof(uint32_t)),
+      traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * maxLayers_ * volume::kTraversalCheckWords *
+                                              sizeof(uint32_t)),
       pool_(context) {
     if (!surfaces_.empty() && scene.render.mode == scene::CompositeMode::MaximumIntensity)
         throw std::runtime_error(scene.data.path + ": slices and context geometry need render.mode emission_absorption or "

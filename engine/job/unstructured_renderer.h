@@ -101,7 +101,7 @@ private:
     volume::DeviceSurfaces deviceSurfaces_;
     gpu::Image accumulation_;  // kept between the batches of a progressive frame
     gpu::Image color_;
-    gpu::Buffer traversalFailures_;  // one counter per brick and depth layer
+    gpu::Buffer traversalFailures_;  // per brick and depth layer volume::kTraversalCheckWords words
     graph::ResourcePool pool_;
 };
 

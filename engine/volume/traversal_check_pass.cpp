@@ -50,11 +50,15 @@ graph::ResourceHandle addTraversalCheck(graph::FrameGraph& graph, const Traversa
 }
 
 void reportTraversalFailures(std::span<const uint32_t> counters, uint32_t layers) {
-    for (size_t slot = 0; slot < counters.size(); ++slot) {
-        if (counters[slot] == 0) continue;
+    for (size_t slot = 0; slot < counters.size() / kTraversalCheckWords; ++slot) {
+        const uint32_t* words = &counters[slot * kTraversalCheckWords];
+        if (words[0] == 0) continue;
+        const uint32_t stepLimits = words[1], noExit = words[0] - words[1];
         throw TraversalError("the traversal of brick " + std::to_string(slot / layers) + ", depth layer " +
-                             std::to_string(slot % layers) + " failed for " + std::to_string(counters[slot]) +
-                             " rays (a corrupt TSFSL array, or a cell without an exit along the ray)");
+                             std::to_string(slot % layers) + " failed for " + std::to_string(words[0]) + " rays (" +
+                             std::to_string(noExit) + " found no exit face from a cell they are in, " +
+                             std::to_string(stepLimits) + " exceeded the step limit: a corrupt TSFSL array), one at pixel (" +
+                             std::to_string(words[2] & 0xFFFFu) + ", " + std::to_string(words[2] >> 16) + ")");
     }
 }
 

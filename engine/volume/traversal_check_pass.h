@@ -12,6 +12,10 @@
 
 namespace facetray::volume {
 
+// Words per brick and layer in the failures buffer: failed rays, of them step limits
+// exceeded, one failed pixel (x | y << 16), unused.
+inline constexpr uint32_t kTraversalCheckWords = 4;
+
 class TraversalCheckPipeline {
 public:
     explicit TraversalCheckPipeline(gpu::Context& context);
@@ -25,13 +29,13 @@ private:
 graph::ResourceHandle addClearTraversalFailures(graph::FrameGraph& graph, graph::ResourceHandle failures);
 
 // "check_traversal": adds the failed rays of one exit_depth image, within the rectangle its
-// traversal dispatched, to counter `slot`.
+// traversal dispatched, to the words of `slot`.
 graph::ResourceHandle addTraversalCheck(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
                                         graph::ResourceHandle exitDepth, graph::ResourceHandle failures, uint32_t slot,
                                         const PixelRect& rect);
 
-// Throws TraversalError naming the first brick and layer with failed rays; counters are
-// laid out brick-major (slot = brick * layers + layer).
+// Throws TraversalError naming the first brick and layer with failed rays, and a pixel of
+// one; slots are laid out brick-major (slot = brick * layers + layer).
 void reportTraversalFailures(std::span<const uint32_t> counters, uint32_t layers);
 
 }  // namespace facetray::volume

@@ -1,5 +1,5 @@
 // The traversal check counts failure markers per brick and layer, and the host turns a
-// non-zero count into an error naming the brick.
+// non-zero count into an error naming the brick, the kinds of failure and a failed pixel.
 #include <gtest/gtest.h>
 
 #include "support/gpu_test.h"
@@ -21,7 +21,7 @@ TEST_F(TraversalCheckTest, CountsFailureMarkersPerSlot) {
     depths[60] = kNoFurtherLayer;  // done, not a failure
     gpu::Image exitDepth(context(), w, h, VK_FORMAT_R32_UINT);
     exitDepth.upload(std::as_bytes(std::span(depths)));
-    gpu::Buffer counters(context(), 6 * sizeof(uint32_t));
+    gpu::Buffer counters(context(), 6 * kTraversalCheckWords * sizeof(uint32_t));
     {
         TraversalCheckPipeline pipeline(context());
         graph::ResourcePool pool(context());
@@ -34,16 +34,27 @@ TEST_F(TraversalCheckTest, CountsFailureMarkersPerSlot) {
         graph.execute(context(), pool);
     }
     const std::vector<uint32_t> counts = counters.download<uint32_t>();
-    EXPECT_EQ(counts, (std::vector<uint32_t>{0, 0, 0, 0, 3, 2}));
+    ASSERT_EQ(counts.size(), 6 * kTraversalCheckWords);
+    for (uint32_t slot = 0; slot < 4; ++slot) EXPECT_EQ(counts[slot * kTraversalCheckWords], 0u) << slot;
+    const uint32_t* four = &counts[4 * kTraversalCheckWords];
+    const uint32_t* five = &counts[5 * kTraversalCheckWords];
+    EXPECT_EQ(four[0], 3u);
+    EXPECT_EQ(four[1], 1u);  // pixel 5: the step limit
+    EXPECT_EQ(five[0], 2u);
+    EXPECT_EQ(five[1], 0u);
+    // One of the failed pixels, as x | y << 16: 40 and 41 are (1, 3) and (2, 3).
+    EXPECT_TRUE(five[2] == (1u | 3u << 16) || five[2] == (2u | 3u << 16)) << std::hex << five[2];
     try {
         reportTraversalFailures(counts, 3);
         FAIL() << "failures were not reported";
     } catch (const TraversalError& e) {
         const std::string message = e.what();
         EXPECT_NE(message.find("brick 1, depth layer 1"), std::string::npos) << message;
-        EXPECT_NE(message.find("3 rays"), std::string::npos) << message;
+        EXPECT_NE(message.find("3 rays (2 found no exit"), std::string::npos) << message;
+        EXPECT_NE(message.find("1 exceeded the step limit"), std::string::npos) << message;
+        EXPECT_NE(message.find("one at pixel ("), std::string::npos) << message;
     }
-    EXPECT_NO_THROW(reportTraversalFailures(std::vector<uint32_t>(6, 0), 3));
+    EXPECT_NO_THROW(reportTraversalFailures(std::vector<uint32_t>(6 * kTraversalCheckWords, 0), 3));
 }
 
 }  // namespace
