@@ -17,7 +17,7 @@ fi
 packages=(
   build-essential cmake pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev libglfw3-dev libopenexr-dev libtinygltf-dev libstb-dev
+  libglm-dev libglfw3-dev libimgui-dev libopenexr-dev libtinygltf-dev libstb-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libpng-dev zlib1g-dev libtinyxml2-dev
   python3-vtk9 python3-numpy xvfb
   libopenmpi-dev openmpi-bin

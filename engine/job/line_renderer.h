@@ -24,6 +24,7 @@ public:
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
+    void setCamera(const scene::Camera&) override {}  // a plot has no 3D camera
 
     const lines::BinningStats& binning() const { return stats_; }
     double binningMs() const { return binningMs_; }

@@ -17,6 +17,7 @@ public:
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
+    void setCamera(const scene::Camera&) override {}  // a plot has no 3D camera
 
     // (Σ count·doi_c, Σ count·doi_d, Σ count·doi_s, L) per pixel.
     const lines::FloatImage& sums() const { return sums_; }

@@ -60,6 +60,11 @@ public:
     // The same image from the plain C++ reference of every pass (the specification).
     virtual void renderReference(io::RgbaImage& image, unsigned threads) const = 0;
     virtual MemoryReport memory() const = 0;
+    // Another view of the same data at the same size (the viewer's orbit, pan and zoom): only
+    // what depends on the camera is redone (brick order, per-brick sampling, splat bins); the
+    // bricks, TSFSL and tables stay. The next frame equals a new renderer's with this camera.
+    // Attribute views have no 3D camera and ignore it.
+    virtual void setCamera(const scene::Camera& camera) = 0;
 };
 
 // Command-line overrides of a scene (DESIGN.md: --data, --field, --time, --size).

@@ -65,7 +65,9 @@ SplatRenderer::SplatRenderer(gpu::Context& context, const scene::Scene& scene, c
       frame_(volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultUnstructuredStep(mesh)),
                                     table_.size(), width_, height_)),
       style_{scene.render.splats.context_color, scene.render.splats.context_opacity},
-      bins_(volume::binSplats(splatCells(mesh), frame_.camera, width_, height_, scene.render.splats.radius_scale)),
+      cells_(splatCells(mesh)),
+      radiusScale_(scene.render.splats.radius_scale),
+      bins_(volume::binSplats(cells_, frame_.camera, width_, height_, radiusScale_)),
       values_(cellValues(mesh, field)),
       volumePipelines_(context),
       splatPipelines_(context),
@@ -79,6 +81,14 @@ SplatRenderer::SplatRenderer(gpu::Context& context, const scene::Scene& scene, c
     if (scene.render.boundary.style != scene::BoundaryStyle::None || !scene.slices.empty() || !scene.context.empty())
         throw std::runtime_error(scene.data.path + ": the splat overview draws cells only (no boundary, slices or context geometry)");
     frameResources_.update(frame_, table_);
+}
+
+void SplatRenderer::setCamera(const scene::Camera& camera) {
+    camera.validate();
+    frame_.camera = camera.packed(width_, height_);
+    frameResources_.update(frame_, table_);
+    bins_ = volume::binSplats(cells_, frame_.camera, width_, height_, radiusScale_);
+    splats_ = volume::DeviceSplats(context_, bins_, values_);
 }
 
 FrameReport SplatRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {

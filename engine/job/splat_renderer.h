@@ -16,6 +16,8 @@ public:
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
+    // Re-bins the splats for the camera and uploads the bins; the cells' values stay.
+    void setCamera(const scene::Camera& camera) override;
 
 private:
     gpu::Context& context_;
@@ -23,6 +25,8 @@ private:
     std::vector<glm::vec4> table_;
     volume::MarchFrame frame_;
     volume::SplatStyle style_;
+    volume::SplatCells cells_;
+    float radiusScale_;
     volume::SplatBins bins_;
     std::vector<glm::vec2> values_;
     volume::VolumePipelines volumePipelines_;

@@ -29,6 +29,13 @@ StructuredRenderer::StructuredRenderer(gpu::Context& context, const scene::Scene
     order_ = volume::frontToBack(volume_.bricks(), scene.camera);
 }
 
+void StructuredRenderer::setCamera(const scene::Camera& camera) {
+    camera.validate();
+    frame_.camera = camera.packed(width_, height_);
+    frameResources_.update(frame_, table_);
+    order_ = volume::frontToBack(volume_.bricks(), camera);
+}
+
 FrameReport StructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
     graph::FrameGraph graph;
     auto accumulation = graph.createImage("accumulation", {width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT});

@@ -16,6 +16,7 @@ public:
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
+    void setCamera(const scene::Camera& camera) override;
 
     const volume::MarchFrame& frame() const { return frame_; }
 

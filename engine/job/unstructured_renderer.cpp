@@ -149,10 +149,27 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
 }
 
 void UnstructuredRenderer::setField(const SceneField& field) {
+    field_ = field;
     sampling_ = brickSampling(bricked_, field, requested_, frame_.camera);
     brickValues_ = brickValues(bricked_, field, sampling_);
     cellValues_ = brickCellValues(*mesh_, bricked_, field);
     bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_});
+    orderBricks();
+}
+
+void UnstructuredRenderer::setCamera(const scene::Camera& camera) {
+    camera.validate();
+    frame_.camera = camera.packed(width_, height_);
+    frameResources_.update(frame_, table_);
+    const std::vector<volume::UnstructuredSampling> sampling = brickSampling(bricked_, field_, requested_, frame_.camera);
+    const bool changed = !std::equal(sampling.begin(), sampling.end(), sampling_.begin(), [](const auto& a, const auto& b) {
+        return a.mode == b.mode;
+    });
+    if (changed) setField(field_);
+    else orderBricks();
+}
+
+void UnstructuredRenderer::orderBricks() {
     order_.clear();
     for (uint32_t b : volume::brickOrder(bricked_.tree, frame_.camera)) {
         if (!bricks_.drawn(b)) continue;

@@ -54,6 +54,8 @@ public:
     FrameReport renderProgressive(io::RgbaImage& image, uint32_t bricksPerUpdate, const ProgressCallback& show) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
+    // Per-brick sampling is re-chosen for the camera (bricks re-classified only where it changes).
+    void setCamera(const scene::Camera& camera) override;
 
     // A new field or DOI (the same mesh): re-classifies the bricks, keeping what stays resident.
     void setField(const SceneField& field);
@@ -73,6 +75,8 @@ private:
     // Renders order_ in batches, `show` (when set) after each; fills image at the output size.
     FrameReport renderBatches(io::RgbaImage& image, bool dumpImages, size_t bricksPerBatch, const ProgressCallback* show);
     void enlarge(const io::RgbaImage& rendered, io::RgbaImage& image) const;
+    // order_: the drawn bricks in visibility order for frame_'s camera.
+    void orderBricks();
 
     gpu::Context& context_;
     std::shared_ptr<const mesh::Mesh> mesh_;
@@ -84,6 +88,7 @@ private:
     std::vector<glm::vec4> table_;
     volume::MarchFrame frame_;
     volume::UnstructuredSampling requested_;
+    SceneField field_;  // the last setField's, for a camera that changes the sampling
     std::vector<volume::UnstructuredSampling> sampling_;  // per brick
     std::vector<volume::BrickValues> brickValues_;
     std::vector<volume::BrickValues> cellValues_;  // per brick, (scalar, DOI) per local cell

@@ -67,6 +67,13 @@ void ViewLayoutRenderer::renderReference(io::RgbaImage& image, unsigned threads)
     layOut(views_.size(), image, [&](size_t i, io::RgbaImage& view) { views_[i]->renderReference(view, threads); });
 }
 
+void ViewLayoutRenderer::setCamera(const scene::Camera& camera) {
+    for (size_t i = 0; i < views_.size(); ++i) {
+        scenes_[i]->camera = camera;
+        views_[i]->setCamera(camera);
+    }
+}
+
 MemoryReport ViewLayoutRenderer::memory() const {
     MemoryReport total;
     for (const auto& view : views_) {

@@ -18,6 +18,8 @@ public:
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
+    // The volume view takes it; the attribute views ignore it.
+    void setCamera(const scene::Camera& camera) override;
 
 private:
     std::vector<std::unique_ptr<scene::Scene>> scenes_;  // one per view; the renderers may keep references

@@ -43,6 +43,8 @@ Swapchain::Swapchain(gpu::Context& context, VkExtent2D windowSize) : context_(co
 
 Swapchain::~Swapchain() {
     vkDeviceWaitIdle(context_.device());
+    destroyFramebuffers();
+    vkDestroyRenderPass(context_.device(), renderPass_, nullptr);
     vkDestroySwapchainKHR(context_.device(), swapchain_, nullptr);
     vkDestroyFence(context_.device(), acquired_, nullptr);
 }
@@ -50,6 +52,7 @@ Swapchain::~Swapchain() {
 void Swapchain::recreate(VkExtent2D windowSize) {
     gpu::check(vkDeviceWaitIdle(context_.device()), "vkDeviceWaitIdle");
     VkSwapchainKHR old = swapchain_;
+    destroyFramebuffers();
     create(windowSize, old);
     vkDestroySwapchainKHR(context_.device(), old, nullptr);
 }
@@ -60,9 +63,11 @@ void Swapchain::create(VkExtent2D windowSize, VkSwapchainKHR old) {
     VkSurfaceCapabilitiesKHR caps;
     gpu::check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical, surface, &caps),
                "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
-    const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    const VkImageUsageFlags usage =
+        VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
     if ((caps.supportedUsageFlags & usage) != usage)
-        throw std::runtime_error("the window's swapchain images cannot be copied to and from (transfer usage)");
+        throw std::runtime_error("the window's swapchain images cannot be copied to and from and drawn into "
+                                 "(transfer and colour attachment usage)");
     const VkSurfaceFormatKHR format = chooseFormat(physical, surface);
 
     if (caps.currentExtent.width != UINT32_MAX) {
@@ -89,19 +94,83 @@ void Swapchain::create(VkExtent2D windowSize, VkSwapchainKHR old) {
     info.clipped = VK_TRUE;
     info.oldSwapchain = old;
     gpu::check(vkCreateSwapchainKHR(context_.device(), &info, nullptr, &swapchain_), "vkCreateSwapchainKHR");
+    if (renderPass_ != VK_NULL_HANDLE && format.format != format_)
+        throw std::runtime_error("the window changed its swapchain format");
     format_ = format.format;
+    if (renderPass_ == VK_NULL_HANDLE) createRenderPass();
 
     uint32_t count = 0;
     gpu::check(vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, nullptr), "vkGetSwapchainImagesKHR");
     images_.resize(count);
     gpu::check(vkGetSwapchainImagesKHR(context_.device(), swapchain_, &count, images_.data()), "vkGetSwapchainImagesKHR");
 
+    for (VkImage image : images_) {
+        VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        viewInfo.image = image;
+        viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        viewInfo.format = format_;
+        viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        VkImageView view = VK_NULL_HANDLE;
+        gpu::check(vkCreateImageView(context_.device(), &viewInfo, nullptr, &view), "vkCreateImageView");
+        views_.push_back(view);
+        VkFramebufferCreateInfo fbInfo{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+        fbInfo.renderPass = renderPass_;
+        fbInfo.attachmentCount = 1;
+        fbInfo.pAttachments = &view;
+        fbInfo.width = extent_.width;
+        fbInfo.height = extent_.height;
+        fbInfo.layers = 1;
+        VkFramebuffer framebuffer = VK_NULL_HANDLE;
+        gpu::check(vkCreateFramebuffer(context_.device(), &fbInfo, nullptr, &framebuffer), "vkCreateFramebuffer");
+        framebuffers_.push_back(framebuffer);
+    }
+
     const VkDeviceSize bytes = VkDeviceSize(extent_.width) * extent_.height * 4;
     upload_ = gpu::Buffer(context_, bytes);
     readback_ = gpu::Buffer(context_, bytes);
 }
 
-void Swapchain::recordCopy(VkCommandBuffer cmd, VkImage image, bool readBack) const {
+// The picture is copied in first (transfer), the pass loads it, and the image leaves the
+// pass ready to be read back (transfer) before it is presented.
+void Swapchain::createRenderPass() {
+    VkAttachmentDescription attachment{};
+    attachment.format = format_;
+    attachment.samples = VK_SAMPLE_COUNT_1_BIT;
+    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    attachment.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    attachment.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    attachment.initialLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    attachment.finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    const VkAttachmentReference colour{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 1;
+    subpass.pColorAttachments = &colour;
+    const VkSubpassDependency dependencies[2] = {
+        {VK_SUBPASS_EXTERNAL, 0, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+         VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, 0},
+        {0, VK_SUBPASS_EXTERNAL, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+         VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT, 0}};
+    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    info.attachmentCount = 1;
+    info.pAttachments = &attachment;
+    info.subpassCount = 1;
+    info.pSubpasses = &subpass;
+    info.dependencyCount = 2;
+    info.pDependencies = dependencies;
+    gpu::check(vkCreateRenderPass(context_.device(), &info, nullptr, &renderPass_), "vkCreateRenderPass");
+}
+
+void Swapchain::destroyFramebuffers() {
+    for (VkFramebuffer framebuffer : framebuffers_) vkDestroyFramebuffer(context_.device(), framebuffer, nullptr);
+    for (VkImageView view : views_) vkDestroyImageView(context_.device(), view, nullptr);
+    framebuffers_.clear();
+    views_.clear();
+}
+
+void Swapchain::record(VkCommandBuffer cmd, uint32_t index, bool readBack, const Overlay& overlay) const {
+    const VkImage image = images_[index];
     // The previous contents are not needed: every frame overwrites the whole image.
     gpu::recordImageBarrier(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
                             VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
@@ -110,12 +179,16 @@ void Swapchain::recordCopy(VkCommandBuffer cmd, VkImage image, bool readBack) co
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {extent_.width, extent_.height, 1};
     vkCmdCopyBufferToImage(cmd, upload_.handle(), image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    VkImageLayout layout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
-    VkAccessFlags written = VK_ACCESS_TRANSFER_WRITE_BIT;
+
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderPass = renderPass_;
+    begin.framebuffer = framebuffers_[index];
+    begin.renderArea = {{0, 0}, extent_};
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    if (overlay) overlay(cmd);
+    vkCmdEndRenderPass(cmd);
+
     if (readBack) {
-        gpu::recordImageBarrier(cmd, image, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, written,
-                                VK_ACCESS_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                                VK_PIPELINE_STAGE_TRANSFER_BIT);
         vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.handle(), 1, &region);
         VkBufferMemoryBarrier toHost{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
         toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
@@ -126,14 +199,12 @@ void Swapchain::recordCopy(VkCommandBuffer cmd, VkImage image, bool readBack) co
         toHost.size = VK_WHOLE_SIZE;
         vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1,
                              &toHost, 0, nullptr);
-        layout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        written = 0;
     }
-    gpu::recordImageBarrier(cmd, image, layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, written, 0,
+    gpu::recordImageBarrier(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, 0, 0,
                             VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
 }
 
-bool Swapchain::present(const io::RgbaImage& picture, io::RgbaImage* shown) {
+bool Swapchain::present(const io::RgbaImage& picture, io::RgbaImage* shown, const Overlay& overlay) {
     if (picture.width != extent_.width || picture.height != extent_.height)
         throw std::logic_error("the picture does not have the swapchain's size");
     VkDevice device = context_.device();
@@ -156,7 +227,7 @@ bool Swapchain::present(const io::RgbaImage& picture, io::RgbaImage* shown) {
         texels[p + 3] = 255;  // composited over the background: opaque, as the PNG
     }
     upload_.upload(texels.data(), texels.size());
-    context_.submitAndWait([&](VkCommandBuffer cmd) { recordCopy(cmd, images_[index], shown != nullptr); });
+    context_.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, index, shown != nullptr, overlay); });
 
     if (shown) {
         readback_.download(texels.data(), texels.size());

@@ -4,9 +4,11 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,7 +17,11 @@
 #include "job/renderer.h"
 #include "job/volume_source.h"
 #include "viewer/camera_controls.h"
+#include "viewer/control_panel.h"
+#include "viewer/event_script.h"
 #include "viewer/swapchain.h"
+#include "viewer/ui_overlay.h"
+#include "viewer/view_brush.h"
 #include "viewer/window.h"
 
 namespace facetray::viewer {
@@ -34,32 +40,64 @@ public:
     Viewer(scene::Scene scene, const ViewerOptions& options)
         : scene_(std::move(scene)),
           options_(options),
-          window_("facetray", scene_.render.width, scene_.render.height),
+          window_("facetray", scene_.render.width * viewCount(scene_), scene_.render.height),
           context_(presentingTo(window_)),
-          swapchain_(context_, window_.framebufferSize()) {
+          swapchain_(context_, window_.framebufferSize()),
+          script_(options.script.empty() ? std::vector<ScriptEvent>{} : loadEventScript(options.script)) {
         glfwGetCursorPos(window_.handle(), &cursorX_, &cursorY_);
         glfwSetWindowUserPointer(window_.handle(), this);
         glfwSetCursorPosCallback(window_.handle(), [](GLFWwindow* w, double x, double y) { self(w).onCursor(x, y); });
         glfwSetScrollCallback(window_.handle(), [](GLFWwindow* w, double, double dy) { self(w).onScroll(dy); });
+        glfwSetMouseButtonCallback(window_.handle(), [](GLFWwindow* w, int button, int action, int) {
+            if (button == GLFW_MOUSE_BUTTON_LEFT) self(w).onLeftButton(action == GLFW_PRESS);
+        });
         glfwSetKeyCallback(window_.handle(),
                            [](GLFWwindow* w, int key, int, int action, int) { self(w).onKey(key, action); });
         glfwSetWindowRefreshCallback(window_.handle(), [](GLFWwindow* w) { self(w).presentDue_ = true; });
+        if (options_.widgets) {
+            ui_ = std::make_unique<UiOverlay>(context_, window_, swapchain_);
+            choices_ = panelChoices(scene_);
+        }
     }
 
     uint32_t run() {
         uint32_t framesShown = 0;
         while (!window_.closeRequested()) {
-            if (options_.frames == 0 && !rebuildDue_ && !presentDue_) glfwWaitEvents();
+            const bool idle = options_.frames == 0 && !scripted() && !rebuildDue_ && !cameraDue_ && !presentDue_;
+            if (idle && moving_) glfwWaitEventsTimeout(kRestSeconds);
+            else if (idle && ui_) glfwWaitEventsTimeout(0.25);  // the widgets follow the cursor: redraw them
+            else if (idle) glfwWaitEvents();
             else glfwPollEvents();
+            if (moving_ && secondsSince(lastMotion_) >= kRestSeconds) {
+                moving_ = false;  // the mouse rests: the full-quality picture
+                renderDue_ = true;
+            }
+            if (ui_ && !scripted()) presentDue_ = true;  // a script shows a picture per event
             const VkExtent2D size = window_.framebufferSize();
             if (size.width == 0 || size.height == 0) continue;  // minimised
             if (size.width != swapchain_.extent().width || size.height != swapchain_.extent().height) {
                 swapchain_.recreate(size);
                 rebuildDue_ = true;
             }
+            // One scripted event at a time, once the previous one's picture is shown.
+            if (scripted() && !rebuildDue_ && !cameraDue_ && !renderDue_ && !presentDue_) {
+                if (framesToWait_ > 0) {
+                    --framesToWait_;
+                    renderDue_ = true;
+                } else if (next_ < script_.size()) {
+                    replay(script_[next_++]);
+                } else {
+                    break;  // the script is done
+                }
+            }
             if (rebuildDue_) rebuild();
+            if (cameraDue_) {
+                cameraStale_ = interactiveCameraStale_ = true;
+                cameraDue_ = false;
+                renderDue_ = true;
+            }
             if (options_.frames > 0 || renderDue_) {
-                renderer_->renderFrame(picture_, false);
+                renderPicture();
                 renderDue_ = false;
                 presentDue_ = true;
             }
@@ -67,7 +105,14 @@ public:
             const bool last = options_.frames > 0 && framesShown + 1 == options_.frames;
             const bool capture = last || screenshotDue_;
             io::RgbaImage shown;
-            if (!swapchain_.present(picture_, capture ? &shown : nullptr)) {
+            Swapchain::Overlay overlay;
+            if (ui_) {
+                ui_->beginFrame();
+                rebuildDue_ |= panel_.draw(scene_, choices_, lastFrame_);
+                overlay = ui_->endFrame();
+                lastOverlay_ = overlay;
+            }
+            if (!swapchain_.present(picture_, capture ? &shown : nullptr, overlay)) {
                 swapchain_.recreate(window_.framebufferSize());
                 rebuildDue_ = true;
                 continue;
@@ -83,13 +128,71 @@ public:
 private:
     static Viewer& self(GLFWwindow* window) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(window)); }
 
-    // The renderers take the camera, size and time step when they are made, so a change of
-    // view makes a new one.
+    // How long the mouse must rest before the full-quality picture is rendered.
+    static constexpr double kRestSeconds = 0.3;
+
+    static double secondsSince(std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    }
+
+    // While the camera moves, a renderer of render.quality low (half resolution, one depth
+    // layer, linear sampling; thesis §2.3.3.2) where that is cheaper: a polyhedral mesh ray cast
+    // at high quality. Scripts and --frames replay at full quality, so that they are repeatable.
+    bool interactiveQualityHelps() const {
+        return options_.frames == 0 && !scripted() && scene_.views.empty() && !scene_.lines &&
+               !job::isVolumeSource(scene_.data.path) && scene_.render.method != scene::RenderMethod::Splats &&
+               scene_.render.quality == scene::Quality::High;
+    }
+
+    void noteMotion() {
+        if (!interactiveQualityHelps()) return;
+        moving_ = true;
+        lastMotion_ = std::chrono::steady_clock::now();
+    }
+
+    // The picture: low quality while moving; at rest full quality, shown progressively (every
+    // eighth of the bricks) where a person is watching.
+    void renderPicture() {
+        if (moving_) {
+            if (!interactive_) {
+                scene::Scene low = scene_;
+                low.render.quality = scene::Quality::Low;
+                interactive_ = job::makeRenderer(context_, low);
+                interactiveCameraStale_ = false;
+            }
+            if (interactiveCameraStale_) interactive_->setCamera(scene_.camera);
+            interactiveCameraStale_ = false;
+            lastFrame_ = interactive_->renderFrame(picture_, false);
+            return;
+        }
+        if (cameraStale_) renderer_->setCamera(scene_.camera);
+        cameraStale_ = false;
+        if (options_.frames > 0 || scripted()) {
+            lastFrame_ = renderer_->renderFrame(picture_, false);
+            return;
+        }
+        const job::BrickCounts bricks = renderer_->memory().bricks;
+        const uint32_t total = bricks.unstructured + bricks.structured + bricks.empty;
+        lastFrame_ = renderer_->renderProgressive(picture_, std::max(1u, total / 8),
+                                                  [this](const io::RgbaImage& partial, uint32_t done, uint32_t all) {
+                                                      if (done == all) return;  // the loop shows the whole frame
+                                                      swapchain_.present(partial, nullptr, lastOverlay_);
+                                                      glfwPollEvents();
+                                                  });
+    }
+
+    static uint32_t viewCount(const scene::Scene& scene) { return std::max<uint32_t>(1, uint32_t(scene.views.size())); }
+
+    bool scripted() const { return !script_.empty(); }
+
+    // A new size or time step makes a new renderer; a new camera only moves it (setCamera).
     void rebuild() {
-        scene_.render.width = swapchain_.extent().width;
+        scene_.render.width = std::max(1u, swapchain_.extent().width / viewCount(scene_));
         scene_.render.height = swapchain_.extent().height;
+        interactive_.reset();
         renderer_.reset();
         renderer_ = job::makeRenderer(context_, scene_);
+        cameraStale_ = interactiveCameraStale_ = false;
         rebuildDue_ = false;
         renderDue_ = true;
         updateTitle();
@@ -102,29 +205,99 @@ private:
     }
 
     void onCursor(double x, double y) {
+        if (ui_ && ui_->wantsMouse()) {  // over a widget
+            cursorX_ = x;
+            cursorY_ = y;
+            return;
+        }
+        GLFWwindow* w = window_.handle();
+        const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                           glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+        if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS) moveCursor(x, y, MouseButton::Middle, shift);
+        else if (glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) moveCursor(x, y, MouseButton::Left, shift);
+        else moveCursor(x, y, std::nullopt, shift);
+    }
+
+    // The cursor moved to (x, y) with `held` down: the camera follows a drag over the volume view.
+    void moveCursor(double x, double y, std::optional<MouseButton> held, bool shift) {
         const float dx = float(x - cursorX_), dy = float(y - cursorY_);
         cursorX_ = x;
         cursorY_ = y;
-        if (dx == 0.0f && dy == 0.0f) return;
-        GLFWwindow* w = window_.handle();
-        const bool left = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-        const bool middle = glfwGetMouseButton(w, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
-        const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
-                           glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+        if ((dx == 0.0f && dy == 0.0f) || !held || !overVolumeView(x)) return;
         const uint32_t height = swapchain_.extent().height;
-        if (middle || (left && shift)) pan(scene_.camera, dx, dy, height);
-        else if (left) orbit(scene_.camera, dx, dy, height);
+        if (*held == MouseButton::Middle || (*held == MouseButton::Left && shift)) pan(scene_.camera, dx, dy, height);
+        else if (*held == MouseButton::Left) orbit(scene_.camera, dx, dy, height);
         else return;
-        rebuildDue_ = true;
+        cameraDue_ = true;
+        noteMotion();
+    }
+
+    // Attribute views sit beside the volume view, each render.width wide.
+    bool overVolumeView(double x) const {
+        if (scene_.views.empty()) return true;
+        const size_t view = std::min(scene_.views.size() - 1, size_t(std::max(0.0, x) / scene_.render.width));
+        return !scene_.views[view];
+    }
+
+    // A left drag that starts over an attribute view brushes it when the button is let go.
+    void onLeftButton(bool pressed) {
+        if (pressed) {
+            if (ui_ && ui_->wantsMouse()) return;
+            dragStart_ = glm::vec2(cursorX_, cursorY_);
+        } else if (dragStart_) {
+            brush(*dragStart_, glm::vec2(cursorX_, cursorY_));
+            dragStart_.reset();
+        }
+    }
+
+    void brush(glm::vec2 from, glm::vec2 to) {
+        if (overVolumeView(from.x)) return;
+        const size_t view = size_t(std::max(0.0f, from.x) / float(scene_.render.width));
+        const glm::vec2 origin(float(view * scene_.render.width), 0.0f);
+        try {
+            if (std::optional<AppliedBrush> applied = applyViewBrush(scene_, view, from - origin, to - origin)) {
+                std::cout << "brush " << applied->description << "\n";
+                rebuildDue_ = true;  // the DOI changes every view
+            }
+        } catch (const std::runtime_error& e) {
+            std::cerr << "facetray view: " << e.what() << "\n";
+        }
     }
 
     void onScroll(double steps) {
+        if (!overVolumeView(cursorX_)) return;
         zoom(scene_.camera, float(std::pow(1.1, steps)));
-        rebuildDue_ = true;
+        cameraDue_ = true;
+        noteMotion();
+    }
+
+    void replay(const ScriptEvent& event) {
+        switch (event.type) {
+            case ScriptEvent::Type::MouseDrag:
+                moveCursor(event.from.x, event.from.y, std::nullopt, event.shift);
+                for (uint32_t i = 1; i <= event.steps; ++i) {
+                    const glm::vec2 p = event.from + (event.to - event.from) * (float(i) / float(event.steps));
+                    moveCursor(p.x, p.y, event.button, event.shift);
+                }
+                if (event.button == MouseButton::Left && !event.shift) brush(event.from, event.to);
+                break;
+            case ScriptEvent::Type::Scroll:
+                moveCursor(event.at.x, event.at.y, std::nullopt, false);
+                onScroll(event.scroll);
+                break;
+            case ScriptEvent::Type::Key: onKey(event.key, GLFW_PRESS); break;
+            case ScriptEvent::Type::WaitFrames: framesToWait_ = event.frames; break;
+            case ScriptEvent::Type::Screenshot:
+                screenshotPath_ = event.path;
+                screenshotDue_ = true;
+                presentDue_ = true;
+                break;
+        }
     }
 
     void onKey(int key, int action) {
         if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+        if (ui_ && ui_->wantsKeyboard()) return;
         switch (key) {
             case GLFW_KEY_LEFT_BRACKET: stepTime(-1); break;
             case GLFW_KEY_RIGHT_BRACKET: stepTime(+1); break;
@@ -139,23 +312,36 @@ private:
         }
     }
 
-    // The data's time steps are read on the first step, so a scene that is only looked at
-    // loads its mesh once.
+    // What a mesh offers to the widgets: its time steps and scalar fields (a volume or a
+    // table has neither).
+    static PanelChoices panelChoices(const scene::Scene& scene) {
+        PanelChoices choices;
+        if (job::isVolumeSource(scene.data.path) || scene.lines) return choices;
+        const mesh::Mesh mesh = job::loadMesh(scene.data.path);
+        choices.timeSteps = mesh.fields.timeSteps;
+        for (const mesh::FieldInfo& field : mesh.fields.scalarFields()) choices.fields.push_back(field.name);
+        return choices;
+    }
+
+    // Without the widgets the data's time steps are read on the first step, so a scene that
+    // is only looked at loads its mesh once.
     void stepTime(int direction) {
         if (job::isVolumeSource(scene_.data.path) || scene_.lines) return;  // no time steps
-        if (timeSteps_.empty()) timeSteps_ = job::loadMesh(scene_.data.path).fields.timeSteps;
-        if (timeSteps_.size() < 2) return;
-        auto current = std::find(timeSteps_.begin(), timeSteps_.end(), scene_.data.time);
+        if (choices_.timeSteps.empty()) choices_ = panelChoices(scene_);
+        const std::vector<std::string>& timeSteps = choices_.timeSteps;
+        if (timeSteps.size() < 2) return;
+        auto current = std::find(timeSteps.begin(), timeSteps.end(), scene_.data.time);
         // A scene without a time step shows the last one (job::loadSceneField).
-        long index = current == timeSteps_.end() ? long(timeSteps_.size()) - 1 : long(current - timeSteps_.begin());
-        const long next = std::clamp(index + direction, 0L, long(timeSteps_.size()) - 1);
+        long index = current == timeSteps.end() ? long(timeSteps.size()) - 1 : long(current - timeSteps.begin());
+        const long next = std::clamp(index + direction, 0L, long(timeSteps.size()) - 1);
         if (next == index) return;
-        scene_.data.time = timeSteps_[size_t(next)];
+        scene_.data.time = timeSteps[size_t(next)];
         rebuildDue_ = true;
     }
 
     void saveScreenshot(const io::RgbaImage& shown) {
-        std::filesystem::path path = options_.screenshot;
+        std::filesystem::path path = screenshotPath_.empty() ? options_.screenshot : screenshotPath_;
+        screenshotPath_.clear();
         if (path.empty()) path = "facetray-screenshot-" + std::to_string(++screenshots_) + ".png";
         io::writeImage(path, shown);
         screenshotDue_ = false;
@@ -169,10 +355,22 @@ private:
     gpu::Context context_;
     Swapchain swapchain_;
     std::unique_ptr<job::Renderer> renderer_;
+    std::unique_ptr<job::Renderer> interactive_;  // render.quality low, while the camera moves
+    bool moving_ = false, cameraStale_ = false, interactiveCameraStale_ = false;
+    std::chrono::steady_clock::time_point lastMotion_;
+    Swapchain::Overlay lastOverlay_;  // the widgets as last drawn, over progressive pictures
     io::RgbaImage picture_;
-    std::vector<std::string> timeSteps_;
+    job::FrameReport lastFrame_;
+    std::unique_ptr<UiOverlay> ui_;  // after the swapchain: gone before it
+    ControlPanel panel_;
+    PanelChoices choices_;
+    std::vector<ScriptEvent> script_;
+    size_t next_ = 0;             // the next scripted event
+    uint32_t framesToWait_ = 0;   // wait_frames: frames still to show
+    std::filesystem::path screenshotPath_;  // a scripted screenshot's
     double cursorX_ = 0.0, cursorY_ = 0.0;
-    bool rebuildDue_ = true, renderDue_ = false, presentDue_ = false, screenshotDue_ = false;
+    std::optional<glm::vec2> dragStart_;  // where the left button went down
+    bool rebuildDue_ = true, cameraDue_ = false, renderDue_ = false, presentDue_ = false, screenshotDue_ = false;
     uint32_t screenshots_ = 0;
 };
 

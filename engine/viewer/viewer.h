@@ -1,6 +1,7 @@
 // `facetray view`: a scene in a window. Left drag orbits, middle or shift + left drag pans,
 // the wheel zooms; [ and ] step to the previous and next time step; P or F12 saves a
-// screenshot; Q or Escape closes. The picture is re-rendered whenever the view changes.
+// screenshot; Q or Escape closes. Widgets change the time step, field, transfer function and
+// modes. A camera change moves the renderer (Renderer::setCamera); other changes make a new one.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,11 @@ struct ViewerOptions {
     std::filesystem::path screenshot;
     // When > 0: show this many frames, save the last one shown to `screenshot`, and exit.
     uint32_t frames = 0;
+    // When set: replay these events (event_script.h), then exit.
+    std::filesystem::path script;
+    // The widgets (Dear ImGui) over the picture; without them the window shows exactly what
+    // `facetray render` writes.
+    bool widgets = true;
 };
 
 // Runs until the window is closed (or the frames are shown). Returns the number of

@@ -1,0 +1,152 @@
+// `facetray view --script EVENTS.json` under xvfb-run: replayed keys and drags change the
+// window's picture as the same change written into the scene does for `facetray render`.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "scene/scene.h"
+#include "viewer/camera_controls.h"
+#include "viewer_run.h"
+
+namespace {
+
+using facetray::testing::CommandResult;
+using facetray::testing::runFacetray;
+using facetray::testing::runViewer;
+
+const std::string kSize = "96x80";
+constexpr uint32_t kHeight = 80;
+
+std::filesystem::path outputDir() { return facetray::testing::viewerOutputDir(); }
+
+std::filesystem::path writeFile(const std::string& name, const nlohmann::json& content) {
+    return facetray::testing::writeTestFile(name, content);
+}
+
+nlohmann::json readScene(const std::string& name) { return facetray::testing::smallScene(name); }
+
+// scenes/gen_poly.json on a smaller mesh.
+std::string genPolyScene() {
+    static const std::string path = writeFile("gen_poly_small.json", readScene("gen_poly.json")).string();
+    return path;
+}
+
+facetray::io::RgbaImage render(const std::string& scene, const std::string& name, const std::string& extra = "") {
+    const auto out = outputDir() / (name + ".png");
+    CommandResult result = runFacetray("render " + scene + " --size " + kSize + " " + extra + " -o " + out.string());
+    EXPECT_EQ(result.status, 0) << result.output;
+    return facetray::io::readImage(out);
+}
+
+// Runs the script in the viewer without widgets; its screenshots are read back in order.
+std::vector<facetray::io::RgbaImage> replay(const std::string& scene, const std::string& name, nlohmann::json events) {
+    std::vector<std::filesystem::path> shots;
+    for (auto& event : events)
+        if (event["type"] == "screenshot") {
+            shots.push_back(outputDir() / (name + "." + std::to_string(shots.size()) + ".png"));
+            std::filesystem::remove(shots.back());
+            event["path"] = shots.back().string();
+        }
+    CommandResult view = runViewer(scene + " --size " + kSize + " --no-widgets --script " +
+                                   writeFile(name + ".events.json", events).string());
+    EXPECT_EQ(view.status, 0) << view.output;
+    EXPECT_EQ(view.output.find("validation"), std::string::npos) << view.output;
+    std::vector<facetray::io::RgbaImage> images;
+    for (const auto& shot : shots) images.push_back(facetray::io::readImage(shot));
+    return images;
+}
+
+// Screenshots are 8-bit: one quantisation step either side.
+void expectSame(const std::string& name, const facetray::io::RgbaImage& a, const facetray::io::RgbaImage& b) {
+    facetray::testing::expectImagesMatch(name, a, b, 1.5 / 255.0, 0.05 / 255.0);
+}
+
+size_t pixelsDiffering(const facetray::io::RgbaImage& a, const facetray::io::RgbaImage& b) {
+    return facetray::testing::compareImages(a, b, 4.0 / 255.0).pixelsOver;
+}
+
+TEST(ViewerScript, BracketStepsToThePreviousTimeStep) {
+    // gen:poly has time steps 0 to 3 and shows the last one. The viewer keeps the transfer
+    // range across time steps; `render --time` takes it from its step: the scene gives one.
+    nlohmann::json fixedRange = readScene("gen_poly.json");
+    fixedRange["transfer_function"]["range"] = {300.0, 311.0};
+    const std::string scene = writeFile("gen_poly_range.json", fixedRange).string();
+    const auto shots = replay(scene, "time_step",
+                              {{{"type", "screenshot"}}, {{"type", "key"}, {"key", "["}}, {{"type", "screenshot"}}});
+    ASSERT_EQ(shots.size(), 2u);
+    expectSame("script_time_3", shots[0], render(scene, "time_3", "--time 3"));
+    expectSame("script_time_2", shots[1], render(scene, "time_2", "--time 2"));
+    EXPECT_GT(pixelsDiffering(shots[0], shots[1]), 50u) << "the time steps must differ, or this proves nothing";
+}
+
+TEST(ViewerScript, DragOrbitsAsTheCameraControlsDo) {
+    const nlohmann::json drag = {{"type", "mouse_drag"}, {"from", {30, 40}}, {"to", {55, 34}}};
+    const auto shots = replay(genPolyScene(), "orbit", {drag, {{"type", "wait_frames"}, {"n", 2}}, {{"type", "screenshot"}}});
+    ASSERT_EQ(shots.size(), 1u);
+
+    // The same orbit applied to the scene's camera, written into a scene file.
+    facetray::scene::Scene scene = facetray::scene::loadScene(genPolyScene());
+    facetray::viewer::orbit(scene.camera, 25.0f, -6.0f, kHeight);
+    nlohmann::json moved = readScene("gen_poly.json");
+    moved["camera"]["position"] = {scene.camera.position.x, scene.camera.position.y, scene.camera.position.z};
+    moved["camera"]["up"] = {scene.camera.view_up.x, scene.camera.view_up.y, scene.camera.view_up.z};
+    const facetray::io::RgbaImage expected = render(writeFile("orbited.json", moved).string(), "orbited");
+    expectSame("script_orbit", shots[0], expected);
+    EXPECT_GT(pixelsDiffering(shots[0], render(genPolyScene(), "not_orbited")), 50u);
+}
+
+// A scripted drag along a parallel-coordinates axis brushes it; the viewer logs the brush it
+// applied, and the same brush written into the scene file renders the same picture (both views).
+TEST(ViewerScript, BrushInParallelCoordinatesAsInTheSceneFile) {
+    const std::string scene = writeFile("gen_poly_views_small.json", readScene("gen_poly_views.json")).string();
+    // The second view starts at x = 96; its first axis lies at its margin (16), the plot from
+    // y = 16 (top) to 64: the drag covers the middle half of the axis.
+    const nlohmann::json drag = {{"type", "mouse_drag"}, {"from", {96 + 17, 52}}, {"to", {96 + 17, 28}}};
+    nlohmann::json events = {{{"type", "screenshot"}}, drag, {{"type", "screenshot"}}};
+    std::vector<std::filesystem::path> shots;
+    for (auto& event : events)
+        if (event["type"] == "screenshot") {
+            shots.push_back(outputDir() / ("brush." + std::to_string(shots.size()) + ".png"));
+            event["path"] = shots.back().string();
+        }
+    CommandResult view = runViewer(scene + " --size " + kSize + " --no-widgets --script " +
+                                   writeFile("brush.events.json", events).string());
+    ASSERT_EQ(view.status, 0) << view.output;
+    EXPECT_EQ(view.output.find("validation"), std::string::npos) << view.output;
+
+    // "brush views[1]: pressure in [lo, hi] (feature 0)"
+    const std::string logged = "brush views[1]: pressure in [";
+    const size_t at = view.output.find(logged);
+    ASSERT_NE(at, std::string::npos) << view.output;
+    float lo = 0.0f, hi = 0.0f;
+    ASSERT_EQ(std::sscanf(view.output.c_str() + at + logged.size(), "%f, %f", &lo, &hi), 2) << view.output;
+    // The axis range is [99995, 100055] in the scene: the middle half is [100010, 100040].
+    EXPECT_NEAR(lo, 100010.0f, 0.05f);
+    EXPECT_NEAR(hi, 100040.0f, 0.05f);
+
+    nlohmann::json brushed = readScene("gen_poly_views.json");
+    brushed["views"][1]["lines"]["brushes"] = {{{"axis", "pressure"}, {"inner", {lo, hi}}}};
+    const facetray::io::RgbaImage expected = render(writeFile("brushed.json", brushed).string(), "brushed");
+    const facetray::io::RgbaImage before = facetray::io::readImage(shots[0]);
+    const facetray::io::RgbaImage after = facetray::io::readImage(shots[1]);
+    expectSame("script_brush", after, expected);
+    EXPECT_GT(pixelsDiffering(before, after), 200u) << "the brush must change the picture";
+    // The volume view (left) changes too: the DOI is linked.
+    facetray::io::RgbaImage beforeVolume = before, afterVolume = after;
+    for (auto* image : {&beforeVolume, &afterVolume})
+        for (uint32_t y = 0; y < image->height; ++y)
+            for (uint32_t x = 96; x < image->width; ++x)
+                for (int c = 0; c < 4; ++c) image->pixels[(size_t(y) * image->width + x) * 4 + c] = 0.0f;
+    EXPECT_GT(pixelsDiffering(beforeVolume, afterVolume), 100u) << "the volume view must show the brush";
+}
+
+TEST(ViewerScript, ABadEventNamesItsIndex) {
+    const auto events = writeFile("bad.events.json", {{{"type", "key"}, {"key", "]"}}, {{"type", "jump"}}});
+    CommandResult view = runViewer(genPolyScene() + " --script " + events.string());
+    EXPECT_EQ(view.status, 1) << view.output;
+    EXPECT_NE(view.output.find("event 1: unknown event type 'jump'"), std::string::npos) << view.output;
+}
+
+}  // namespace
