@@ -5,6 +5,8 @@
 #include <cstring>
 #include <iostream>
 
+#include "gpu/queue_lock.h"
+
 namespace facetray::gpu {
 
 const char* resultName(VkResult result) {
@@ -261,8 +263,14 @@ void Context::createDevice() {
     check(vkCreateFence(device_, &fenceInfo, nullptr, &fence_), "vkCreateFence");
 }
 
+std::mutex& queueMutex() {
+    static std::mutex mutex;
+    return mutex;
+}
+
 void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {
     if (lost_) throw DeviceLost("the GPU was lost by an earlier submission; nothing more can run on it", VK_ERROR_DEVICE_LOST);
+    const std::lock_guard<std::mutex> lock(queueMutex());  // the pool, the fence and the queue
     VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     alloc.commandPool = commandPool_;
     alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;

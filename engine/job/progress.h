@@ -1,11 +1,16 @@
 // Progress of long steps (reading a mesh, building bricks), one line each on stderr, so a
-// user waiting on a million-cell case sees what is happening. Silenced by FACETRAY_QUIET=1.
+// user waiting on a million-cell case sees what is happening. Silenced by FACETRAY_QUIET=1
+// (currentProgressStep still follows them).
 #pragma once
 
 #include <chrono>
 #include <string>
 
 namespace facetray::job {
+
+// The innermost step running now, on any thread ("" when none): what a window shows while
+// it waits for a renderer.
+std::string currentProgressStep();
 
 class ProgressStep {
 public:

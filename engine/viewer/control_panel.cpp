@@ -3,6 +3,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
 
 namespace facetray::viewer {
@@ -35,6 +37,19 @@ void drawTimings(const job::FrameReport& frame) {
 }
 
 }  // namespace
+
+void drawProgress(const std::string& step, double seconds) {
+    const ImVec2 size = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(size.x * 0.5f, size.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(std::min(size.x - 20.0f, 420.0f), 0.0f), ImGuiCond_Always);
+    ImGui::Begin("loading", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs);
+    ImGui::TextWrapped("%s", step.empty() ? "preparing" : step.c_str());
+    // The steps do not know their length: the bar runs round once a second.
+    char elapsed[32];
+    std::snprintf(elapsed, sizeof elapsed, "%.1f s", seconds);
+    ImGui::ProgressBar(float(seconds - std::floor(seconds)), ImVec2(-1.0f, 0.0f), elapsed);
+    ImGui::End();
+}
 
 bool ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, const job::FrameReport& lastFrame) {
     bool changed = false;

@@ -17,6 +17,9 @@ struct PanelChoices {
     std::vector<std::string> fields;
 };
 
+// A window with the step a renderer is being built in and the time it has taken so far.
+void drawProgress(const std::string& step, double seconds);
+
 class ControlPanel {
 public:
     // Draws the widgets between UiOverlay::beginFrame and endFrame. Returns true when the

@@ -6,6 +6,7 @@
 
 #include "gpu/context.h"
 #include "gpu/image_barrier.h"
+#include "gpu/queue_lock.h"
 
 namespace facetray::viewer {
 
@@ -50,7 +51,10 @@ Swapchain::~Swapchain() {
 }
 
 void Swapchain::recreate(VkExtent2D windowSize) {
-    gpu::check(vkDeviceWaitIdle(context_.device()), "vkDeviceWaitIdle");
+    {
+        const std::lock_guard<std::mutex> lock(gpu::queueMutex());  // a renderer may be uploading
+        gpu::check(vkDeviceWaitIdle(context_.device()), "vkDeviceWaitIdle");
+    }
     VkSwapchainKHR old = swapchain_;
     destroyFramebuffers();
     create(windowSize, old);
@@ -244,7 +248,10 @@ bool Swapchain::present(const io::RgbaImage& picture, io::RgbaImage* shown, cons
     info.swapchainCount = 1;
     info.pSwapchains = &swapchain_;
     info.pImageIndices = &index;
-    const VkResult presented = vkQueuePresentKHR(context_.queue(), &info);
+    const VkResult presented = [&] {
+        const std::lock_guard<std::mutex> lock(gpu::queueMutex());
+        return vkQueuePresentKHR(context_.queue(), &info);
+    }();
     if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) return false;
     gpu::check(presented, "vkQueuePresentKHR");
     return acquired != VK_SUBOPTIMAL_KHR;

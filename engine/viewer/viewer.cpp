@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -14,6 +15,7 @@
 
 #include "gpu/context.h"
 #include "job/mesh_source.h"
+#include "job/progress.h"
 #include "job/renderer.h"
 #include "job/volume_source.h"
 #include "viewer/camera_controls.h"
@@ -64,7 +66,8 @@ public:
         uint32_t framesShown = 0;
         while (!window_.closeRequested()) {
             const bool idle = options_.frames == 0 && !scripted() && !rebuildDue_ && !cameraDue_ && !presentDue_;
-            if (idle && moving_) glfwWaitEventsTimeout(kRestSeconds);
+            if (loading()) glfwWaitEventsTimeout(0.1);
+            else if (idle && moving_) glfwWaitEventsTimeout(kRestSeconds);
             else if (idle && ui_) glfwWaitEventsTimeout(0.25);  // the widgets follow the cursor: redraw them
             else if (idle) glfwWaitEvents();
             else glfwPollEvents();
@@ -79,6 +82,14 @@ public:
                 swapchain_.recreate(size);
                 rebuildDue_ = true;
             }
+            if (loading() && !finishRebuild()) {
+                showProgress();
+                continue;
+            }
+            if (rebuildDue_) {
+                startRebuild();
+                continue;
+            }
             // One scripted event at a time, once the previous one's picture is shown.
             if (scripted() && !rebuildDue_ && !cameraDue_ && !renderDue_ && !presentDue_) {
                 if (framesToWait_ > 0) {
@@ -90,7 +101,7 @@ public:
                     break;  // the script is done
                 }
             }
-            if (rebuildDue_) rebuild();
+            if (rebuildDue_) continue;  // the script asked for a new renderer
             if (cameraDue_) {
                 cameraStale_ = interactiveCameraStale_ = true;
                 cameraDue_ = false;
@@ -186,16 +197,55 @@ private:
     bool scripted() const { return !script_.empty(); }
 
     // A new size or time step makes a new renderer; a new camera only moves it (setCamera).
-    void rebuild() {
+    // The renderer is built on a worker thread (loading, bricks, TSFSL), so that the window
+    // keeps drawing; the input waits until it is done.
+    void startRebuild() {
         scene_.render.width = std::max(1u, swapchain_.extent().width / viewCount(scene_));
         scene_.render.height = swapchain_.extent().height;
         interactive_.reset();
         renderer_.reset();
-        renderer_ = job::makeRenderer(context_, scene_);
-        cameraStale_ = interactiveCameraStale_ = false;
         rebuildDue_ = false;
+        loadStart_ = std::chrono::steady_clock::now();
+        loading_ = std::async(std::launch::async, [this, scene = scene_]() mutable {
+            std::unique_ptr<job::Renderer> renderer = job::makeRenderer(context_, scene);
+            return Loaded{std::move(renderer), std::move(scene)};
+        });
+    }
+
+    bool loading() const { return loading_.valid(); }
+
+    // The renderer once it is built, with the scene as it filled it in (camera framing,
+    // transfer range); rethrows what the worker threw.
+    bool finishRebuild() {
+        if (loading_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+        Loaded loaded = loading_.get();
+        renderer_ = std::move(loaded.renderer);
+        scene_ = std::move(loaded.scene);
+        cameraStale_ = interactiveCameraStale_ = false;
         renderDue_ = true;
         updateTitle();
+        return true;
+    }
+
+    // While the worker builds: the last picture (or the background) with the step it is on.
+    void showProgress() {
+        if (options_.frames > 0 || scripted()) return;  // nobody watches: no frames to count
+        const std::string step = job::currentProgressStep();
+        const double seconds = secondsSince(loadStart_);
+        const VkExtent2D extent = swapchain_.extent();
+        if (picture_.width != extent.width || picture_.height != extent.height) {
+            picture_ = io::RgbaImage{extent.width, extent.height, std::vector<float>(size_t(extent.width) * extent.height * 4)};
+            for (size_t p = 0; p < picture_.pixels.size(); p += 4)
+                for (int c = 0; c < 3; ++c) picture_.pixels[p + c] = scene_.render.background[c];
+        }
+        Swapchain::Overlay overlay;
+        if (ui_) {
+            ui_->beginFrame();
+            drawProgress(step, seconds);
+            overlay = ui_->endFrame();
+        }
+        glfwSetWindowTitle(window_.handle(), ("facetray: " + (step.empty() ? std::string("loading") : step)).c_str());
+        swapchain_.present(picture_, nullptr, overlay);
     }
 
     void updateTitle() {
@@ -205,7 +255,7 @@ private:
     }
 
     void onCursor(double x, double y) {
-        if (ui_ && ui_->wantsMouse()) {  // over a widget
+        if ((ui_ && ui_->wantsMouse()) || loading()) {  // over a widget, or waiting for the renderer
             cursorX_ = x;
             cursorY_ = y;
             return;
@@ -242,7 +292,7 @@ private:
     // A left drag that starts over an attribute view brushes it when the button is let go.
     void onLeftButton(bool pressed) {
         if (pressed) {
-            if (ui_ && ui_->wantsMouse()) return;
+            if ((ui_ && ui_->wantsMouse()) || loading()) return;
             dragStart_ = glm::vec2(cursorX_, cursorY_);
         } else if (dragStart_) {
             brush(*dragStart_, glm::vec2(cursorX_, cursorY_));
@@ -265,7 +315,7 @@ private:
     }
 
     void onScroll(double steps) {
-        if (!overVolumeView(cursorX_)) return;
+        if (!overVolumeView(cursorX_) || loading()) return;
         zoom(scene_.camera, float(std::pow(1.1, steps)));
         cameraDue_ = true;
         noteMotion();
@@ -298,6 +348,7 @@ private:
     void onKey(int key, int action) {
         if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
         if (ui_ && ui_->wantsKeyboard()) return;
+        if (loading() && key != GLFW_KEY_Q && key != GLFW_KEY_ESCAPE) return;
         switch (key) {
             case GLFW_KEY_LEFT_BRACKET: stepTime(-1); break;
             case GLFW_KEY_RIGHT_BRACKET: stepTime(+1); break;
@@ -372,6 +423,13 @@ private:
     std::optional<glm::vec2> dragStart_;  // where the left button went down
     bool rebuildDue_ = true, cameraDue_ = false, renderDue_ = false, presentDue_ = false, screenshotDue_ = false;
     uint32_t screenshots_ = 0;
+    // Last: the worker ends (the future's destructor waits) before anything it uses goes.
+    struct Loaded {
+        std::unique_ptr<job::Renderer> renderer;
+        scene::Scene scene;
+    };
+    std::future<Loaded> loading_;
+    std::chrono::steady_clock::time_point loadStart_;
 };
 
 }  // namespace
