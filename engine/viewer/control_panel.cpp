@@ -22,9 +22,10 @@ bool comboOf(const char* label, Enum& value, const std::vector<const char*>& nam
 
 // Passes of one name (one per brick and layer) summed: the time each kind of work took.
 void drawTimings(const job::FrameReport& frame) {
-    ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 250.0f, 10.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(240.0f, 0.0f), ImGuiCond_FirstUseEver);
-    ImGui::Begin("GPU passes");
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(display.x - 10.0f, display.y - 10.0f), ImGuiCond_FirstUseEver, ImVec2(1.0f, 1.0f));
+    ImGui::SetNextWindowBgAlpha(0.6f);
+    ImGui::Begin("GPU passes", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     ImGui::Text("frame %.1f ms (host clock)", frame.frameMs);
     std::map<std::string, std::pair<double, int>> byName;
     for (const graph::PassTiming& pass : frame.passes) {
@@ -32,7 +33,7 @@ void drawTimings(const job::FrameReport& frame) {
         ms += pass.gpuMs;
         ++count;
     }
-    for (const auto& [name, total] : byName) ImGui::Text("%-22s %7.2f ms x%d", name.c_str(), total.first, total.second);
+    for (const auto& [name, total] : byName) ImGui::Text("%-22s %7.2f ms  x%d", name.c_str(), total.first, total.second);
     ImGui::End();
 }
 
@@ -54,8 +55,10 @@ void drawProgress(const std::string& step, double seconds) {
 bool ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, const job::FrameReport& lastFrame) {
     bool changed = false;
     ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(300.0f, 0.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(260.0f, 0.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.6f);
     ImGui::Begin("facetray");
+    ImGui::PushItemWidth(-90.0f);  // room for the labels
     if (choices.timeSteps.size() > 1) {
         // A scene without a time step shows the last one (job::loadSceneField).
         auto current = std::find(choices.timeSteps.begin(), choices.timeSteps.end(), scene.data.time);
@@ -81,6 +84,7 @@ bool ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, const 
     }
     changed |= drawTransferFunction(scene);
     changed |= drawModes(scene);
+    ImGui::PopItemWidth();
     ImGui::End();
     drawTimings(lastFrame);
     return changed;
@@ -102,13 +106,14 @@ bool ControlPanel::drawTransferFunction(scene::Scene& scene) {
         transfer.s_max = range[1];
         changed = true;
     }
-    ImGui::SliderFloat("opacity scale", &opacityScale_, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("alpha scale", &opacityScale_, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
     const bool scaled = ImGui::IsItemDeactivatedAfterEdit();
     // The control points' opacities (before the scale), at their positions in the window.
     for (size_t i = 0; i < unscaledOpacity_.size(); ++i) {
         ImGui::PushID(int(i));
-        const std::string label = "opacity at " + std::to_string(unscaledOpacity_[i].x).substr(0, 4);
-        ImGui::SliderFloat(label.c_str(), &unscaledOpacity_[i].alpha, 0.0f, 1.0f, "%.3f");
+        char label[32];
+        std::snprintf(label, sizeof label, "alpha @%.2f", unscaledOpacity_[i].x);
+        ImGui::SliderFloat(label, &unscaledOpacity_[i].alpha, 0.0f, 1.0f, "%.3f");
         changed |= ImGui::IsItemDeactivatedAfterEdit();
         ImGui::PopID();
     }
