@@ -14,9 +14,11 @@ class CameraChangeTest : public testing::GpuTest {
 protected:
     scene::Scene load(const std::string& name, uint32_t width, uint32_t height) {
         scene::Scene s = scene::loadScene(std::filesystem::path(FACETRAY_SOURCE_DIR) / "scenes" / name);
-        applyOverrides(s, {.width = width, .height = height});
+        applyOverrides(s, {.data = data_, .width = width, .height = height});
         return s;
     }
+
+    std::optional<std::string> data_;  // another data set for the scene (camera re-framed)
 
     // `moved` is the scene's camera changed by `move`; both are rendered after the renderer
     // of the original camera has drawn one frame.
@@ -54,7 +56,10 @@ void orbitQuarter(scene::Camera& camera) {
 
 TEST_F(CameraChangeTest, StructuredVolume) { expectMovedEqualsFresh("marschner_lobb.json", 48, 40, orbitQuarter); }
 
-TEST_F(CameraChangeTest, PolyhedralMesh) { expectMovedEqualsFresh("gen_poly.json", 48, 40, orbitQuarter); }
+TEST_F(CameraChangeTest, PolyhedralMesh) {
+    data_ = "gen:poly?cells=3000";  // small, for a quick test
+    expectMovedEqualsFresh("gen_poly.json", 48, 40, orbitQuarter);
+}
 
 TEST_F(CameraChangeTest, HybridBricksUnderABudget) { expectMovedEqualsFresh("hotroom_budget.json", 48, 40, orbitQuarter); }
 
