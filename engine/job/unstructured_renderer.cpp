@@ -7,6 +7,7 @@
 
 #include "gpu/context.h"
 #include "job/frame_runner.h"
+#include "mesh/point_interpolation.h"
 #include "volume/optical_model.h"
 #include "volume/unstructured_reference.h"
 
@@ -48,26 +49,6 @@ std::vector<volume::BrickValues> brickValues(const mesh::bricks::BrickedMesh& br
     return values;
 }
 
-// Per mesh cell: the mean of its faces' vertex values (a vertex shared by several faces of
-// the cell counts once per face): cell values for splatting a point field.
-std::vector<float> cellMeans(const mesh::Mesh& mesh, std::span<const float> pointValues) {
-    std::vector<double> sums(mesh.cellCount, 0.0);
-    std::vector<uint32_t> counts(mesh.cellCount, 0);
-    for (uint32_t f = 0; f < mesh.faceCount(); ++f) {
-        double sum = 0.0;
-        for (const uint32_t* v = mesh.faceBegin(f); v != mesh.faceBegin(f) + mesh.faceSize(f); ++v) sum += pointValues[*v];
-        for (int32_t c : {mesh.owner[f], mesh.neighbour[f]})
-            if (c >= 0) {
-                sums[c] += sum;
-                counts[c] += mesh.faceSize(f);
-            }
-    }
-    std::vector<float> means(mesh.cellCount, 0.0f);
-    for (uint32_t c = 0; c < mesh.cellCount; ++c)
-        if (counts[c] > 0) means[c] = float(sums[c] / counts[c]);
-    return means;
-}
-
 // Per brick, (scalar, DOI) per local cell: the cell field and DOI where they exist, cell
 // means of the point values otherwise.
 std::vector<volume::BrickValues> brickCellValues(const mesh::Mesh& mesh, const mesh::bricks::BrickedMesh& bricked,
@@ -78,17 +59,19 @@ std::vector<volume::BrickValues> brickCellValues(const mesh::Mesh& mesh, const m
         scalar = field.cell->values;
         doi = field.cellDoi;
     } else {
-        scalar = cellMeans(mesh, field.point->values);
-        if (!field.pointDoi.empty()) doi = cellMeans(mesh, field.pointDoi);
+        scalar = mesh::pointToCellMean(mesh, field.point->values);
+        if (!field.pointDoi.empty()) doi = mesh::pointToCellMean(mesh, field.pointDoi);
     }
     return volume::gatherBrickValues(bricked, scalar, mesh::FieldLocation::Cell, doi);
 }
 
 }  // namespace
 
-float defaultUnstructuredStep(const mesh::Mesh& mesh) {
-    const glm::dvec3 extent = mesh::meshBounds(mesh).extent();
-    const double cellVolume = extent.x * extent.y * extent.z / std::max<uint32_t>(mesh.cellCount, 1);
+float defaultUnstructuredStep(const mesh::Mesh& mesh) { return defaultUnstructuredStep(mesh::meshBounds(mesh), mesh.cellCount); }
+
+float defaultUnstructuredStep(const mesh::Bounds& bounds, uint64_t cellCount) {
+    const glm::dvec3 extent = bounds.extent();
+    const double cellVolume = extent.x * extent.y * extent.z / double(std::max<uint64_t>(cellCount, 1));
     return float(0.5 * std::cbrt(cellVolume));
 }
 
@@ -153,7 +136,7 @@ void UnstructuredRenderer::setField(const SceneField& field) {
     sampling_ = brickSampling(bricked_, field, requested_, frame_.camera);
     brickValues_ = brickValues(bricked_, field, sampling_);
     cellValues_ = brickCellValues(*mesh_, bricked_, field);
-    bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_});
+    bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_, &frame_, table_});
     orderBricks();
 }
 
@@ -171,14 +154,8 @@ void UnstructuredRenderer::setCamera(const scene::Camera& camera) {
 
 void UnstructuredRenderer::orderBricks() {
     order_.clear();
-    for (uint32_t b : volume::brickOrder(bricked_.tree, frame_.camera)) {
-        if (!bricks_.drawn(b)) continue;
-        // The resampled marcher does not take a ray interval yet.
-        if (!surfaces_.empty() && bricks_.kind(b) != volume::BrickKind::Unstructured)
-            throw std::runtime_error("slices and context geometry render with every brick unstructured; "
-                                     "raise render.gpu_budget_mib or leave out all_resampled");
-        order_.push_back(b);
-    }
+    for (uint32_t b : volume::brickOrder(bricked_.tree, frame_.camera))
+        if (bricks_.drawn(b)) order_.push_back(b);
 }
 
 uint32_t UnstructuredRenderer::surfaceLayerCount() const {
@@ -200,7 +177,8 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
             if (kind != volume::BrickKind::Unstructured) {
                 const volume::ResampledLayer out = volume::addResampledLayer(
                     graph, setupPipelines_, resampledPipeline_, frameResources_, bricks_.shell(b), bricks_.voxels(b),
-                    bricks_.params(b, tint_ && kind == volume::BrickKind::Structured), view, previousExit, accumulation);
+                    bricks_.occupancy(b), bricks_.params(b, tint_ && kind == volume::BrickKind::Structured), view,
+                    previousExit, interval, accumulation);
                 accumulation = out.accumulation;
                 previousExit = out.nextStart;
                 continue;
@@ -336,7 +314,8 @@ void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned thread
             else
                 volume::renderResampledBrickReference(bricks_.hostShell(b), bricks_.downloadVoxels(b),
                                                       bricks_.params(b, tint_ && kind == volume::BrickKind::Structured),
-                                                      frame_, table_, maxLayers_, accumulation);
+                                                      frame_, table_, maxLayers_, accumulation, intervals,
+                                                      bricks_.occupancyWords(b));
         }
         if (segment < layers.size()) volume::compositeSurfaceLayer(accumulation, layers[segment]);
     }

@@ -4,11 +4,13 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
 #include "volume/optical_model.h"
 #include "volume/ray_setup_reference.h"
+#include "volume/unstructured_traversal.h"
 
 namespace facetray::volume {
 
@@ -37,6 +39,28 @@ void compositeBoundary(PixelState& s, const MarchFrame& frame, const glm::vec3& 
     const glm::vec4 c = boundarySample(frame, normal, direction, frontFace);
     s.color += s.transmittance * c.a * glm::vec3(c);
     s.transmittance *= 1.0f - c.a;
+}
+
+// The macro cell (empty_space.h) of the voxel cell sampleResampled reads at p.
+glm::uvec3 macroCellOf(const ResampledBrickParams& params, std::span<const uint32_t> occupancy, const glm::vec3& p) {
+    const glm::vec3 last = glm::vec3(glm::uvec3(params.resolution) - 1u);
+    const glm::vec3 g = glm::clamp((p - glm::vec3(params.boundsMin)) * glm::vec3(params.voxelScale), glm::vec3(0.0f), last);
+    return glm::uvec3(glm::min(glm::floor(g), last - 1.0f)) / occupancy[3];
+}
+
+// Where the ray leaves macro cell m (its world box from the occupancy header).
+float macroCellExit(const ResampledBrickParams& params, std::span<const uint32_t> occupancy, const scene::Ray& ray,
+                    const glm::uvec3& m) {
+    const glm::vec3 voxel(std::bit_cast<float>(occupancy[4]), std::bit_cast<float>(occupancy[5]),
+                          std::bit_cast<float>(occupancy[6]));
+    const glm::vec3 lo = glm::vec3(params.boundsMin) + glm::vec3(m * occupancy[3]) * voxel;
+    const glm::vec3 hi = glm::min(lo + float(occupancy[3]) * voxel, glm::vec3(params.boundsMax));
+    float t = 3.0e38f;  // FAR_AWAY of the shader
+    for (int k = 0; k < 3; ++k) {
+        if (ray.direction[k] > 0.0f) t = std::min(t, (hi[k] - ray.origin[k]) / ray.direction[k]);
+        if (ray.direction[k] < 0.0f) t = std::min(t, (lo[k] - ray.origin[k]) / ray.direction[k]);
+    }
+    return t;
 }
 
 }  // namespace
@@ -76,9 +100,12 @@ glm::vec2 sampleResampled(std::span<const glm::vec2> voxels, const ResampledBric
 uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<const glm::vec2> voxels,
                                        const ResampledBrickParams& params, const MarchFrame& frame,
                                        std::span<const glm::vec4> table, uint32_t maxLayers,
-                                       AccumulationImage& accumulation) {
+                                       AccumulationImage& accumulation, std::span<const glm::vec2> intervals,
+                                       std::span<const uint32_t> occupancy) {
     const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
     const size_t pixels = size_t(width) * height;
+    if (!intervals.empty() && intervals.size() != pixels)
+        throw std::invalid_argument("the ray interval image differs in size from the accumulation image");
     const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
     const float termination = frame.background_and_termination.w;
     const float infinity = std::numeric_limits<float>::infinity();
@@ -106,7 +133,12 @@ uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<con
             if (entry.entryFace[i] == kNoFaceReference || !std::isfinite(tEntry)) continue;
             const scene::Ray ray = scene::packedCameraRay(frame.camera, uint32_t(i % width), uint32_t(i / width));
             float tb0, tb1;
-            if (!intersectBrick(ray, box, tb0, tb1) || tEntry >= tb1) continue;
+            if (!intersectBrick(ray, box, tb0, tb1)) continue;
+            // Only the part of the ray before the next surface layer and behind the last one.
+            const glm::vec2 interval = intervals.empty() ? kWholeRay : intervals[i];
+            tb0 = std::max(tb0, interval.x);
+            tb1 = std::min(tb1, interval.y);
+            if (tEntry >= tb1) continue;
             const bool exitFound = exit.entryFace[i] != kNoFaceReference && std::isfinite(exit.entryT[i]);
             const float tExit = exitFound ? exit.entryT[i] : tb1;
             glm::vec4& acc = accumulation.pixels[i];
@@ -124,7 +156,19 @@ uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<con
                 const float h = (b - a) / n;
                 const float exponent = h * frame.window_and_step.z / step;
                 for (float j = 0.0f; j < n; j += 1.0f) {
-                    const glm::vec2 here = sampleResampled(voxels, params, ray.origin + (a + (j + 0.5f) * h) * ray.direction);
+                    const glm::vec3 p = ray.origin + (a + (j + 0.5f) * h) * ray.direction;
+                    if (!occupancy.empty()) {
+                        const glm::uvec3 m = macroCellOf(params, occupancy, p);
+                        if (occupancy[8 + m.x + occupancy[0] * (m.y + occupancy[1] * m.z)] == 0u) {
+                            // Every sample up to the macro cell's exit has alpha 0 and changes
+                            // nothing: resume two samples before the exit (a margin for
+                            // rounding), at least one on.
+                            const float next = std::floor((macroCellExit(params, occupancy, ray, m) - a) / h - 0.5f) - 2.0f;
+                            j = std::max(j, next);  // the loop adds one
+                            continue;
+                        }
+                    }
+                    const glm::vec2 here = sampleResampled(voxels, params, p);
                     const float value = scene::windowScalar(here.x, frame.window_and_step.x, frame.window_and_step.y);
                     sampled = true;
                     if (mip) {
