@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "gpu/context.h"
 #include "job/frame_runner.h"
@@ -134,23 +135,27 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
 
 void UnstructuredRenderer::setField(const SceneField& field) {
     field_ = field;
-    sampling_ = brickSampling(bricked_, field, requested_, frame_.camera);
-    brickValues_ = brickValues(bricked_, field, sampling_);
-    cellValues_ = brickCellValues(*mesh_, bricked_, field);
-    bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_, &frame_, table_});
-    orderBricks();
+    cellValues_ = brickCellValues(*mesh_, bricked_, field_);
+    useSampling(brickSampling(bricked_, field_, requested_, frame_.camera));
 }
 
 void UnstructuredRenderer::setCamera(const scene::Camera& camera) {
     camera.validate();
     frame_.camera = camera.packed(width_, height_);
     frameResources_.update(frame_, table_);
-    const std::vector<volume::UnstructuredSampling> sampling = brickSampling(bricked_, field_, requested_, frame_.camera);
+    std::vector<volume::UnstructuredSampling> sampling = brickSampling(bricked_, field_, requested_, frame_.camera);
     const bool changed = !std::equal(sampling.begin(), sampling.end(), sampling_.begin(), [](const auto& a, const auto& b) {
         return a.mode == b.mode;
     });
-    if (changed) setField(field_);
+    if (changed) useSampling(std::move(sampling));
     else orderBricks();
+}
+
+void UnstructuredRenderer::useSampling(std::vector<volume::UnstructuredSampling> sampling) {
+    sampling_ = std::move(sampling);
+    brickValues_ = brickValues(bricked_, field_, sampling_);
+    bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_, &frame_, table_});
+    orderBricks();
 }
 
 void UnstructuredRenderer::orderBricks() {

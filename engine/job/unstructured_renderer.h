@@ -75,6 +75,9 @@ private:
     // Renders order_ in batches, `show` (when set) after each; fills image at the output size.
     FrameReport renderBatches(io::RgbaImage& image, bool dumpImages, size_t bricksPerBatch, const ProgressCallback* show);
     void enlarge(const io::RgbaImage& rendered, io::RgbaImage& image) const;
+    // Per-brick sampling for field_: its brick values, re-classification and brick order (the
+    // cell means, which no camera changes, stay).
+    void useSampling(std::vector<volume::UnstructuredSampling> sampling);
     // order_: the drawn bricks in visibility order for frame_'s camera.
     void orderBricks();
 
