@@ -39,6 +39,14 @@ fs::path caseFolder(const fs::path& path) {
     return fs::is_regular_file(path, ec) ? path.parent_path() : path;
 }
 
+fs::path polyMeshFolder(const fs::path& path) {
+    const fs::path caseDir = caseFolder(path);
+    std::error_code ec;
+    if (!fs::is_directory(caseDir / "constant" / "polyMesh", ec))
+        throw MeshError(caseDir.string() + ": is not an OpenFOAM case (it has no constant/polyMesh folder).");
+    return caseDir / "constant" / "polyMesh";
+}
+
 std::optional<uint64_t> noteValue(const std::string& note, std::string_view key) {
     const size_t at = note.find(key);
     if (at == std::string::npos) return std::nullopt;

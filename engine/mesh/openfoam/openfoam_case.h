@@ -19,6 +19,8 @@ namespace facetray::mesh::openfoam {
 
 // The case folder of a case path (the folder itself, or the folder of a file in it).
 std::filesystem::path caseFolder(const std::filesystem::path& path);
+// Its constant/polyMesh folder; fails naming the case when there is none.
+std::filesystem::path polyMeshFolder(const std::filesystem::path& path);
 
 // A number in the owner/neighbour header note ("nCells:10547"), if present.
 std::optional<uint64_t> noteValue(const std::string& note, std::string_view key);

@@ -15,14 +15,6 @@ namespace fs = std::filesystem;
 using openfoam::FoamInput;
 using openfoam::LabelStream;
 
-fs::path polyMeshFolder(const fs::path& path) {
-    const fs::path caseDir = openfoam::caseFolder(path);
-    std::error_code ec;
-    if (!fs::is_directory(caseDir / "constant" / "polyMesh", ec))
-        throw MeshError(caseDir.string() + ": is not an OpenFOAM case (it has no constant/polyMesh folder).");
-    return caseDir / "constant" / "polyMesh";
-}
-
 template <typename T>
 uint64_t bytesOf(const std::vector<T>& v) {
     return v.capacity() * sizeof(T);
@@ -111,7 +103,7 @@ void requireCellCount(const fs::path& polyMesh, uint32_t cells, size_t flags) {
 }  // namespace
 
 FoamCellBoxes readOpenFoamCellBoxes(const fs::path& caseDir, PartReadMemory* memory) {
-    const fs::path polyMesh = polyMeshFolder(caseDir);
+    const fs::path polyMesh = openfoam::polyMeshFolder(caseDir);
     const std::vector<glm::dvec3> points = openfoam::readPoints(polyMesh);
     FoamCellBoxes boxes;
     for (const glm::dvec3& p : points) boxes.points.extend(p);
@@ -131,7 +123,7 @@ FoamCellBoxes readOpenFoamCellBoxes(const fs::path& caseDir, PartReadMemory* mem
 
 FoamCells readOpenFoamCells(const fs::path& caseDir, const std::vector<uint8_t>& chosen, bool pointNeighbours,
                             PartReadMemory* memory) {
-    const fs::path polyMesh = polyMeshFolder(caseDir);
+    const fs::path polyMesh = openfoam::polyMeshFolder(caseDir);
     const size_t points = pointCount(polyMesh);
     const uint32_t caseCells = uint32_t(chosen.size());
     auto has = [](const std::vector<uint8_t>& flags, int32_t cell) { return cell != kNoCell && flags[size_t(cell)]; };

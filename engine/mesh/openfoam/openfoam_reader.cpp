@@ -58,10 +58,7 @@ bool isOpenFoamCase(const fs::path& path) {
 
 Mesh readOpenFoamCase(const fs::path& path) {
     const fs::path caseDir = caseFolder(path);
-    const fs::path polyMesh = caseDir / "constant" / "polyMesh";
-    std::error_code ec;
-    if (!fs::is_directory(polyMesh, ec))
-        throw MeshError(caseDir.string() + ": is not an OpenFOAM case (it has no constant/polyMesh folder).");
+    const fs::path polyMesh = openfoam::polyMeshFolder(caseDir);
 
     openfoam::requireMeshMemory(polyMesh);  // the owner note gives the mesh's size before any list is read
 
