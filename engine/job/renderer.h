@@ -65,6 +65,12 @@ public:
     // bricks, TSFSL and tables stay. The next frame equals a new renderer's with this camera.
     // Attribute views have no 3D camera and ignore it.
     virtual void setCamera(const scene::Camera& camera) = 0;
+    // The picture while the camera moves (thesis §2.3.3.2): where a renderer has a cheaper one
+    // (the mesh ray caster: half the resolution, one depth layer, linear sampling) it renders
+    // it from the bricks it holds, so the low-quality picture needs no device memory of its
+    // own. The next frame equals a new renderer's with render.quality = quality; renderers
+    // without a cheaper picture render alike at both qualities and ignore it.
+    virtual void setQuality(scene::Quality quality) { (void)quality; }
 };
 
 // Command-line overrides of a scene (DESIGN.md: --data, --field, --time, --size).

@@ -26,6 +26,20 @@ volume::SamplingMode samplingMode(scene::Sampling sampling) {
     return volume::SamplingMode::Linear;
 }
 
+// What render.quality changes: the rendered size, the depth layers and the sampling.
+uint32_t renderedSide(uint32_t outputSide, scene::Quality quality) {
+    return quality == scene::Quality::Low ? std::max(1u, outputSide / 2) : outputSide;
+}
+
+uint32_t depthLayers(uint32_t sceneLayers, scene::Quality quality) {
+    return quality == scene::Quality::Low ? 1u : sceneLayers;
+}
+
+volume::UnstructuredSampling requestedSampling(scene::Sampling sampling, scene::Quality quality, float defaultStep) {
+    const bool linear = quality == scene::Quality::Low && sampling != scene::Sampling::Constant;
+    return {linear ? volume::SamplingMode::Linear : samplingMode(sampling), 2.0f * defaultStep};
+}
+
 // Per brick: constant sampling where its cells are at most a pixel wide and cell values
 // exist, the scene's mode elsewhere.
 std::vector<volume::UnstructuredSampling> brickSampling(const mesh::bricks::BrickedMesh& bricked, const SceneField& field,
@@ -90,19 +104,21 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       mesh_(std::move(mesh)),
       outWidth_(scene.render.width),
       outHeight_(scene.render.height),
-      width_(scene.render.quality == scene::Quality::Low ? std::max(1u, outWidth_ / 2) : outWidth_),
-      height_(scene.render.quality == scene::Quality::Low ? std::max(1u, outHeight_ / 2) : outHeight_),
-      maxLayers_(scene.render.quality == scene::Quality::Low ? 1u : scene.render.depth_layers),
+      width_(renderedSide(outWidth_, scene.render.quality)),
+      height_(renderedSide(outHeight_, scene.render.quality)),
+      maxLayers_(depthLayers(scene.render.depth_layers, scene.render.quality)),
+      quality_(scene.render.quality),
+      sceneSampling_(scene.render.sampling),
+      sceneLayers_(scene.render.depth_layers),
+      defaultStep_(defaultStep),
+      camera_(scene.camera),
       maxSurfaceLayers_(scene.render.surface_layers),
       tint_(scene.render.tint_resampled),
       bricked_(std::move(bricked)),
       table_(scene.transfer.sampleTable()),
       frame_(volume::makeMarchFrame(scene.camera, scene.transfer, marchSettings(scene, defaultStep), table_.size(),
                                     width_, height_)),
-      requested_{scene.render.quality == scene::Quality::Low && scene.render.sampling != scene::Sampling::Constant
-                     ? volume::SamplingMode::Linear
-                     : samplingMode(scene.render.sampling),
-                 2.0f * defaultStep},
+      requested_(requestedSampling(scene.render.sampling, scene.render.quality, defaultStep)),
       scalarRange_(scene.transfer.s_min, scene.transfer.s_max),
       volumePipelines_(context),
       setupPipelines_(context),
@@ -118,7 +134,8 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       deviceSurfaces_(context, surfaces_),
       accumulation_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
       color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
-      traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * maxLayers_ * volume::kTraversalCheckWords *
+      // Slots for the high-quality depth layers, so that setQuality keeps the buffer.
+      traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * sceneLayers_ * volume::kTraversalCheckWords *
                                               sizeof(uint32_t)),
       pool_(context) {
     if (!surfaces_.empty() && scene.render.mode == scene::CompositeMode::MaximumIntensity)
@@ -141,6 +158,7 @@ void UnstructuredRenderer::setField(const SceneField& field) {
 
 void UnstructuredRenderer::setCamera(const scene::Camera& camera) {
     camera.validate();
+    camera_ = camera;
     frame_.camera = camera.packed(width_, height_);
     frameResources_.update(frame_, table_);
     std::vector<volume::UnstructuredSampling> sampling = brickSampling(bricked_, field_, requested_, frame_.camera);
@@ -149,6 +167,22 @@ void UnstructuredRenderer::setCamera(const scene::Camera& camera) {
     });
     if (changed) useSampling(std::move(sampling));
     else orderBricks();
+}
+
+void UnstructuredRenderer::setQuality(scene::Quality quality) {
+    if (quality == quality_) return;
+    quality_ = quality;
+    width_ = renderedSide(outWidth_, quality);
+    height_ = renderedSide(outHeight_, quality);
+    maxLayers_ = depthLayers(sceneLayers_, quality);
+    requested_ = requestedSampling(sceneSampling_, quality, defaultStep_);
+    accumulation_ = gpu::Image(context_, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT);
+    color_ = gpu::Image(context_, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT);
+    frame_.camera = camera_.packed(width_, height_);
+    frame_.mode_table_size.z = width_;
+    frame_.mode_table_size.w = height_;
+    frameResources_.update(frame_, table_);
+    useSampling(brickSampling(bricked_, field_, requested_, frame_.camera));
 }
 
 void UnstructuredRenderer::useSampling(std::vector<volume::UnstructuredSampling> sampling) {

@@ -56,6 +56,8 @@ public:
     MemoryReport memory() const override;
     // Per-brick sampling is re-chosen for the camera (bricks re-classified only where it changes).
     void setCamera(const scene::Camera& camera) override;
+    // New images at the rendered size and sampling re-chosen for it; bricks and TSFSL stay.
+    void setQuality(scene::Quality quality) override;
 
     // A new field or DOI (the same mesh): re-classifies the bricks, keeping what stays resident.
     void setField(const SceneField& field);
@@ -85,6 +87,11 @@ private:
     std::shared_ptr<const mesh::Mesh> mesh_;
     uint32_t outWidth_, outHeight_;  // the image asked for
     uint32_t width_, height_, maxLayers_;  // rendered (half of it in low quality)
+    scene::Quality quality_;
+    scene::Sampling sceneSampling_;  // the high-quality sampling
+    uint32_t sceneLayers_;           // the high-quality depth layers
+    float defaultStep_;
+    scene::Camera camera_;           // packed at the rendered size into frame_
     uint32_t maxSurfaceLayers_;
     bool tint_;
     mesh::bricks::BrickedMesh bricked_;

@@ -44,6 +44,9 @@ ScriptEvent parseEvent(const json& event, const std::string& where) {
         const int steps = event.value("steps", 1);
         if (steps < 1) throw std::runtime_error(where + ": 'steps' must be at least 1");
         e.steps = uint32_t(steps);
+        e.rest = event.value("rest", true);
+    } else if (type == "rest") {
+        e.type = ScriptEvent::Type::Rest;
     } else if (type == "scroll") {
         e.type = ScriptEvent::Type::Scroll;
         e.at = event.contains("at") ? pixel(event, "at", where) : glm::vec2(0.0f);
@@ -66,7 +69,7 @@ ScriptEvent parseEvent(const json& event, const std::string& where) {
         e.path = event["path"].get<std::string>();
     } else {
         throw std::runtime_error(where + ": unknown event type '" + type +
-                                 "' (mouse_drag, scroll, key, wait_frames, screenshot)");
+                                 "' (mouse_drag, rest, scroll, key, wait_frames, screenshot)");
     }
     return e;
 }

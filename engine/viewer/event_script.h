@@ -14,12 +14,13 @@ namespace facetray::viewer {
 enum class MouseButton { Left, Middle, Right };
 
 struct ScriptEvent {
-    enum class Type { MouseDrag, Scroll, Key, WaitFrames, Screenshot };
+    enum class Type { MouseDrag, Scroll, Key, WaitFrames, Screenshot, Rest };
     Type type = Type::WaitFrames;
     MouseButton button = MouseButton::Left;  // MouseDrag
     bool shift = false;                      // MouseDrag: with shift held
     glm::vec2 from{0.0f}, to{0.0f};          // MouseDrag: window pixels, y downwards
     uint32_t steps = 1;                      // MouseDrag: cursor moves from `from` to `to`
+    bool rest = true;                        // MouseDrag: false: still moving (low quality) until a Rest
     glm::vec2 at{0.0f};                      // Scroll: the cursor
     float scroll = 0.0f;                     // Scroll: wheel steps, > 0 away from the user (zoom in)
     int key = 0;                             // Key: a GLFW key code

@@ -71,7 +71,7 @@ public:
             else if (idle && ui_) glfwWaitEventsTimeout(0.25);  // the widgets follow the cursor: redraw them
             else if (idle) glfwWaitEvents();
             else glfwPollEvents();
-            if (moving_ && secondsSince(lastMotion_) >= kRestSeconds) {
+            if (moving_ && !scripted() && secondsSince(lastMotion_) >= kRestSeconds) {
                 moving_ = false;  // the mouse rests: the full-quality picture
                 renderDue_ = true;
             }
@@ -103,7 +103,7 @@ public:
             }
             if (rebuildDue_) continue;  // the script asked for a new renderer
             if (cameraDue_) {
-                cameraStale_ = interactiveCameraStale_ = true;
+                cameraStale_ = true;
                 cameraDue_ = false;
                 renderDue_ = true;
             }
@@ -146,17 +146,17 @@ private:
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
     }
 
-    // While the camera moves, a renderer of render.quality low (half resolution, one depth
-    // layer, linear sampling; thesis §2.3.3.2) where that is cheaper: a polyhedral mesh ray cast
-    // at high quality. Scripts and --frames replay at full quality, so that they are repeatable.
-    bool interactiveQualityHelps() const {
-        return options_.frames == 0 && !scripted() && scene_.views.empty() && !scene_.lines &&
-               !job::isVolumeSource(scene_.data.path) && scene_.render.method != scene::RenderMethod::Splats &&
-               scene_.render.quality == scene::Quality::High;
+    // While the camera moves, the renderer draws at render.quality low (half resolution, one
+    // depth layer, linear sampling; thesis §2.3.3.2; Renderer::setQuality) where that is
+    // cheaper: a polyhedral mesh ray cast at high quality. --frames replays at full quality, so
+    // that it is repeatable; a script says when the mouse rests (a drag with "rest": false).
+    bool lowQualityHelps() const {
+        return options_.frames == 0 && scene_.views.empty() && !scene_.lines && !job::isVolumeSource(scene_.data.path) &&
+               scene_.render.method != scene::RenderMethod::Splats && scene_.render.quality == scene::Quality::High;
     }
 
     void noteMotion() {
-        if (!interactiveQualityHelps()) return;
+        if (scripted() || !lowQualityHelps()) return;
         moving_ = true;
         lastMotion_ = std::chrono::steady_clock::now();
     }
@@ -164,21 +164,10 @@ private:
     // The picture: low quality while moving; at rest full quality, shown progressively (every
     // eighth of the bricks) where a person is watching.
     void renderPicture() {
-        if (moving_) {
-            if (!interactive_) {
-                scene::Scene low = scene_;
-                low.render.quality = scene::Quality::Low;
-                interactive_ = job::makeRenderer(context_, low);
-                interactiveCameraStale_ = false;
-            }
-            if (interactiveCameraStale_) interactive_->setCamera(scene_.camera);
-            interactiveCameraStale_ = false;
-            lastFrame_ = interactive_->renderFrame(picture_, false);
-            return;
-        }
         if (cameraStale_) renderer_->setCamera(scene_.camera);
         cameraStale_ = false;
-        if (options_.frames > 0 || scripted()) {
+        renderer_->setQuality(moving_ ? scene::Quality::Low : scene_.render.quality);
+        if (moving_ || options_.frames > 0 || scripted()) {
             lastFrame_ = renderer_->renderFrame(picture_, false);
             return;
         }
@@ -202,10 +191,10 @@ private:
     void startRebuild() {
         scene_.render.width = std::max(1u, swapchain_.extent().width / viewCount(scene_));
         scene_.render.height = swapchain_.extent().height;
-        interactive_.reset();
         renderer_.reset();
         rebuildDue_ = false;
         loadStart_ = std::chrono::steady_clock::now();
+        progressFrames_ = 0;
         loading_ = std::async(std::launch::async, [this, scene = scene_]() mutable {
             std::unique_ptr<job::Renderer> renderer = job::makeRenderer(context_, scene);
             return Loaded{std::move(renderer), std::move(scene)};
@@ -221,15 +210,17 @@ private:
         Loaded loaded = loading_.get();
         renderer_ = std::move(loaded.renderer);
         scene_ = std::move(loaded.scene);
-        cameraStale_ = interactiveCameraStale_ = false;
+        cameraStale_ = false;
         renderDue_ = true;
         updateTitle();
+        if (progressFrames_ > 0)
+            std::cout << "built the renderer in " << secondsSince(loadStart_) << " s, " << progressFrames_
+                      << " progress frames shown meanwhile\n";
         return true;
     }
 
     // While the worker builds: the last picture (or the background) with the step it is on.
     void showProgress() {
-        if (options_.frames > 0 || scripted()) return;  // nobody watches: no frames to count
         const std::string step = job::currentProgressStep();
         const double seconds = secondsSince(loadStart_);
         const VkExtent2D extent = swapchain_.extent();
@@ -246,6 +237,7 @@ private:
         }
         glfwSetWindowTitle(window_.handle(), ("facetray: " + (step.empty() ? std::string("loading") : step)).c_str());
         swapchain_.present(picture_, nullptr, overlay);
+        ++progressFrames_;
     }
 
     void updateTitle() {
@@ -330,6 +322,11 @@ private:
                     moveCursor(p.x, p.y, event.button, event.shift);
                 }
                 if (event.button == MouseButton::Left && !event.shift) brush(event.from, event.to);
+                if (!event.rest && cameraDue_ && lowQualityHelps()) moving_ = true;
+                break;
+            case ScriptEvent::Type::Rest:
+                renderDue_ |= moving_;
+                moving_ = false;
                 break;
             case ScriptEvent::Type::Scroll:
                 moveCursor(event.at.x, event.at.y, std::nullopt, false);
@@ -406,8 +403,7 @@ private:
     gpu::Context context_;
     Swapchain swapchain_;
     std::unique_ptr<job::Renderer> renderer_;
-    std::unique_ptr<job::Renderer> interactive_;  // render.quality low, while the camera moves
-    bool moving_ = false, cameraStale_ = false, interactiveCameraStale_ = false;
+    bool moving_ = false, cameraStale_ = false;  // moving: render.quality low
     std::chrono::steady_clock::time_point lastMotion_;
     Swapchain::Overlay lastOverlay_;  // the widgets as last drawn, over progressive pictures
     io::RgbaImage picture_;
@@ -430,6 +426,7 @@ private:
     };
     std::future<Loaded> loading_;
     std::chrono::steady_clock::time_point loadStart_;
+    uint32_t progressFrames_ = 0;  // pictures shown while the renderer was built
 };
 
 }  // namespace

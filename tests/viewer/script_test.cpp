@@ -81,20 +81,58 @@ TEST(ViewerScript, BracketStepsToThePreviousTimeStep) {
     EXPECT_GT(pixelsDiffering(shots[0], shots[1]), 50u) << "the time steps must differ, or this proves nothing";
 }
 
+// genPolyScene() with its camera orbited as a drag by (dx, dy) pixels orbits it.
+nlohmann::json orbitedScene(float dx, float dy) {
+    facetray::scene::Scene scene = facetray::scene::loadScene(genPolyScene());
+    facetray::viewer::orbit(scene.camera, dx, dy, kHeight);
+    nlohmann::json moved = readScene("gen_poly.json");
+    moved["camera"]["position"] = {scene.camera.position.x, scene.camera.position.y, scene.camera.position.z};
+    moved["camera"]["up"] = {scene.camera.view_up.x, scene.camera.view_up.y, scene.camera.view_up.z};
+    return moved;
+}
+
 TEST(ViewerScript, DragOrbitsAsTheCameraControlsDo) {
     const nlohmann::json drag = {{"type", "mouse_drag"}, {"from", {30, 40}}, {"to", {55, 34}}};
     const auto shots = replay(genPolyScene(), "orbit", {drag, {{"type", "wait_frames"}, {"n", 2}}, {{"type", "screenshot"}}});
     ASSERT_EQ(shots.size(), 1u);
 
     // The same orbit applied to the scene's camera, written into a scene file.
-    facetray::scene::Scene scene = facetray::scene::loadScene(genPolyScene());
-    facetray::viewer::orbit(scene.camera, 25.0f, -6.0f, kHeight);
-    nlohmann::json moved = readScene("gen_poly.json");
-    moved["camera"]["position"] = {scene.camera.position.x, scene.camera.position.y, scene.camera.position.z};
-    moved["camera"]["up"] = {scene.camera.view_up.x, scene.camera.view_up.y, scene.camera.view_up.z};
-    const facetray::io::RgbaImage expected = render(writeFile("orbited.json", moved).string(), "orbited");
+    const facetray::io::RgbaImage expected = render(writeFile("orbited.json", orbitedScene(25.0f, -6.0f)).string(), "orbited");
     expectSame("script_orbit", shots[0], expected);
     EXPECT_GT(pixelsDiffering(shots[0], render(genPolyScene(), "not_orbited")), 50u);
+}
+
+// While the mouse moves the window shows render.quality low (the same renderer at half the
+// resolution); once it rests, the full-quality picture.
+TEST(ViewerScript, MovingShowsLowQualityUntilTheMouseRests) {
+    const nlohmann::json drag = {{"type", "mouse_drag"}, {"from", {30, 40}}, {"to", {55, 34}}, {"rest", false}};
+    const auto shots = replay(genPolyScene(), "moving",
+                              {drag, {{"type", "screenshot"}}, {{"type", "rest"}}, {{"type", "screenshot"}}});
+    ASSERT_EQ(shots.size(), 2u);
+    nlohmann::json low = orbitedScene(25.0f, -6.0f);
+    low["render"]["quality"] = "low";
+    expectSame("script_moving_low", shots[0], render(writeFile("orbited_low.json", low).string(), "orbited_low"));
+    expectSame("script_rested_high", shots[1],
+               render(writeFile("orbited.json", orbitedScene(25.0f, -6.0f)).string(), "orbited"));
+    EXPECT_GT(pixelsDiffering(shots[0], shots[1]), 50u) << "the two qualities must differ, or this proves nothing";
+}
+
+// The renderer is built on a worker thread while the window keeps showing progress (with the
+// widgets' progress window), without validation messages.
+TEST(ViewerScript, BuildingShowsProgress) {
+    nlohmann::json larger = readScene("gen_poly.json");
+    larger["data"]["path"] = "gen:poly?cells=20000";  // takes a second or more to generate and brick
+    const auto events = writeFile("progress.events.json", {{{"type", "wait_frames"}, {"n", 1}}});
+    CommandResult view = runViewer(writeFile("gen_poly_20k.json", larger).string() + " --size " + kSize + " --script " +
+                                   events.string());
+    ASSERT_EQ(view.status, 0) << view.output;
+    EXPECT_EQ(view.output.find("validation"), std::string::npos) << view.output;
+    const std::string logged = "progress frames shown meanwhile";
+    const size_t at = view.output.find(logged);
+    ASSERT_NE(at, std::string::npos) << view.output;
+    const size_t comma = view.output.rfind(", ", at);
+    ASSERT_NE(comma, std::string::npos);
+    EXPECT_GE(std::stoi(view.output.substr(comma + 2)), 1) << view.output;
 }
 
 // A scripted drag along a parallel-coordinates axis brushes it; the viewer logs the brush it
