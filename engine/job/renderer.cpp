@@ -173,7 +173,7 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
     }
     ProgressStep step("building bricks and TSFSL, uploading (" + std::to_string(data.mesh.cellCount) + " cells)");
     return std::make_unique<UnstructuredRenderer>(context, scene, std::make_shared<const mesh::Mesh>(std::move(data.mesh)),
-                                                  data.field, std::move(surfaces));
+                                                  std::move(data.field), std::move(surfaces));
 }
 
 MeshScene loadMeshScene(gpu::Context& context, scene::Scene& scene) {

@@ -91,14 +91,15 @@ float defaultUnstructuredStep(const mesh::Bounds& bounds, uint64_t cellCount) {
 }
 
 UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene,
-                                           std::shared_ptr<const mesh::Mesh> mesh, const SceneField& field,
+                                           std::shared_ptr<const mesh::Mesh> mesh, SceneField field,
                                            volume::SurfaceMesh surfaces)
-    : UnstructuredRenderer(context, scene, mesh, mesh::bricks::buildBricks(*mesh, scene.render.max_cells_per_brick), field,
+    : UnstructuredRenderer(context, scene, mesh, mesh::bricks::buildBricks(*mesh, scene.render.max_cells_per_brick),
+                           std::move(field),
                            defaultUnstructuredStep(*mesh), std::move(surfaces)) {}
 
 UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene,
                                            std::shared_ptr<const mesh::Mesh> mesh,
-                                           mesh::bricks::BrickedMesh bricked, const SceneField& field,
+                                           mesh::bricks::BrickedMesh bricked, SceneField field,
                                            float defaultStep, volume::SurfaceMesh surfaces)
     : context_(context),
       mesh_(std::move(mesh)),
@@ -143,15 +144,15 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
                                  "iso_surface; maximum intensity has no visibility order to place them in");
     frameResources_.update(frame_, table_);
     try {
-        setField(field);
+        setField(std::move(field));
     } catch (const volume::BudgetError& e) {
         const std::string sceneName = scene.file.empty() ? std::string("the scene") : scene.file.string();
         throw volume::BudgetError(sceneName + ": render.gpu_budget_mib (or --gpu-budget): " + e.what());
     }
 }
 
-void UnstructuredRenderer::setField(const SceneField& field) {
-    field_ = field;
+void UnstructuredRenderer::setField(SceneField field) {
+    field_ = std::move(field);
     cellValues_ = brickCellValues(*mesh_, bricked_, field_);
     useSampling(brickSampling(bricked_, field_, requested_, frame_.camera));
 }

@@ -36,13 +36,14 @@ public:
     // Bricks whose cells project to one pixel or less sample constant (thesis §2.4.2.3)
     // where the field has cell values; the others use the scene's sampling mode. Surfaces
     // (scene_surfaces.h) are composited with the volume in visibility order. The renderer
-    // keeps the mesh for re-classification (setField).
+    // keeps the mesh for re-classification (setField), and the field (moved in: one copy on
+    // the host) for a camera that changes a brick's sampling.
     UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, std::shared_ptr<const mesh::Mesh> mesh,
-                         const SceneField& field, volume::SurfaceMesh surfaces = {});
+                         SceneField field, volume::SurfaceMesh surfaces = {});
     // Bricks built already (one process's part of a mesh, parallel/), and the sample step of
     // the whole mesh (defaultUnstructuredStep), so that every part samples alike.
     UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, std::shared_ptr<const mesh::Mesh> mesh,
-                         mesh::bricks::BrickedMesh bricked, const SceneField& field, float defaultStep,
+                         mesh::bricks::BrickedMesh bricked, SceneField field, float defaultStep,
                          volume::SurfaceMesh surfaces = {});
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     // The frame up to the accumulation image (premultiplied colour, a = 1 - T), before the
@@ -60,7 +61,7 @@ public:
     void setQuality(scene::Quality quality) override;
 
     // A new field or DOI (the same mesh): re-classifies the bricks, keeping what stays resident.
-    void setField(const SceneField& field);
+    void setField(SceneField field);
     const HybridBricks& bricks() const { return bricks_; }
 
 private:
@@ -98,7 +99,7 @@ private:
     std::vector<glm::vec4> table_;
     volume::MarchFrame frame_;
     volume::UnstructuredSampling requested_;
-    SceneField field_;  // the last setField's, for a camera that changes the sampling
+    SceneField field_;  // the last setField's, for a camera or quality that changes the sampling
     std::vector<volume::UnstructuredSampling> sampling_;  // per brick
     std::vector<volume::BrickValues> brickValues_;
     std::vector<volume::BrickValues> cellValues_;  // per brick, (scalar, DOI) per local cell

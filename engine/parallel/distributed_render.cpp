@@ -152,7 +152,7 @@ DistributedFrame renderDistributed(const MpiSession& session, const std::functio
     const size_t bricks = part.bricked.bricks.size();
     runOnEveryRank(world, [&] {
         renderer = std::make_unique<job::UnstructuredRenderer>(
-            *context, scene, std::make_shared<const mesh::Mesh>(std::move(part.mesh)), std::move(part.bricked), part.field,
+            *context, scene, std::make_shared<const mesh::Mesh>(std::move(part.mesh)), std::move(part.bricked), std::move(part.field),
             part.defaultStep);
         part = {};
     });
