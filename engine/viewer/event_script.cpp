@@ -35,10 +35,15 @@ ScriptEvent parseEvent(const json& event, const std::string& where) {
         throw std::runtime_error(where + ": an event is an object with a \"type\"");
     const std::string type = event["type"];
     ScriptEvent e;
-    if (type == "mouse_drag") {
-        e.type = ScriptEvent::Type::MouseDrag;
+    if (type == "mouse_drag" || type == "mouse_click") {
+        e.type = ScriptEvent::Type::MouseDrag;  // a click is a drag that does not move
         e.button = button(event, where);
         e.shift = event.value("shift", false);
+        e.ctrl = event.value("ctrl", false);
+        if (type == "mouse_click") {
+            e.from = e.to = pixel(event, "at", where);
+            return e;
+        }
         e.from = pixel(event, "from", where);
         e.to = pixel(event, "to", where);
         const int steps = event.value("steps", 1);
@@ -66,7 +71,7 @@ ScriptEvent parseEvent(const json& event, const std::string& where) {
         e.path = event["path"].get<std::string>();
     } else {
         throw std::runtime_error(where + ": unknown event type '" + type +
-                                 "' (mouse_drag, scroll, key, wait_frames, screenshot)");
+                                 "' (mouse_drag, mouse_click, scroll, key, wait_frames, screenshot)");
     }
     return e;
 }

@@ -18,7 +18,8 @@ struct ScriptEvent {
     Type type = Type::WaitFrames;
     MouseButton button = MouseButton::Left;  // MouseDrag
     bool shift = false;                      // MouseDrag: with shift held
-    glm::vec2 from{0.0f}, to{0.0f};          // MouseDrag: window pixels, y downwards
+    bool ctrl = false;                       // MouseDrag: with Ctrl held
+    glm::vec2 from{0.0f}, to{0.0f};          // MouseDrag: window pixels, y downwards; a click has from = to
     uint32_t steps = 1;                      // MouseDrag: cursor moves from `from` to `to`
     glm::vec2 at{0.0f};                      // Scroll: the cursor
     float scroll = 0.0f;                     // Scroll: wheel steps, > 0 away from the user (zoom in)

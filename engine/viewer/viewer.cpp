@@ -50,8 +50,10 @@ public:
         glfwSetWindowUserPointer(window_.handle(), this);
         glfwSetCursorPosCallback(window_.handle(), [](GLFWwindow* w, double x, double y) { self(w).onCursor(x, y); });
         glfwSetScrollCallback(window_.handle(), [](GLFWwindow* w, double, double dy) { self(w).onScroll(dy); });
-        glfwSetMouseButtonCallback(window_.handle(), [](GLFWwindow* w, int button, int action, int) {
-            if (button == GLFW_MOUSE_BUTTON_LEFT) self(w).onLeftButton(action == GLFW_PRESS);
+        glfwSetMouseButtonCallback(window_.handle(), [](GLFWwindow* w, int button, int action, int mods) {
+            const bool shift = (mods & GLFW_MOD_SHIFT) != 0, ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+            if (button == GLFW_MOUSE_BUTTON_LEFT) self(w).onButton(MouseButton::Left, action == GLFW_PRESS, shift, ctrl);
+            else if (button == GLFW_MOUSE_BUTTON_RIGHT) self(w).onButton(MouseButton::Right, action == GLFW_PRESS, shift, ctrl);
         });
         glfwSetKeyCallback(window_.handle(),
                            [](GLFWwindow* w, int key, int, int action, int) { self(w).onKey(key, action); });
@@ -289,28 +291,58 @@ private:
         return !scene_.views[view];
     }
 
-    // A left drag that starts over an attribute view brushes it when the button is let go.
-    void onLeftButton(bool pressed) {
+    // What a button does is decided when it is let go, with the keys held when it went down.
+    void onButton(MouseButton button, bool pressed, bool shift, bool ctrl) {
         if (pressed) {
             if ((ui_ && ui_->wantsMouse()) || loading()) return;
-            dragStart_ = glm::vec2(cursorX_, cursorY_);
-        } else if (dragStart_) {
-            brush(*dragStart_, glm::vec2(cursorX_, cursorY_));
-            dragStart_.reset();
+            press_ = Press{button, glm::vec2(cursorX_, cursorY_), shift, ctrl};
+        } else if (press_ && press_->button == button) {
+            released(button, press_->at, glm::vec2(cursorX_, cursorY_), press_->shift, press_->ctrl);
+            press_.reset();
         }
     }
 
-    void brush(glm::vec2 from, glm::vec2 to) {
-        if (overVolumeView(from.x)) return;
-        const size_t view = size_t(std::max(0.0f, from.x) / float(scene_.render.width));
-        const glm::vec2 origin(float(view * scene_.render.width), 0.0f);
+    // A right click moves less than this between press and release.
+    static constexpr float kClickPixels = 3.0f;
+
+    // Over an attribute view: a left drag brushes it (with Ctrl its brushes' outer interval: a
+    // smooth brush), a right click removes its brush under the cursor.
+    void released(MouseButton button, glm::vec2 from, glm::vec2 to, bool shift, bool ctrl) {
+        if (button == MouseButton::Left && !shift) brush(from, to, ctrl ? BrushInterval::Outer : BrushInterval::Inner);
+        else if (button == MouseButton::Right && glm::length(to - from) <= kClickPixels) unbrush(from);
+    }
+
+    // The attribute view under pixel column x, if any.
+    std::optional<size_t> attributeViewAt(float x) const {
+        if (overVolumeView(x)) return std::nullopt;
+        return size_t(std::max(0.0f, x) / float(scene_.render.width));
+    }
+
+    void brush(glm::vec2 from, glm::vec2 to, BrushInterval interval) {
+        const std::optional<size_t> view = attributeViewAt(from.x);
+        if (!view) return;
+        const glm::vec2 origin(float(*view * scene_.render.width), 0.0f);
+        static const std::vector<std::string> noSteps;
         try {
-            if (std::optional<AppliedBrush> applied = applyViewBrush(scene_, view, from - origin, to - origin)) {
+            // A time series' x axis is the data's time steps: the mesh is read for their names.
+            const bool series = scene_.views[*view]->view == "time_series";
+            if (std::optional<AppliedBrush> applied = applyViewBrush(scene_, *view, from - origin, to - origin, interval,
+                                                                     series ? dataTimeSteps() : noSteps)) {
                 std::cout << "brush " << applied->description << "\n";
                 rebuildDue_ = true;  // the DOI changes every view
             }
         } catch (const std::runtime_error& e) {
             std::cerr << "facetray view: " << e.what() << "\n";
+        }
+    }
+
+    void unbrush(glm::vec2 at) {
+        const std::optional<size_t> view = attributeViewAt(at.x);
+        if (!view) return;
+        const glm::vec2 origin(float(*view * scene_.render.width), 0.0f);
+        if (std::optional<AppliedBrush> removed = removeViewBrush(scene_, *view, at - origin)) {
+            std::cout << "unbrush " << removed->description << "\n";
+            rebuildDue_ = true;
         }
     }
 
@@ -329,7 +361,7 @@ private:
                     const glm::vec2 p = event.from + (event.to - event.from) * (float(i) / float(event.steps));
                     moveCursor(p.x, p.y, event.button, event.shift);
                 }
-                if (event.button == MouseButton::Left && !event.shift) brush(event.from, event.to);
+                released(event.button, event.from, event.to, event.shift, event.ctrl);
                 break;
             case ScriptEvent::Type::Scroll:
                 moveCursor(event.at.x, event.at.y, std::nullopt, false);
@@ -374,12 +406,16 @@ private:
         return choices;
     }
 
-    // Without the widgets the data's time steps are read on the first step, so a scene that
-    // is only looked at loads its mesh once.
+    // Without the widgets the data's time steps are read when first needed (a time step, a
+    // time-series brush), so a scene that is only looked at loads its mesh once.
+    const std::vector<std::string>& dataTimeSteps() {
+        if (choices_.timeSteps.empty()) choices_ = panelChoices(scene_);
+        return choices_.timeSteps;
+    }
+
     void stepTime(int direction) {
         if (job::isVolumeSource(scene_.data.path) || scene_.lines) return;  // no time steps
-        if (choices_.timeSteps.empty()) choices_ = panelChoices(scene_);
-        const std::vector<std::string>& timeSteps = choices_.timeSteps;
+        const std::vector<std::string>& timeSteps = dataTimeSteps();
         if (timeSteps.size() < 2) return;
         auto current = std::find(timeSteps.begin(), timeSteps.end(), scene_.data.time);
         // A scene without a time step shows the last one (job::loadSceneField).
@@ -420,7 +456,12 @@ private:
     uint32_t framesToWait_ = 0;   // wait_frames: frames still to show
     std::filesystem::path screenshotPath_;  // a scripted screenshot's
     double cursorX_ = 0.0, cursorY_ = 0.0;
-    std::optional<glm::vec2> dragStart_;  // where the left button went down
+    struct Press {
+        MouseButton button;
+        glm::vec2 at;  // where it went down
+        bool shift, ctrl;
+    };
+    std::optional<Press> press_;  // a button held down
     bool rebuildDue_ = true, cameraDue_ = false, renderDue_ = false, presentDue_ = false, screenshotDue_ = false;
     uint32_t screenshots_ = 0;
     // Last: the worker ends (the future's destructor waits) before anything it uses goes.
