@@ -230,7 +230,7 @@ std::optional<AppliedBrush> removeViewBrush(scene::Scene& scene, size_t view, gl
     AppliedBrush removed;
     std::sort(doomed.rbegin(), doomed.rend());  // from the back: the indices still to go stay valid
     for (uint32_t c : doomed) {
-        append(removed, "removed " + describe(view, scene.doi.features[feature].criteria[c], feature));
+        append(removed, describe(view, scene.doi.features[feature].criteria[c], feature));
         eraseCriterion(scene, feature, c);
     }
     if (scene.doi.features[feature].criteria.empty()) {

@@ -40,8 +40,10 @@ facetray::io::RgbaImage render(const std::string& scene, const std::string& name
     return facetray::io::readImage(out);
 }
 
-// Runs the script in the viewer without widgets; its screenshots are read back in order.
-std::vector<facetray::io::RgbaImage> replay(const std::string& scene, const std::string& name, nlohmann::json events) {
+// Runs the script in the viewer without widgets; its screenshots are read back in order, and
+// what it printed goes to `log`.
+std::vector<facetray::io::RgbaImage> replay(const std::string& scene, const std::string& name, nlohmann::json events,
+                                            std::string* log = nullptr) {
     std::vector<std::filesystem::path> shots;
     for (auto& event : events)
         if (event["type"] == "screenshot") {
@@ -53,6 +55,7 @@ std::vector<facetray::io::RgbaImage> replay(const std::string& scene, const std:
                                    writeFile(name + ".events.json", events).string());
     EXPECT_EQ(view.status, 0) << view.output;
     EXPECT_EQ(view.output.find("validation"), std::string::npos) << view.output;
+    if (log) *log = view.output;
     std::vector<facetray::io::RgbaImage> images;
     for (const auto& shot : shots) images.push_back(facetray::io::readImage(shot));
     return images;
@@ -140,6 +143,100 @@ TEST(ViewerScript, BrushInParallelCoordinatesAsInTheSceneFile) {
             for (uint32_t x = 96; x < image->width; ++x)
                 for (int c = 0; c < 4; ++c) image->pixels[(size_t(y) * image->width + x) * 4 + c] = 0.0f;
     EXPECT_GT(pixelsDiffering(beforeVolume, afterVolume), 100u) << "the volume view must show the brush";
+}
+
+// The left kSize of the window: the volume view.
+facetray::io::RgbaImage volumeView(const facetray::io::RgbaImage& window) {
+    facetray::io::RgbaImage volume{96, window.height, {}};
+    for (uint32_t y = 0; y < window.height; ++y) {
+        const auto row = window.pixels.begin() + std::ptrdiff_t(size_t(y) * window.width * 4);
+        volume.pixels.insert(volume.pixels.end(), row, row + 96 * 4);
+    }
+    return volume;
+}
+
+// A time series and a phase space beside the volume, each view 96 x 80 with an 8-pixel
+// margin: the plot spans x 8..88 and y 8..72 of a view. gen:poly has time steps 0 to 3, at
+// x = 8, 34.7, 61.3 and 88 of the time series.
+nlohmann::json seriesAndPhaseScene() {
+    nlohmann::json scene = readScene("gen_poly_views.json");
+    const nlohmann::json pressure = {{"column", "pressure"}, {"range", {99995, 100055}}};
+    const nlohmann::json velocity = {{"column", "velocity_mag"}, {"range", {0, 1.5}}};
+    nlohmann::json plot = scene["views"][1]["lines"];
+    plot.erase("time_steps");  // every time step
+    plot["margin"] = 8;
+    plot["bins"] = 32;
+    plot["diffusion"] = {{"iterations", 8}};
+    plot["noise_levels"] = 1;
+    nlohmann::json series = plot, phase = plot;
+    series["view"] = "time_series";
+    series["axes"] = {pressure};
+    phase["view"] = "phase_space";
+    phase["axes"] = {pressure, velocity};
+    scene["views"] = {"volume", {{"lines", series}}, {{"lines", phase}}};
+    return scene;
+}
+
+// Scripted brushes in a time series (binary, then smooth with Ctrl) and in a phase space render
+// as the same brushes written into the scene file do; right clicks remove them again.
+TEST(ViewerScript, TimeSeriesPhaseSpaceAndSmoothBrushesAsInTheSceneFile) {
+    const nlohmann::json plain = seriesAndPhaseScene();
+    const std::string scene = writeFile("series_phase.json", plain).string();
+    const nlohmann::json shot = {{"type", "screenshot"}};
+    // Time series (x from 96): a rectangle over steps 2 and 3, y 24..56 (a quarter to three
+    // quarters of the pressure range); then with Ctrl over the whole height. Phase space (x
+    // from 192): pressure a quarter to three quarters, velocity_mag the same.
+    const nlohmann::json events = {
+        shot,
+        {{"type", "mouse_drag"}, {"from", {96 + 50, 24}}, {"to", {96 + 92, 56}}},
+        shot,
+        {{"type", "mouse_drag"}, {"from", {96 + 50, 8}}, {"to", {96 + 92, 72}}, {"ctrl", true}},
+        shot,
+        {{"type", "mouse_drag"}, {"from", {192 + 28, 24}}, {"to", {192 + 68, 56}}},
+        shot,
+        {{"type", "mouse_click"}, {"at", {96 + 40, 40}}, {"button", "right"}},
+        {{"type", "mouse_click"}, {"at", {192 + 40, 40}}, {"button", "right"}},
+        shot};
+    std::string log;
+    const auto shots = replay(scene, "series_phase", events, &log);
+    ASSERT_EQ(shots.size(), 5u);
+    for (const char* line : {"brush views[1]: pressure at time 2 in [100010, 100040] (feature 0); "
+                             "views[1]: pressure at time 3 in [100010, 100040] (feature 0)",
+                             "brush views[1]: pressure at time 2 in [100010, 100040] outer [99995, 100055] (feature 0)",
+                             "brush views[2]: pressure in [100010, 100040] (feature 1); "
+                             "views[2]: velocity_mag in [0.375, 1.125] (feature 1)",
+                             // Feature 0 goes first: the phase space's feature 1 becomes feature 0.
+                             "feature 0 left the tree\nunbrush views[2]: velocity_mag in [0.375, 1.125] (feature 0)"})
+        EXPECT_NE(log.find(line), std::string::npos) << line << "\n" << log;
+
+    // The same brushes in the scene file: timestep criteria the time series owns, a rectangle
+    // of the phase space.
+    auto atStep = [](const char* time, bool smooth) {
+        nlohmann::json c = {{"field", "pressure"}, {"time", time}, {"inner", {100010, 100040}}};
+        if (smooth) c["outer"] = {99995, 100055};
+        return c;
+    };
+    auto withSeriesBrush = [&](bool smooth) {
+        nlohmann::json s = plain;
+        s["doi"] = {{"features", {{{"criteria", {atStep("2", smooth), atStep("3", smooth)}}}}}};
+        s["views"][1]["lines"]["view_criterion"] = {{"feature", 0}};
+        return s;
+    };
+    nlohmann::json both = withSeriesBrush(true);
+    both["views"][2]["lines"]["brushes"] = {
+        {{"feature", 1}, {"x", {{"inner", {100010, 100040}}}}, {"y", {{"inner", {0.375, 1.125}}}}}};
+    const auto binary = render(writeFile("series_binary.json", withSeriesBrush(false)).string(), "series_binary");
+    const auto smooth = render(writeFile("series_smooth.json", withSeriesBrush(true)).string(), "series_smooth");
+    const auto phase = render(writeFile("series_phase_brushed.json", both).string(), "series_phase_brushed");
+    expectSame("script_series_plain", shots[0], render(scene, "series_plain"));
+    expectSame("script_series_binary", shots[1], binary);
+    expectSame("script_series_smooth", shots[2], smooth);
+    expectSame("script_series_phase", shots[3], phase);
+    expectSame("script_series_removed", shots[4], shots[0]);
+    // Each step changes the volume view, or the comparisons prove nothing.
+    EXPECT_GT(pixelsDiffering(volumeView(shots[0]), volumeView(shots[1])), 50u) << "the brush must show in the volume";
+    EXPECT_GT(pixelsDiffering(volumeView(shots[1]), volumeView(shots[2])), 50u) << "the outer interval must show";
+    EXPECT_GT(pixelsDiffering(shots[2], shots[3]), 50u) << "the phase-space brush must show";
 }
 
 TEST(ViewerScript, ABadEventNamesItsIndex) {
