@@ -1,5 +1,7 @@
 // `facetray view`: a scene in a window. Left drag orbits, middle or shift + left drag pans,
-// the wheel zooms; [ and ] step to the previous and next time step; P or F12 saves a
+// the wheel zooms; in an attribute view a left drag brushes, Ctrl + left drag sets the brush's
+// outer interval (a smooth brush) and a right click removes the brush under the cursor
+// (view_brush.h); [ and ] step to the previous and next time step; P or F12 saves a
 // screenshot; Q or Escape closes. Widgets change the time step, field, transfer function and
 // modes. A camera change moves the renderer (Renderer::setCamera); other changes make a new one.
 #pragma once

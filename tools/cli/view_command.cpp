@@ -41,8 +41,9 @@ void runView(const ViewOptions& options) {
 Command addViewCommand(CLI::App& app) {
     auto options = std::make_shared<ViewOptions>();
     CLI::App* view = app.add_subcommand("view", "Show a scene in a window with widgets and its attribute views: drag to "
-                                                "orbit, shift-drag to pan, wheel to zoom, drag in an attribute view to "
-                                                "brush (keys and widgets in docs/viewer.md)");
+                                                "orbit, shift-drag to pan, wheel to zoom; in an attribute view drag to "
+                                                "brush, Ctrl-drag to set the brush's outer interval (smooth brush), "
+                                                "right-click to remove the brush (keys and widgets in docs/viewer.md)");
     view->add_option("scene", options->scene,
                      "Scene file (JSON, see docs/scene-format.md); without one, a built-in scene of a generated "
                      "polyhedral mesh");
