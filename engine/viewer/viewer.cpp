@@ -18,6 +18,7 @@
 #include "job/progress.h"
 #include "job/renderer.h"
 #include "job/volume_source.h"
+#include "lines/table_source.h"
 #include "viewer/camera_controls.h"
 #include "viewer/control_panel.h"
 #include "viewer/event_script.h"
@@ -399,7 +400,7 @@ private:
     // table has neither).
     static PanelChoices panelChoices(const scene::Scene& scene) {
         PanelChoices choices;
-        if (job::isVolumeSource(scene.data.path) || scene.lines) return choices;
+        if (job::isVolumeSource(scene.data.path) || lines::isTableSource(scene.data.path) || scene.lines) return choices;
         const mesh::Mesh mesh = job::loadMesh(scene.data.path);
         choices.timeSteps = mesh.fields.timeSteps;
         for (const mesh::FieldInfo& field : mesh.fields.scalarFields()) choices.fields.push_back(field.name);

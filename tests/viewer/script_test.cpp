@@ -239,6 +239,22 @@ TEST(ViewerScript, TimeSeriesPhaseSpaceAndSmoothBrushesAsInTheSceneFile) {
     EXPECT_GT(pixelsDiffering(shots[2], shots[3]), 50u) << "the phase-space brush must show";
 }
 
+// A table has no named time steps: a time series of one is shown (widgets included) and a drag
+// in it says why it brushes nothing.
+TEST(ViewerScript, ATimeSeriesOfATableSaysWhyItIsNotBrushed) {
+    const nlohmann::json table = {
+        {"data", {{"path", "gen:filter?cells=500&steps=4"}}},
+        {"views", {{{"lines", {{"view", "time_series"}, {"axes", {{{"column", "soot"}, {"range", {0, 1}}}}}, {"bins", 16},
+                               {"diffusion", {{"iterations", 4}}}, {"noise_levels", 1}}}}}},
+        {"render", {{"size", {64, 64}}}}};
+    const auto events = writeFile("table_series.events.json",
+                                  {{{"type", "mouse_drag"}, {"from", {20, 20}}, {"to", {50, 40}}}, {{"type", "wait_frames"}}});
+    CommandResult view = runViewer(writeFile("table_series.json", table).string() + " --script " + events.string());
+    EXPECT_EQ(view.status, 0) << view.output;
+    EXPECT_NE(view.output.find("views[0]: brushing a time series needs the names of the data's time steps"), std::string::npos)
+        << view.output;
+}
+
 TEST(ViewerScript, ABadEventNamesItsIndex) {
     const auto events = writeFile("bad.events.json", {{{"type", "key"}, {"key", "]"}}, {{"type", "jump"}}});
     CommandResult view = runViewer(genPolyScene() + " --script " + events.string());
