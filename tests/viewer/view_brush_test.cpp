@@ -103,14 +103,19 @@ TEST(ViewBrush, HistogramIntervalAlongItsAttribute) {
     expectInterval(scene.doi.features.at(0).criteria.at(0), "pressure", -0.5f, 0.5f);
 }
 
-TEST(ViewBrush, AnAxisWithoutARangeIsNamed) {
-    Scene scene = twoViews("parallel_coordinates", {std::nullopt, std::pair(0.0f, 2.0f)});
+// A drag in view 1 that must be refused with `message`.
+void expectRefused(Scene scene, glm::vec2 from, glm::vec2 to, const std::string& message) {
     try {
-        applyViewBrush(scene, 1, {16.0f, 20.0f}, {16.0f, 60.0f});
+        applyViewBrush(scene, 1, from, to);
         FAIL() << "expected an error";
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("views[1]: axis 'pressure' has no range"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
     }
+}
+
+TEST(ViewBrush, AnAxisWithoutARangeIsNamed) {
+    expectRefused(twoViews("parallel_coordinates", {std::nullopt, std::pair(0.0f, 2.0f)}), {16.0f, 20.0f}, {16.0f, 60.0f},
+                  "views[1]: axis 'pressure' has no range");
 }
 
 TEST(ViewBrush, PhaseSpaceRectangleBrushesBothAttributes) {
@@ -156,13 +161,7 @@ TEST(ViewBrush, TimeSeriesRectangleBrushesTheValueRangeAtTheStepsItCovers) {
 }
 
 TEST(ViewBrush, TimeSeriesWithoutTimeStepsIsNamed) {
-    Scene scene = timeSeries();
-    try {
-        applyViewBrush(scene, 1, {30.0f, 52.0f}, {84.0f, 28.0f});
-        FAIL() << "expected an error";
-    } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("views[1]: brushing a time series needs"), std::string::npos) << e.what();
-    }
+    expectRefused(timeSeries(), {30.0f, 52.0f}, {84.0f, 28.0f}, "views[1]: brushing a time series needs");
 }
 
 TEST(ViewBrush, OuterDragMakesTheBrushSmooth) {
