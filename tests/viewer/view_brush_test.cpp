@@ -1,6 +1,8 @@
 // A drag in an attribute view becomes a range brush on the scene's feature tree, at the
 // values the plot frame (render.size less the margin, plot y up) puts under the mouse; a drag
 // with the outer interval widens it into a smooth brush; a click removes it, keeping the tree valid.
+#include <tuple>
+
 #include <gtest/gtest.h>
 
 #include "doi/view_doi.h"
@@ -87,12 +89,18 @@ TEST(ViewBrush, AViewWithCriteriaOfAnExistingFeatureAddsToThem) {
     EXPECT_TRUE(scene.views[1]->viewCriterion->criteria.empty());  // it still owns all of them
 }
 
-TEST(ViewBrush, ScatterplotRectangleBrushesBothAttributes) {
-    Scene scene = twoViews("scatterplot", {std::pair(0.0f, 1.0f), std::pair(0.0f, 2.0f)});
-    ASSERT_TRUE(applyViewBrush(scene, 1, {32.0f, 28.0f}, {64.0f, 52.0f}));
-    ASSERT_EQ(scene.doi.features.at(0).criteria.size(), 2u);
-    expectInterval(scene.doi.features[0].criteria[0], "pressure", 0.25f, 0.75f);
-    expectInterval(scene.doi.features[0].criteria[1], "velocity_mag", 0.5f, 1.5f);
+// A scatterplot's or a phase space's rectangle, drawn either way round.
+TEST(ViewBrush, RectangleBrushesBothAttributes) {
+    for (const auto& [kind, from, to] : {std::tuple("scatterplot", glm::vec2(32, 28), glm::vec2(64, 52)),
+                                         std::tuple("phase_space", glm::vec2(64, 52), glm::vec2(32, 28))}) {
+        SCOPED_TRACE(kind);
+        Scene scene = twoViews(kind, {std::pair(0.0f, 1.0f), std::pair(0.0f, 2.0f)});
+        ASSERT_TRUE(applyViewBrush(scene, 1, from, to));
+        ASSERT_EQ(scene.doi.features.at(0).criteria.size(), 2u);
+        expectInterval(scene.doi.features[0].criteria[0], "pressure", 0.25f, 0.75f);
+        expectInterval(scene.doi.features[0].criteria[1], "velocity_mag", 0.5f, 1.5f);
+        EXPECT_TRUE(scene.doi.features[0].criteria[0].time.empty());  // at the rendered time step
+    }
 }
 
 TEST(ViewBrush, HistogramIntervalAlongItsAttribute) {
@@ -116,15 +124,6 @@ void expectRefused(Scene scene, glm::vec2 from, glm::vec2 to, const std::string&
 TEST(ViewBrush, AnAxisWithoutARangeIsNamed) {
     expectRefused(twoViews("parallel_coordinates", {std::nullopt, std::pair(0.0f, 2.0f)}), {16.0f, 20.0f}, {16.0f, 60.0f},
                   "views[1]: axis 'pressure' has no range");
-}
-
-TEST(ViewBrush, PhaseSpaceRectangleBrushesBothAttributes) {
-    Scene scene = twoViews("phase_space", {std::pair(0.0f, 1.0f), std::pair(0.0f, 2.0f)});
-    ASSERT_TRUE(applyViewBrush(scene, 1, {64.0f, 52.0f}, {32.0f, 28.0f}));
-    ASSERT_EQ(scene.doi.features.at(0).criteria.size(), 2u);
-    expectInterval(scene.doi.features[0].criteria[0], "pressure", 0.25f, 0.75f);
-    expectInterval(scene.doi.features[0].criteria[1], "velocity_mag", 0.5f, 1.5f);
-    EXPECT_TRUE(scene.doi.features[0].criteria[0].time.empty());  // at the rendered time step
 }
 
 // A time series over three steps: their columns lie at x = 16, 48 and 80.
