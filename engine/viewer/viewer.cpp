@@ -305,10 +305,10 @@ private:
         else if (button == MouseButton::Right && glm::length(to - from) <= kClickPixels) unbrush(from);
     }
 
-    // The attribute view under pixel column x, if any.
+    // The attribute view under pixel column x, if any (the last one reaches the window's edge).
     std::optional<size_t> attributeViewAt(float x) const {
         if (overVolumeView(x)) return std::nullopt;
-        return size_t(std::max(0.0f, x) / float(scene_.render.width));
+        return std::min(scene_.views.size() - 1, size_t(std::max(0.0f, x) / float(scene_.render.width)));
     }
 
     void brush(glm::vec2 from, glm::vec2 to, BrushInterval interval) {
