@@ -123,16 +123,16 @@ void HybridBricks::classify(const BrickInputs& inputs) {
     }
     notePeak();
     resample(toSample, inputs);
-    updateOccupancy(inputs);
+    updateOccupancy(inputs.frame, inputs.table);
 }
 
-void HybridBricks::updateOccupancy(const BrickInputs& inputs) {
+void HybridBricks::updateOccupancy(const volume::MarchFrame* frame, std::span<const glm::vec4> table) {
     for (size_t b = 0; b < bricked_.bricks.size(); ++b) {
         occupancyWords_[b].clear();
-        if (kind(uint32_t(b)) != BrickKind::Structured || !inputs.frame) continue;
+        if (kind(uint32_t(b)) != BrickKind::Structured || !frame) continue;
         const volume::ResampledBrickParams p = params(uint32_t(b), false);
         occupancyWords_[b] = volume::resampledOccupancyWords(downloadVoxels(uint32_t(b)), glm::uvec3(p.resolution),
-                                                             glm::vec3(p.voxelScale), *inputs.frame, inputs.table);
+                                                             glm::vec3(p.voxelScale), *frame, table);
         occupancy_[b].upload<uint32_t>(occupancyWords_[b]);
     }
 }

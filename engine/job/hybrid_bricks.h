@@ -52,6 +52,12 @@ public:
 
     // Throws volume::BudgetError when the budget holds not even the coarsest form.
     void classify(const BrickInputs& inputs);
+    // A new transfer function or optical model: the macro-cell occupancy of the structured
+    // bricks again (null frame: no skipping); their voxels stay.
+    void updateOccupancy(const volume::MarchFrame* frame, std::span<const glm::vec4> table);
+    // Whether empty bricks keep their shell; the next classify() follows it.
+    void setDrawBoundary(bool drawBoundary) { settings_.drawBoundary = drawBoundary; }
+    bool drawsBoundary() const { return settings_.drawBoundary; }
 
     volume::BrickKind kind(uint32_t brick) const { return plan_.bricks[brick].kind; }
     // Whether a brick is drawn at all (empty bricks only where the boundary is).
@@ -86,7 +92,6 @@ public:
 private:
     std::vector<volume::BrickDemand> demand(const BrickInputs& inputs) const;
     void resample(const std::vector<uint32_t>& bricks, const BrickInputs& inputs);
-    void updateOccupancy(const BrickInputs& inputs);
     void notePeak(VkDeviceSize extra = 0);
 
     gpu::Context& context_;

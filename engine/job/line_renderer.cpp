@@ -35,6 +35,11 @@ std::vector<lines::WeightedSegment> plotSegments(gpu::Context& context, const sc
 
 }  // namespace
 
+void setDensityOptics(lines::DensityParams& density, const scene::Scene& scene) {
+    density.colours = scene.transfer;
+    density.background = scene.render.background;
+}
+
 lines::LinePlotParams linePlotParams(const scene::Scene& scene) {
     const scene::LinePlotSpec& spec = *scene.lines;
     lines::LinePlotParams params;
@@ -43,8 +48,7 @@ lines::LinePlotParams linePlotParams(const scene::Scene& scene) {
     params.density.transfer = spec.density == "linear"   ? lines::DensityTransfer::Linear
                               : spec.density == "colour" ? lines::DensityTransfer::Colour
                                                          : lines::DensityTransfer::Log;
-    params.density.colours = scene.transfer;
-    params.density.background = scene.render.background;
+    setDensityOptics(params.density, scene);
     params.diffusion = {spec.iterations, spec.dt, spec.contrast, spec.seed};
     params.compositing = {spec.levels, spec.d};
     params.gamma = spec.gamma;
@@ -96,6 +100,11 @@ graph::ResourceHandle LineRenderer::addCoherentNoise(graph::FrameGraph& graph, g
     lines::CompositingParams compositing = params_.compositing;
     compositing.n = uint32_t(noise.size());
     return lines::addNoiseCompositing(graph, compositing_, anisotropy, noise, width, height, compositing, subset);
+}
+
+void LineRenderer::setOptics(const scene::Scene& scene) {
+    setDensityOptics(params_.density, scene);
+    image_.setColours(params_.density);
 }
 
 FrameReport LineRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {

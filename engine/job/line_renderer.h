@@ -25,6 +25,8 @@ public:
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
     void setCamera(const scene::Camera&) override {}  // a plot has no 3D camera
+    // The density colours and background again; the binned data stays.
+    void setOptics(const scene::Scene& scene) override;
 
     const lines::BinningStats& binning() const { return stats_; }
     double binningMs() const { return binningMs_; }
@@ -52,5 +54,7 @@ private:
 
 // The plot's parameters from the scene's "lines" section and render settings.
 lines::LinePlotParams linePlotParams(const scene::Scene& scene);
+// What of them the scene's optics set (copyOptics): the density colours and background.
+void setDensityOptics(lines::DensityParams& density, const scene::Scene& scene);
 
 }  // namespace facetray::job

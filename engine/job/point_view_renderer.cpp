@@ -48,6 +48,11 @@ PointViewRenderer::PointViewRenderer(gpu::Context& context, const scene::Scene& 
     maxCount_.upload(&maxL, sizeof(maxL));
 }
 
+void PointViewRenderer::setOptics(const scene::Scene& scene) {
+    setDensityOptics(params_.density, scene);
+    image_.setColours(params_.density);
+}
+
 FrameReport PointViewRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
     graph::FrameGraph graph;
     const graph::ResourceHandle sums = graph.importImage("view_sums", sumsImage_);

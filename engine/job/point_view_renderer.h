@@ -18,6 +18,8 @@ public:
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
     void setCamera(const scene::Camera&) override {}  // a plot has no 3D camera
+    // The density colours and background again; the binned data stays.
+    void setOptics(const scene::Scene& scene) override;
 
     // (Σ count·doi_c, Σ count·doi_d, Σ count·doi_s, L) per pixel.
     const lines::FloatImage& sums() const { return sums_; }

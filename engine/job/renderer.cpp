@@ -116,6 +116,17 @@ void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides) {
     if (overrides.gpuBudgetMib) scene.render.gpu_budget_mib = *overrides.gpuBudgetMib;
 }
 
+void copyOptics(const scene::Scene& from, scene::Scene& to) {
+    to.transfer = from.transfer;
+    to.transferRangeGiven = from.transferRangeGiven;
+    to.render.mode = from.render.mode;
+    to.render.focus_opacity = from.render.focus_opacity;
+    to.render.context_luminance = from.render.context_luminance;
+    to.render.boundary = from.render.boundary;
+    to.render.termination_transparency = from.render.termination_transparency;
+    to.render.background = from.render.background;
+}
+
 volume::MarchSettings marchSettings(const scene::Scene& scene, float defaultStep) {
     volume::MarchSettings settings;
     settings.step = scene.render.step > 0.0f ? scene.render.step : defaultStep;
@@ -136,6 +147,16 @@ volume::MarchSettings marchSettings(const scene::Scene& scene, float defaultStep
     return settings;
 }
 
+volume::MarchFrame withOptics(const volume::MarchFrame& frame, const scene::Scene& scene, size_t tableEntries) {
+    const float step = frame.window_and_step.w;
+    volume::MarchSettings settings = marchSettings(scene, step);
+    settings.step = step;
+    volume::MarchFrame next = volume::makeMarchFrame(scene.camera, scene.transfer, settings, tableEntries,
+                                                     frame.mode_table_size.z, frame.mode_table_size.w);
+    next.camera = frame.camera;
+    return next;
+}
+
 std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scene) {
     if (!scene.views.empty()) return std::make_unique<ViewLayoutRenderer>(context, scene);
     if (scene.lines) {
@@ -144,8 +165,7 @@ std::unique_ptr<Renderer> makeRenderer(gpu::Context& context, scene::Scene& scen
         return std::make_unique<LineRenderer>(context, scene);
     }
     if (isVolumeSource(scene.data.path)) {
-        if (scene.render.boundary.style != scene::BoundaryStyle::None)
-            throw std::runtime_error(scene.data.path + ": render.boundary draws a mesh boundary, and a regular volume has none");
+        checkGridOptics(scene);
         if (!scene.doi.empty())
             throw std::runtime_error(scene.data.path + ": a doi tree needs a mesh; regular volumes render without one yet");
         if (!scene.slices.empty() || !scene.context.empty())

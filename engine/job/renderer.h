@@ -65,7 +65,17 @@ public:
     // bricks, TSFSL and tables stay. The next frame equals a new renderer's with this camera.
     // Attribute views have no 3D camera and ignore it.
     virtual void setCamera(const scene::Camera& camera) = 0;
+    // The scene's optics (copyOptics: transfer function, composite mode, boundary, ...) on the
+    // same data, camera, sampling, step and size: the table and frame are uploaded again and
+    // only what depends on them is redone (empty-space occupancy; hybrid bricks re-planned where
+    // the range or the boundary changes the plan). The next frame equals a new renderer's with
+    // this scene. Throws what a new renderer would throw for optics its data cannot take.
+    virtual void setOptics(const scene::Scene& scene) = 0;
 };
+
+// What Renderer::setOptics takes from a scene: the transfer function and render.mode,
+// focus_opacity, context_luminance, boundary, termination_transparency and background.
+void copyOptics(const scene::Scene& from, scene::Scene& to);
 
 // Command-line overrides of a scene (DESIGN.md: --data, --field, --time, --size).
 struct SceneOverrides {
@@ -81,6 +91,10 @@ void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides);
 // What the scene asks of a volume frame (mode, termination, background, step); a scene
 // without a step gets `defaultStep`, which each renderer derives from its data.
 volume::MarchSettings marchSettings(const scene::Scene& scene, float defaultStep);
+
+// `frame` under the scene's optics with a table of `tableEntries`: its camera, step and size stay
+// (what setOptics keeps).
+volume::MarchFrame withOptics(const volume::MarchFrame& frame, const scene::Scene& scene, size_t tableEntries);
 
 // Loads the scene's data and builds the renderer that fits it. Fills in what the scene
 // left to the data (camera framing, transfer-function range, sample step).

@@ -42,6 +42,15 @@ std::vector<glm::vec2> cellValues(const mesh::Mesh& mesh, const SceneField& fiel
     return values;
 }
 
+// The overview blends emission and absorption and draws nothing but cells.
+void checkSplatScene(const scene::Scene& scene) {
+    if (scene.render.mode != scene::CompositeMode::EmissionAbsorption)
+        throw std::runtime_error(scene.data.path + ": the splat overview blends emission and absorption; "
+                                 "render.mode must be emission_absorption");
+    if (scene.render.boundary.style != scene::BoundaryStyle::None || !scene.slices.empty() || !scene.context.empty())
+        throw std::runtime_error(scene.data.path + ": the splat overview draws cells only (no boundary, slices or context geometry)");
+}
+
 }  // namespace
 
 SplatRenderer::SplatRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
@@ -63,11 +72,14 @@ SplatRenderer::SplatRenderer(gpu::Context& context, const scene::Scene& scene, c
       splats_(context, bins_, values_),
       color_(context, width_, height_, VK_FORMAT_R32G32B32A32_SFLOAT),
       pool_(context) {
-    if (scene.render.mode != scene::CompositeMode::EmissionAbsorption)
-        throw std::runtime_error(scene.data.path + ": the splat overview blends emission and absorption; "
-                                 "render.mode must be emission_absorption");
-    if (scene.render.boundary.style != scene::BoundaryStyle::None || !scene.slices.empty() || !scene.context.empty())
-        throw std::runtime_error(scene.data.path + ": the splat overview draws cells only (no boundary, slices or context geometry)");
+    checkSplatScene(scene);
+    frameResources_.update(frame_, table_);
+}
+
+void SplatRenderer::setOptics(const scene::Scene& scene) {
+    checkSplatScene(scene);
+    table_ = scene.transfer.sampleTable();
+    frame_ = withOptics(frame_, scene, table_.size());
     frameResources_.update(frame_, table_);
 }
 

@@ -18,6 +18,8 @@ public:
     MemoryReport memory() const override;
     // Re-bins the splats for the camera and uploads the bins; the cells' values stay.
     void setCamera(const scene::Camera& camera) override;
+    // The table and frame again; bins and cell values stay.
+    void setOptics(const scene::Scene& scene) override;
 
 private:
     gpu::Context& context_;

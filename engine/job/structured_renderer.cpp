@@ -1,6 +1,7 @@
 #include "job/structured_renderer.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "gpu/context.h"
 #include "job/frame_runner.h"
@@ -9,6 +10,11 @@ namespace facetray::job {
 
 float defaultGridStep(const volume::ScalarGrid& grid) {
     return 0.5f * std::min({grid.spacing.x, grid.spacing.y, grid.spacing.z});
+}
+
+void checkGridOptics(const scene::Scene& scene) {
+    if (scene.render.boundary.style != scene::BoundaryStyle::None)
+        throw std::runtime_error(scene.data.path + ": render.boundary draws a mesh boundary, and a regular volume has none");
 }
 
 StructuredRenderer::StructuredRenderer(gpu::Context& context, const scene::Scene& scene, volume::ScalarGrid grid,
@@ -34,6 +40,14 @@ void StructuredRenderer::setCamera(const scene::Camera& camera) {
     frame_.camera = camera.packed(width_, height_);
     frameResources_.update(frame_, table_);
     order_ = volume::frontToBack(volume_.bricks(), camera);
+}
+
+void StructuredRenderer::setOptics(const scene::Scene& scene) {
+    checkGridOptics(scene);
+    table_ = scene.transfer.sampleTable();
+    frame_ = withOptics(frame_, scene, table_.size());
+    frameResources_.update(frame_, table_);
+    volume_.updateOccupancy(frame_, table_);
 }
 
 FrameReport StructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {

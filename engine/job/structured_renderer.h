@@ -17,6 +17,8 @@ public:
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
     void setCamera(const scene::Camera& camera) override;
+    // The table, frame and macro-cell occupancy again; the bricks' voxels stay.
+    void setOptics(const scene::Scene& scene) override;
 
     const volume::MarchFrame& frame() const { return frame_; }
 
@@ -33,6 +35,9 @@ private:
     gpu::Image color_;
     graph::ResourcePool pool_;
 };
+
+// Throws what a regular volume cannot draw: a mesh boundary (it has none).
+void checkGridOptics(const scene::Scene& scene);
 
 // The sample step a scene without one gets: half the smallest voxel spacing.
 float defaultGridStep(const volume::ScalarGrid& grid);

@@ -121,9 +121,7 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * maxLayers_ * volume::kTraversalCheckWords *
                                               sizeof(uint32_t)),
       pool_(context) {
-    if (!surfaces_.empty() && scene.render.mode == scene::CompositeMode::MaximumIntensity)
-        throw std::runtime_error(scene.data.path + ": slices and context geometry need render.mode emission_absorption or "
-                                 "iso_surface; maximum intensity has no visibility order to place them in");
+    checkOptics(scene);
     frameResources_.update(frame_, table_);
     try {
         setField(field);
@@ -131,6 +129,12 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
         const std::string sceneName = scene.file.empty() ? std::string("the scene") : scene.file.string();
         throw volume::BudgetError(sceneName + ": render.gpu_budget_mib (or --gpu-budget): " + e.what());
     }
+}
+
+void UnstructuredRenderer::checkOptics(const scene::Scene& scene) const {
+    if (!surfaces_.empty() && scene.render.mode == scene::CompositeMode::MaximumIntensity)
+        throw std::runtime_error(scene.data.path + ": slices and context geometry need render.mode emission_absorption or "
+                                 "iso_surface; maximum intensity has no visibility order to place them in");
 }
 
 void UnstructuredRenderer::setField(const SceneField& field) {
@@ -151,9 +155,29 @@ void UnstructuredRenderer::setCamera(const scene::Camera& camera) {
     else orderBricks();
 }
 
+void UnstructuredRenderer::setOptics(const scene::Scene& scene) {
+    checkOptics(scene);
+    table_ = scene.transfer.sampleTable();
+    frame_ = withOptics(frame_, scene, table_.size());
+    frameResources_.update(frame_, table_);
+    const glm::vec2 range(scene.transfer.s_min, scene.transfer.s_max);
+    const bool drawBoundary = volume::drawsBoundary(frame_);
+    if (range == scalarRange_ && drawBoundary == bricks_.drawsBoundary()) {
+        bricks_.updateOccupancy(&frame_, table_);
+        return;
+    }
+    scalarRange_ = range;
+    bricks_.setDrawBoundary(drawBoundary);
+    classifyBricks();
+}
+
 void UnstructuredRenderer::useSampling(std::vector<volume::UnstructuredSampling> sampling) {
     sampling_ = std::move(sampling);
     brickValues_ = brickValues(bricked_, field_, sampling_);
+    classifyBricks();
+}
+
+void UnstructuredRenderer::classifyBricks() {
     bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_, &frame_, table_});
     orderBricks();
 }

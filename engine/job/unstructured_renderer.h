@@ -56,6 +56,10 @@ public:
     MemoryReport memory() const override;
     // Per-brick sampling is re-chosen for the camera (bricks re-classified only where it changes).
     void setCamera(const scene::Camera& camera) override;
+    // The table and frame again, and the resampled bricks' empty-space occupancy; a new scalar
+    // range (the bricks' importance) or a change of whether the boundary is drawn (empty bricks'
+    // shells) re-plans the bricks, keeping what stays resident. Cells, values and sampling stay.
+    void setOptics(const scene::Scene& scene) override;
 
     // A new field or DOI (the same mesh): re-classifies the bricks, keeping what stays resident.
     void setField(const SceneField& field);
@@ -78,6 +82,10 @@ private:
     // Per-brick sampling for field_: its brick values, re-classification and brick order (the
     // cell means, which no camera changes, stay).
     void useSampling(std::vector<volume::UnstructuredSampling> sampling);
+    // The memory plan for brickValues_, sampling_, cellValues_, scalarRange_ and frame_; then the order.
+    void classifyBricks();
+    // Throws for optics the renderer cannot take with its surfaces.
+    void checkOptics(const scene::Scene& scene) const;
     // order_: the drawn bricks in visibility order for frame_'s camera.
     void orderBricks();
 

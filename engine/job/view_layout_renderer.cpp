@@ -20,11 +20,19 @@ void placeView(io::RgbaImage& image, const io::RgbaImage& view, uint32_t x) {
                     image.pixels.begin() + (size_t(row) * image.width + x) * 4);
 }
 
-ViewLayoutRenderer::ViewLayoutRenderer(gpu::Context& context, const scene::Scene& scene) {
+ViewLayoutRenderer::ViewLayoutRenderer(gpu::Context& context, scene::Scene& scene) {
     for (size_t i = 0; i < scene.views.size(); ++i) {
         scenes_.push_back(std::make_unique<scene::Scene>(viewScene(scene, i)));
         views_.push_back(makeRenderer(context, *scenes_.back()));
     }
+    for (const auto& view : scenes_)
+        if (!view->lines) {
+            scene.camera = view->camera;
+            scene.cameraGiven = view->cameraGiven;
+            scene.reframeCamera = view->reframeCamera;
+            scene.transfer = view->transfer;
+            scene.transferRangeGiven = view->transferRangeGiven;
+        }
 }
 
 namespace {
@@ -71,6 +79,13 @@ void ViewLayoutRenderer::setCamera(const scene::Camera& camera) {
     for (size_t i = 0; i < views_.size(); ++i) {
         scenes_[i]->camera = camera;
         views_[i]->setCamera(camera);
+    }
+}
+
+void ViewLayoutRenderer::setOptics(const scene::Scene& scene) {
+    for (size_t i = 0; i < views_.size(); ++i) {
+        copyOptics(scene, *scenes_[i]);
+        views_[i]->setOptics(*scenes_[i]);
     }
 }
 

@@ -13,13 +13,16 @@ namespace facetray::job {
 
 class ViewLayoutRenderer : public Renderer {
 public:
-    // Each view's renderer comes from makeRenderer on its single-view scene.
-    ViewLayoutRenderer(gpu::Context& context, const scene::Scene& scene);
+    // Each view's renderer comes from makeRenderer on its single-view scene; what the volume
+    // view fills in (camera framing, transfer range) is filled into `scene`.
+    ViewLayoutRenderer(gpu::Context& context, scene::Scene& scene);
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
     // The volume view takes it; the attribute views ignore it.
     void setCamera(const scene::Camera& camera) override;
+    // Every view takes it.
+    void setOptics(const scene::Scene& scene) override;
 
 private:
     std::vector<std::unique_ptr<scene::Scene>> scenes_;  // one per view; the renderers may keep references

@@ -17,6 +17,10 @@ LineImagePipeline::LineImagePipeline(gpu::Context& context, const DensityParams&
                           16 + 64 + 16}),
       table_(context, scene::kDefaultTransferTableSize * sizeof(glm::vec4)),
       tableSize_(uint32_t(scene::kDefaultTransferTableSize)) {
+    setColours(params);
+}
+
+void LineImagePipeline::setColours(const DensityParams& params) {
     // A density map without colours draws grey; the table is bound either way.
     std::vector<glm::vec4> table(scene::kDefaultTransferTableSize, glm::vec4(1.0f));
     if (!params.colours.colors.empty()) table = params.colours.sampleTable(scene::kDefaultTransferTableSize);

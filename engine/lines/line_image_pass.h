@@ -13,6 +13,8 @@ namespace facetray::lines {
 class LineImagePipeline {
 public:
     LineImagePipeline(gpu::Context& context, const DensityParams& params);
+    // Uploads the table of params.colours (white where it has no colours).
+    void setColours(const DensityParams& params);
     const gpu::ComputePipeline& pipeline() const { return pipeline_; }
     const gpu::Buffer& colourTable() const { return table_; }
     uint32_t tableSize() const { return tableSize_; }

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
+
+#include "viewer/transfer_edits.h"
 
 namespace facetray::viewer {
 
@@ -37,6 +40,66 @@ void drawTimings(const job::FrameReport& frame) {
     ImGui::End();
 }
 
+// The transfer function over the window as the renderer sees it: a colour bar, with the
+// opacity (times the focus opacity) as a curve over it.
+void drawTransferPreview(const scene::TransferFunction& transfer, float focusOpacity) {
+    constexpr int kSegments = 64;
+    const float width = std::max(ImGui::CalcItemWidth(), 60.0f), height = 36.0f;
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    glm::vec4 left = transfer.evaluate(0.0f);
+    ImVec2 lastCurve(origin.x, origin.y + height * (1.0f - left.a * focusOpacity));
+    for (int i = 1; i <= kSegments; ++i) {
+        const float x = float(i) / kSegments;
+        const glm::vec4 right = transfer.evaluate(x);
+        const ImU32 a = ImGui::ColorConvertFloat4ToU32(ImVec4(left.r, left.g, left.b, 1.0f));
+        const ImU32 b = ImGui::ColorConvertFloat4ToU32(ImVec4(right.r, right.g, right.b, 1.0f));
+        const float x0 = origin.x + width * float(i - 1) / kSegments, x1 = origin.x + width * x;
+        draw->AddRectFilledMultiColor(ImVec2(x0, origin.y), ImVec2(x1, origin.y + height), a, b, b, a);
+        const ImVec2 curve(x1, origin.y + height * (1.0f - right.a * focusOpacity));
+        draw->AddLine(lastCurve, curve, IM_COL32(255, 255, 255, 255), 2.0f);
+        lastCurve = curve;
+        left = right;
+    }
+    ImGui::Dummy(ImVec2(width, height));
+}
+
+// A point's position in the window, shown with the scalar it stands for; true when it moved.
+template <typename Point>
+bool drawPosition(std::vector<Point>& points, size_t index, const scene::TransferFunction& transfer) {
+    float x = points[index].x;
+    char format[48];
+    std::snprintf(format, sizeof format, "%%.3f (%.4g)", transfer.s_min + x * (transfer.s_max - transfer.s_min));
+    ImGui::SetNextItemWidth(-40.0f);
+    return ImGui::DragFloat("##x", &x, 0.002f, 0.0f, 1.0f, format) && movePoint(points, index, x);
+}
+
+// One list of control points, a row each: its value (drawValue), its position, a button that
+// removes it; and a button that adds one. True when the list changed.
+template <typename Point, typename DrawValue>
+bool drawPoints(const char* title, std::vector<Point>& points, const scene::TransferFunction& transfer, DrawValue drawValue) {
+    ImGui::PushID(title);
+    ImGui::TextUnformatted(title);
+    bool changed = false;
+    std::optional<size_t> removed;
+    for (size_t i = 0; i < points.size(); ++i) {
+        ImGui::PushID(int(i));
+        changed |= drawValue(points[i]);
+        ImGui::SameLine();
+        changed |= drawPosition(points, i, transfer);
+        ImGui::SameLine();
+        if (ImGui::SmallButton("-")) removed = i;
+        ImGui::PopID();
+    }
+    if (removed) changed |= removePoint(points, *removed);
+    if (ImGui::SmallButton("add")) {
+        addPoint(points);
+        changed = true;
+    }
+    ImGui::PopID();
+    return changed;
+}
+
 }  // namespace
 
 void drawProgress(const std::string& step, double seconds) {
@@ -52,10 +115,10 @@ void drawProgress(const std::string& step, double seconds) {
     ImGui::End();
 }
 
-bool ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, const job::FrameReport& lastFrame) {
-    bool changed = false;
+PanelEdit ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, const job::FrameReport& lastFrame) {
+    PanelEdit edit;
     ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(260.0f, 0.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(300.0f, 0.0f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.6f);
     ImGui::Begin("facetray");
     ImGui::PushItemWidth(-90.0f);  // room for the labels
@@ -68,7 +131,7 @@ bool ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, const 
                          choices.timeSteps[size_t(index)].c_str());
         if (ImGui::IsItemDeactivatedAfterEdit()) {
             scene.data.time = choices.timeSteps[size_t(index)];
-            changed = true;
+            edit.data = edit.time = true;
         }
     }
     if (!choices.fields.empty() && ImGui::BeginCombo("field", scene.data.field.empty() ? choices.fields.front().c_str()
@@ -77,61 +140,69 @@ bool ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, const 
             if (ImGui::Selectable(name.c_str(), name == scene.data.field) && name != scene.data.field) {
                 scene.data.field = name;
                 scene.transferRangeGiven = false;  // the new field's range
-                unscaledOpacity_.clear();
-                changed = true;
+                edit.data = edit.field = true;
             }
         ImGui::EndCombo();
     }
-    changed |= drawTransferFunction(scene);
-    changed |= drawModes(scene);
+    drawTransferFunction(scene);
+    drawModes(scene, edit);
+    applyTransferFunction(scene, edit);
     ImGui::PopItemWidth();
     ImGui::End();
     drawTimings(lastFrame);
-    return changed;
+    return edit;
 }
 
-bool ControlPanel::drawTransferFunction(scene::Scene& scene) {
-    if (!ImGui::CollapsingHeader("transfer function", ImGuiTreeNodeFlags_DefaultOpen)) return false;
-    scene::TransferFunction& transfer = scene.transfer;
-    if (unscaledOpacity_.size() != transfer.opacity.size()) {
-        unscaledOpacity_ = transfer.opacity;
-        opacityScale_ = 1.0f;
+void ControlPanel::drawTransferFunction(const scene::Scene& scene) {
+    // Between edits the editor follows the scene (a new field's range, a refit time step).
+    if (!pending_) {
+        editing_ = scene.transfer;
+        focusOpacity_ = scene.render.focus_opacity;
     }
-    bool changed = false;
-    const float width = std::max(transfer.s_max - transfer.s_min, 1e-6f);
-    float range[2] = {transfer.s_min, transfer.s_max};
-    ImGui::DragFloat2("range", range, width / 200.0f, 0.0f, 0.0f, "%.4g");
-    if (ImGui::IsItemDeactivatedAfterEdit() && range[1] > range[0]) {
-        transfer.s_min = range[0];
-        transfer.s_max = range[1];
-        changed = true;
+    if (ImGui::CollapsingHeader("transfer function", ImGuiTreeNodeFlags_DefaultOpen)) {
+        drawTransferPreview(editing_, focusOpacity_);
+        const float width = std::max(editing_.s_max - editing_.s_min, 1e-6f);
+        float range[2] = {editing_.s_min, editing_.s_max};
+        if (ImGui::DragFloat2("range", range, width / 200.0f, 0.0f, 0.0f, "%.4g") &&
+            setRange(editing_, range[0], range[1]))
+            pending_ = rangePending_ = true;
+        if (ImGui::SliderFloat("focus opacity", &focusOpacity_, 0.0f, 1.0f, "%.3f")) {
+            focusOpacity_ = std::clamp(focusOpacity_, 0.0f, 1.0f);
+            pending_ = true;
+        }
+        pending_ |= drawPoints("colours", editing_.colors, editing_, [](scene::ColorPoint& point) {
+            float rgb[3] = {point.rgb.r, point.rgb.g, point.rgb.b};
+            if (!ImGui::ColorEdit3("##value", rgb, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_Float)) return false;
+            setColor(point, rgb);
+            return true;
+        });
+        pending_ |= drawPoints("opacities", editing_.opacity, editing_, [](scene::OpacityPoint& point) {
+            float alpha = point.alpha;
+            ImGui::SetNextItemWidth(70.0f);
+            if (!ImGui::SliderFloat("##value", &alpha, 0.0f, 1.0f, "%.3f")) return false;
+            setOpacity(point, alpha);
+            return true;
+        });
     }
-    ImGui::SliderFloat("alpha scale", &opacityScale_, 0.05f, 4.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
-    const bool scaled = ImGui::IsItemDeactivatedAfterEdit();
-    // The control points' opacities (before the scale), at their positions in the window.
-    for (size_t i = 0; i < unscaledOpacity_.size(); ++i) {
-        ImGui::PushID(int(i));
-        char label[32];
-        std::snprintf(label, sizeof label, "alpha @%.2f", unscaledOpacity_[i].x);
-        ImGui::SliderFloat(label, &unscaledOpacity_[i].alpha, 0.0f, 1.0f, "%.3f");
-        changed |= ImGui::IsItemDeactivatedAfterEdit();
-        ImGui::PopID();
-    }
-    if (scaled || changed) {
-        for (size_t i = 0; i < unscaledOpacity_.size(); ++i)
-            transfer.opacity[i].alpha = std::min(1.0f, unscaledOpacity_[i].alpha * opacityScale_);
-        changed = true;
-    }
-    return changed;
 }
 
-bool ControlPanel::drawModes(scene::Scene& scene) {
-    if (!ImGui::CollapsingHeader("render", ImGuiTreeNodeFlags_DefaultOpen)) return false;
-    bool changed = comboOf("sampling", scene.render.sampling, {"constant", "linear", "mean value", "adaptive"});
-    changed |= comboOf("composite", scene.render.mode, {"emission-absorption", "iso-surface", "maximum intensity"});
-    changed |= comboOf("boundary", scene.render.boundary.style,
-                       {"none", "silhouette", "shaded", "shaded back, silhouette front"});
-    return changed;
+void ControlPanel::applyTransferFunction(scene::Scene& scene, PanelEdit& edit) {
+    // Once the widget is let go: a drag applies once, not every frame.
+    if (!pending_ || ImGui::IsAnyItemActive()) return;
+    scene.transfer = editing_;
+    scene.render.focus_opacity = focusOpacity_;
+    edit.optics = true;
+    edit.range = rangePending_;
+    pending_ = rangePending_ = false;
+}
+
+void ControlPanel::drawModes(scene::Scene& scene, PanelEdit& edit) {
+    if (!ImGui::CollapsingHeader("render", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    edit.data |= comboOf("sampling", scene.render.sampling, {"constant", "linear", "mean value", "adaptive"});
+    // The optical model: the renderer takes it as it takes the transfer function (setOptics).
+    edit.optics |= comboOf("composite", scene.render.mode, {"emission-absorption", "iso-surface", "maximum intensity"});
+    edit.optics |= comboOf("boundary", scene.render.boundary.style,
+                           {"none", "silhouette", "shaded", "shaded back, silhouette front"});
 }
 
 }  // namespace facetray::viewer

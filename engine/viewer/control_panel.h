@@ -1,6 +1,7 @@
 // The viewer's widgets (Dear ImGui): time step slider, field selector, transfer-function
-// editor (scalar range, opacity scale, opacity control points), sampling, composite and
-// boundary modes; and the GPU time of every frame-graph pass of the last frame.
+// editor (scalar range, colour and opacity control points: position, value, add, remove; the
+// focus opacity), sampling, composite and boundary modes; and the GPU time of every
+// frame-graph pass of the last frame.
 #pragma once
 
 #include <string>
@@ -20,18 +21,32 @@ struct PanelChoices {
 // A window with the step a renderer is being built in and the time it has taken so far.
 void drawProgress(const std::string& step, double seconds);
 
+// What a panel frame changed in the scene.
+struct PanelEdit {
+    bool data = false;    // time step, field or sampling: a new renderer
+    bool optics = false;  // only the transfer function or the optical model: Renderer::setOptics
+    bool time = false;    // the time step (its range is refitted unless the user set one)
+    bool range = false;   // the user set the scalar range
+    bool field = false;   // another field (its own range)
+};
+
 class ControlPanel {
 public:
-    // Draws the widgets between UiOverlay::beginFrame and endFrame. Returns true when the
-    // scene changed in a way that needs a new renderer (applied once a widget is let go).
-    bool draw(scene::Scene& scene, const PanelChoices& choices, const job::FrameReport& lastFrame);
+    // Draws the widgets between UiOverlay::beginFrame and endFrame. A change is written into the
+    // scene once no widget is held (a drag or a colour picker let go).
+    PanelEdit draw(scene::Scene& scene, const PanelChoices& choices, const job::FrameReport& lastFrame);
 
 private:
-    bool drawTransferFunction(scene::Scene& scene);
-    bool drawModes(scene::Scene& scene);
+    void drawTransferFunction(const scene::Scene& scene);
+    void drawModes(scene::Scene& scene, PanelEdit& edit);
+    // Writes editing_ into the scene once no widget is held.
+    void applyTransferFunction(scene::Scene& scene, PanelEdit& edit);
 
-    std::vector<scene::OpacityPoint> unscaledOpacity_;  // the opacity points before the scale
-    float opacityScale_ = 1.0f;
+    // The transfer function being edited: the scene's, with the changes of widgets still held.
+    scene::TransferFunction editing_;
+    float focusOpacity_ = 1.0f;
+    bool pending_ = false;       // editing_ differs from the scene's
+    bool rangePending_ = false;  // ... in its range
 };
 
 }  // namespace facetray::viewer

@@ -45,7 +45,8 @@ public:
           window_("facetray", scene_.render.width * viewCount(scene_), scene_.render.height),
           context_(presentingTo(window_)),
           swapchain_(context_, window_.framebufferSize()),
-          script_(options.script.empty() ? std::vector<ScriptEvent>{} : loadEventScript(options.script)) {
+          script_(options.script.empty() ? std::vector<ScriptEvent>{} : loadEventScript(options.script)),
+          fitRange_(!scene_.transferRangeGiven) {
         glfwGetCursorPos(window_.handle(), &cursorX_, &cursorY_);
         glfwSetWindowUserPointer(window_.handle(), this);
         glfwSetCursorPosCallback(window_.handle(), [](GLFWwindow* w, double x, double y) { self(w).onCursor(x, y); });
@@ -65,7 +66,8 @@ public:
     uint32_t run() {
         uint32_t framesShown = 0;
         while (!window_.closeRequested()) {
-            const bool idle = options_.frames == 0 && !scripted() && !rebuildDue_ && !cameraDue_ && !presentDue_;
+            const bool idle =
+                options_.frames == 0 && !scripted() && !rebuildDue_ && !cameraDue_ && !opticsDue_ && !presentDue_;
             if (loading()) glfwWaitEventsTimeout(0.1);
             else if (idle && moving_) glfwWaitEventsTimeout(kRestSeconds);
             else if (idle && ui_) glfwWaitEventsTimeout(0.25);  // the widgets follow the cursor: redraw them
@@ -107,6 +109,10 @@ public:
                 cameraDue_ = false;
                 renderDue_ = true;
             }
+            if (opticsDue_) {
+                applyOptics();
+                renderDue_ = true;
+            }
             if (options_.frames > 0 || renderDue_) {
                 renderPicture();
                 renderDue_ = false;
@@ -119,7 +125,7 @@ public:
             Swapchain::Overlay overlay;
             if (ui_) {
                 ui_->beginFrame();
-                rebuildDue_ |= panel_.draw(scene_, choices_, lastFrame_);
+                takeEdit(panel_.draw(scene_, choices_, lastFrame_));
                 overlay = ui_->endFrame();
                 lastOverlay_ = overlay;
             }
@@ -192,6 +198,38 @@ private:
                                                   });
     }
 
+    // The panel's change: new data makes a new renderer, new optics are applied to the renderers
+    // there are (setOptics). A range the user sets stays over time steps; a new field's is fitted.
+    void takeEdit(const PanelEdit& edit) {
+        if (edit.range) fitRange_ = false;
+        if (edit.field) fitRange_ = true;
+        if (edit.time) refitRange();
+        if (edit.data) rebuildDue_ = true;
+        else if (edit.optics) opticsDue_ = true;
+    }
+
+    // A new time step takes its own range, as `facetray render --time` does, unless the scene
+    // or the user set one.
+    void refitRange() {
+        if (fitRange_) scene_.transferRangeGiven = false;
+    }
+
+    // Optics a renderer cannot take (a boundary on a regular volume, ...) are refused, and the
+    // scene goes back to the optics it shows.
+    void applyOptics() {
+        opticsDue_ = false;
+        try {
+            renderer_->setOptics(scene_);
+            if (interactive_) interactive_->setOptics(scene_);
+            job::copyOptics(scene_, shownOptics_);
+        } catch (const std::runtime_error& e) {
+            std::cerr << "facetray view: " << e.what() << "\n";
+            job::copyOptics(shownOptics_, scene_);
+            renderer_->setOptics(scene_);
+            interactive_.reset();
+        }
+    }
+
     static uint32_t viewCount(const scene::Scene& scene) { return std::max<uint32_t>(1, uint32_t(scene.views.size())); }
 
     bool scripted() const { return !script_.empty(); }
@@ -204,7 +242,7 @@ private:
         scene_.render.height = swapchain_.extent().height;
         interactive_.reset();
         renderer_.reset();
-        rebuildDue_ = false;
+        rebuildDue_ = opticsDue_ = false;
         loadStart_ = std::chrono::steady_clock::now();
         loading_ = std::async(std::launch::async, [this, scene = scene_]() mutable {
             std::unique_ptr<job::Renderer> renderer = job::makeRenderer(context_, scene);
@@ -221,6 +259,7 @@ private:
         Loaded loaded = loading_.get();
         renderer_ = std::move(loaded.renderer);
         scene_ = std::move(loaded.scene);
+        job::copyOptics(scene_, shownOptics_);
         cameraStale_ = interactiveCameraStale_ = false;
         renderDue_ = true;
         updateTitle();
@@ -387,6 +426,7 @@ private:
         const long next = std::clamp(index + direction, 0L, long(timeSteps.size()) - 1);
         if (next == index) return;
         scene_.data.time = timeSteps[size_t(next)];
+        refitRange();
         rebuildDue_ = true;
     }
 
@@ -416,12 +456,14 @@ private:
     ControlPanel panel_;
     PanelChoices choices_;
     std::vector<ScriptEvent> script_;
+    bool fitRange_;               // the transfer range follows the data (time step, field)
+    scene::Scene shownOptics_;    // the optics the renderers draw (copyOptics)
     size_t next_ = 0;             // the next scripted event
     uint32_t framesToWait_ = 0;   // wait_frames: frames still to show
     std::filesystem::path screenshotPath_;  // a scripted screenshot's
     double cursorX_ = 0.0, cursorY_ = 0.0;
     std::optional<glm::vec2> dragStart_;  // where the left button went down
-    bool rebuildDue_ = true, cameraDue_ = false, renderDue_ = false, presentDue_ = false, screenshotDue_ = false;
+    bool rebuildDue_ = true, cameraDue_ = false, opticsDue_ = false, renderDue_ = false, presentDue_ = false, screenshotDue_ = false;
     uint32_t screenshots_ = 0;
     // Last: the worker ends (the future's destructor waits) before anything it uses goes.
     struct Loaded {

@@ -1,7 +1,8 @@
 // `facetray view`: a scene in a window. Left drag orbits, middle or shift + left drag pans,
 // the wheel zooms; [ and ] step to the previous and next time step; P or F12 saves a
 // screenshot; Q or Escape closes. Widgets change the time step, field, transfer function and
-// modes. A camera change moves the renderer (Renderer::setCamera); other changes make a new one.
+// modes. A camera change moves the renderer (Renderer::setCamera), a new transfer function,
+// composite or boundary mode is applied to it (Renderer::setOptics); other changes make a new one.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-facetray_add_test(viewer_controls_tests SOURCES camera_controls_test.cpp view_brush_test.cpp LIBS facetray_viewer)
+facetray_add_test(viewer_controls_tests SOURCES camera_controls_test.cpp view_brush_test.cpp transfer_edits_test.cpp LIBS facetray_viewer)
 
 # The window itself needs an X server: a virtual one from xvfb-run (Debian's xvfb).
 find_program(XVFB_RUN xvfb-run)
