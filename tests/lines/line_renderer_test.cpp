@@ -56,6 +56,23 @@ const char* kPhaseColours = R"(, "transfer_function": {"colors": [[0, 0.2, 0.3, 
 
 TEST_F(LineRendererTest, PhaseSpaceMatchesTheReference) { expectFrameMatchesReference("lines_phase_space", kPhaseSpace, kPhaseColours); }
 
+// Renderer::setOptics: new density colours and background on the binned plot equal a plot built
+// with them (the colour density reads the transfer function's colours).
+TEST_F(LineRendererTest, SetOpticsEqualsANewPlot) {
+    scene::Scene original = smallScene(kPhaseSpace, kPhaseColours);
+    LineRenderer renderer(context(), original);
+    io::RgbaImage before, actual, expected;
+    renderer.renderFrame(before, false);
+    scene::Scene changed = original;
+    changed.transfer.colors = {{0.0f, {0.9f, 0.9f, 0.2f}}, {0.6f, {0.1f, 0.8f, 0.4f}}, {1.0f, {0.3f, 0.1f, 0.9f}}};
+    changed.render.background = glm::vec3(0.2f, 0.1f, 0.3f);
+    renderer.setOptics(changed);
+    renderer.renderFrame(actual, false);
+    LineRenderer(context(), changed).renderFrame(expected, false);
+    testing::expectImagesMatch("lines_set_optics", actual, expected, 1e-6, 1e-8);
+    EXPECT_GT(testing::compareImages(before, actual, 0.02).pixelsOver, size_t(actual.width) * actual.height / 10);
+}
+
 // Two features: (z small AND r small) OR the cold-wall cluster; the view owns the z brush.
 const char* kTwoFeatures = R"(, "doi": {"features": [
     {"criteria": [{"field": "z", "inner": [0, 0.4], "outer": [0, 0.6]}, {"field": "r", "inner": [0, 0.5], "outer": [0, 0.7]}]},

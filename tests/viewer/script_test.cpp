@@ -68,8 +68,8 @@ size_t pixelsDiffering(const facetray::io::RgbaImage& a, const facetray::io::Rgb
 }
 
 TEST(ViewerScript, BracketStepsToThePreviousTimeStep) {
-    // gen:poly has time steps 0 to 3 and shows the last one. The viewer keeps the transfer
-    // range across time steps; `render --time` takes it from its step: the scene gives one.
+    // gen:poly has time steps 0 to 3 and shows the last one. A range the scene gives stays
+    // over the time steps, in the viewer as in `render --time`.
     nlohmann::json fixedRange = readScene("gen_poly.json");
     fixedRange["transfer_function"]["range"] = {300.0, 311.0};
     const std::string scene = writeFile("gen_poly_range.json", fixedRange).string();
@@ -79,6 +79,13 @@ TEST(ViewerScript, BracketStepsToThePreviousTimeStep) {
     expectSame("script_time_3", shots[0], render(scene, "time_3", "--time 3"));
     expectSame("script_time_2", shots[1], render(scene, "time_2", "--time 2"));
     EXPECT_GT(pixelsDiffering(shots[0], shots[1]), 50u) << "the time steps must differ, or this proves nothing";
+}
+
+TEST(ViewerScript, BracketRefitsARangeTheSceneLeftOpen) {
+    // Without a range in the scene each time step takes its own, as `render --time` does.
+    const auto shots = replay(genPolyScene(), "time_step_refit", {{{"type", "key"}, {"key", "["}}, {{"type", "screenshot"}}});
+    ASSERT_EQ(shots.size(), 1u);
+    expectSame("script_time_2_refit", shots[0], render(genPolyScene(), "time_2_refit", "--time 2"));
 }
 
 TEST(ViewerScript, DragOrbitsAsTheCameraControlsDo) {
