@@ -71,6 +71,12 @@ public:
     // the range or the boundary changes the plan). The next frame equals a new renderer's with
     // this scene. Throws what a new renderer would throw for optics its data cannot take.
     virtual void setOptics(const scene::Scene& scene) = 0;
+    // The picture while the camera moves (thesis §2.3.3.2): where a renderer has a cheaper one
+    // (the mesh ray caster: half the resolution, one depth layer, linear sampling) it renders
+    // it from the bricks it holds, so the low-quality picture needs no device memory of its
+    // own. The next frame equals a new renderer's with render.quality = quality; renderers
+    // without a cheaper picture render alike at both qualities and ignore it.
+    virtual void setQuality(scene::Quality quality) { (void)quality; }
 };
 
 // What Renderer::setOptics takes from a scene: the transfer function and render.mode,

@@ -36,13 +36,14 @@ public:
     // Bricks whose cells project to one pixel or less sample constant (thesis §2.4.2.3)
     // where the field has cell values; the others use the scene's sampling mode. Surfaces
     // (scene_surfaces.h) are composited with the volume in visibility order. The renderer
-    // keeps the mesh for re-classification (setField).
+    // keeps the mesh for re-classification (setField), and the field (moved in: one copy on
+    // the host) for a camera that changes a brick's sampling.
     UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, std::shared_ptr<const mesh::Mesh> mesh,
-                         const SceneField& field, volume::SurfaceMesh surfaces = {});
+                         SceneField field, volume::SurfaceMesh surfaces = {});
     // Bricks built already (one process's part of a mesh, parallel/), and the sample step of
     // the whole mesh (defaultUnstructuredStep), so that every part samples alike.
     UnstructuredRenderer(gpu::Context& context, const scene::Scene& scene, std::shared_ptr<const mesh::Mesh> mesh,
-                         mesh::bricks::BrickedMesh bricked, const SceneField& field, float defaultStep,
+                         mesh::bricks::BrickedMesh bricked, SceneField field, float defaultStep,
                          volume::SurfaceMesh surfaces = {});
     FrameReport renderFrame(io::RgbaImage& image, bool dumpImages) override;
     // The frame up to the accumulation image (premultiplied colour, a = 1 - T), before the
@@ -60,9 +61,11 @@ public:
     // range (the bricks' importance) or a change of whether the boundary is drawn (empty bricks'
     // shells) re-plans the bricks, keeping what stays resident. Cells, values and sampling stay.
     void setOptics(const scene::Scene& scene) override;
+    // New images at the rendered size and sampling re-chosen for it; bricks and TSFSL stay.
+    void setQuality(scene::Quality quality) override;
 
     // A new field or DOI (the same mesh): re-classifies the bricks, keeping what stays resident.
-    void setField(const SceneField& field);
+    void setField(SceneField field);
     const HybridBricks& bricks() const { return bricks_; }
 
 private:
@@ -93,13 +96,18 @@ private:
     std::shared_ptr<const mesh::Mesh> mesh_;
     uint32_t outWidth_, outHeight_;  // the image asked for
     uint32_t width_, height_, maxLayers_;  // rendered (half of it in low quality)
+    scene::Quality quality_;
+    scene::Sampling sceneSampling_;  // the high-quality sampling
+    uint32_t sceneLayers_;           // the high-quality depth layers
+    float defaultStep_;
+    scene::Camera camera_;           // packed at the rendered size into frame_
     uint32_t maxSurfaceLayers_;
     bool tint_;
     mesh::bricks::BrickedMesh bricked_;
     std::vector<glm::vec4> table_;
     volume::MarchFrame frame_;
     volume::UnstructuredSampling requested_;
-    SceneField field_;  // the last setField's, for a camera that changes the sampling
+    SceneField field_;  // the last setField's, for a camera or quality that changes the sampling
     std::vector<volume::UnstructuredSampling> sampling_;  // per brick
     std::vector<volume::BrickValues> brickValues_;
     std::vector<volume::BrickValues> cellValues_;  // per brick, (scalar, DOI) per local cell

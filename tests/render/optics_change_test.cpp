@@ -157,6 +157,23 @@ TEST_F(OpticsChangeTest, ViewLayout) {
     });
 }
 
+// Optics given while the camera moves (the low-quality picture) hold once it rests.
+TEST_F(OpticsChangeTest, WhileAtLowQuality) {
+    data_ = "gen:poly?cells=3000";
+    scene::Scene original = load("gen_poly.json", 48, 40);
+    std::unique_ptr<Renderer> renderer = makeRenderer(context(), original);
+    scene::Scene changed = original;
+    otherTransferFunction(changed);
+    io::RgbaImage expected, actual;
+    makeRenderer(context(), changed)->renderFrame(expected, false);
+    renderer->setQuality(scene::Quality::Low);
+    renderer->setOptics(changed);
+    renderer->renderFrame(actual, false);
+    renderer->setQuality(scene::Quality::High);
+    renderer->renderFrame(actual, false);
+    testing::expectImagesMatch("optics_change_low_quality", actual, expected, 1e-5, 1e-7);
+}
+
 // What a new renderer refuses, setOptics refuses too.
 TEST_F(OpticsChangeTest, RefusesWhatANewRendererRefuses) {
     scene::Scene volume = load("marschner_lobb.json", 16, 16);
