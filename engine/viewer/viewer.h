@@ -3,7 +3,8 @@
 // outer interval (a smooth brush) and a right click removes the brush under the cursor
 // (view_brush.h); [ and ] step to the previous and next time step; P or F12 saves a
 // screenshot; Q or Escape closes. Widgets change the time step, field, transfer function and
-// modes. A camera change moves the renderer (Renderer::setCamera); other changes make a new one.
+// modes. A camera change moves the renderer (Renderer::setCamera), a new transfer function,
+// composite or boundary mode is applied to it (Renderer::setOptics); other changes make a new one.
 #pragma once
 
 #include <cstdint>
