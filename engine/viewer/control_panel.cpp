@@ -147,6 +147,7 @@ PanelEdit ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, c
     drawTransferFunction(scene);
     drawModes(scene, edit);
     applyTransferFunction(scene, edit);
+    drawBindings();
     ImGui::PopItemWidth();
     ImGui::End();
     drawTimings(lastFrame);
@@ -194,6 +195,18 @@ void ControlPanel::applyTransferFunction(scene::Scene& scene, PanelEdit& edit) {
     edit.optics = true;
     edit.range = rangePending_;
     pending_ = rangePending_ = false;
+}
+
+// What the mouse and keys do (docs/viewer.md), folded away until asked for.
+void ControlPanel::drawBindings() {
+    if (!ImGui::CollapsingHeader("mouse and keys")) return;
+    ImGui::TextUnformatted("3D view: left drag orbits, middle or shift + left drag pans,\n"
+                           "wheel zooms.\n"
+                           "Attribute views: left drag brushes, Ctrl + left drag sets the\n"
+                           "outer interval (a smooth brush), right click removes the brush\n"
+                           "under the cursor.\n"
+                           "Keys: [ and ] step in time, P or F12 saves a screenshot,\n"
+                           "Q or Escape closes.");
 }
 
 void ControlPanel::drawModes(scene::Scene& scene, PanelEdit& edit) {

@@ -38,6 +38,7 @@ public:
 
 private:
     void drawTransferFunction(const scene::Scene& scene);
+    static void drawBindings();
     void drawModes(scene::Scene& scene, PanelEdit& edit);
     // Writes editing_ into the scene once no widget is held.
     void applyTransferFunction(scene::Scene& scene, PanelEdit& edit);
