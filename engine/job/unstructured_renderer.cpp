@@ -192,13 +192,14 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
             const volume::UnstructuredVolume& volume = bricks_.unstructured();
             const volume::RaySetupImages entry =
                 volume::addRaySetup(graph, setupPipelines_, volume.raySetupBrick(b), view, previousExit);
+            const uint32_t slot = b * maxLayers_ + layer;
             const volume::TraversalImages out =
                 volume::addUnstructuredTraversal(graph, traversalPipelines_, frameResources_, volume, b, entry.entryFace,
-                                                 entry.entryDepth, accumulation, interval, width_, height_, rect);
+                                                 entry.entryDepth, accumulation, interval, {failures, slot}, width_,
+                                                 height_, rect);
             accumulation = out.accumulation;
             previousExit = out.exitDepth;
-            failures =
-                volume::addTraversalCheck(graph, checkPipeline_, out.exitDepth, failures, b * maxLayers_ + layer, rect);
+            failures = volume::addTraversalCheck(graph, checkPipeline_, out.exitDepth, out.failures, slot, rect);
         }
     }
     return accumulation;

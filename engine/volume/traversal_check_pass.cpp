@@ -51,14 +51,24 @@ graph::ResourceHandle addTraversalCheck(graph::FrameGraph& graph, const Traversa
 
 void reportTraversalFailures(std::span<const uint32_t> counters, uint32_t layers) {
     for (size_t slot = 0; slot < counters.size() / kTraversalCheckWords; ++slot) {
-        const uint32_t* words = &counters[slot * kTraversalCheckWords];
+        const std::span<const uint32_t> words = counters.subspan(slot * kTraversalCheckWords, kTraversalCheckWords);
         if (words[0] == 0) continue;
-        const uint32_t stepLimits = words[1], noExit = words[0] - words[1];
+        const uint32_t stepLimits = words[1], cuts = words[kTraversalLoopCutWord];
+        const uint32_t noExit = words[0] - stepLimits - cuts;
+        std::string failed = std::to_string(words[0]) + " rays (" + std::to_string(noExit) +
+                             " found no exit face from a cell they are in, " + std::to_string(stepLimits) +
+                             " exceeded the step limit";
+        if (cuts > 0)
+            failed += ", " + std::to_string(cuts) +
+                      " were cut short by the GPU driver, which ended the shader's loops early (llvmpipe ends "
+                      "them after 65535 iterations of all loops of 8 pixels together)";
+        failed += ")";
+        const std::string where = words[3] != 0
+                                      ? describe(traversalFailureFromWords(words.subspan(kTraversalRecordWord, kTraversalFailureWords)))
+                                      : "pixel (" + std::to_string(words[2] & 0xFFFFu) + ", " +
+                                            std::to_string(words[2] >> 16) + ")";
         throw TraversalError("the traversal of brick " + std::to_string(slot / layers) + ", depth layer " +
-                             std::to_string(slot % layers) + " failed for " + std::to_string(words[0]) + " rays (" +
-                             std::to_string(noExit) + " found no exit face from a cell they are in, " +
-                             std::to_string(stepLimits) + " exceeded the step limit: a corrupt TSFSL array), one at pixel (" +
-                             std::to_string(words[2] & 0xFFFFu) + ", " + std::to_string(words[2] >> 16) + ")");
+                             std::to_string(slot % layers) + " failed for " + failed + ", one at " + where);
     }
 }
 

@@ -9,12 +9,19 @@
 #include "gpu/compute_pipeline.h"
 #include "graph/frame_graph.h"
 #include "volume/ray_setup_reference.h"
+#include "volume/traversal_failure.h"
 
 namespace facetray::volume {
 
-// Words per brick and layer in the failures buffer: failed rays, of them step limits
-// exceeded, one failed pixel (x | y << 16), unused.
-inline constexpr uint32_t kTraversalCheckWords = 4;
+// Words per brick and layer (slot) in the failures buffer: failed rays, of them step limits
+// exceeded, one failed pixel (x | y << 16), failed rays the traversal offered to record
+// (written by unstructured_traverse.comp), then from kTraversalRecordWord the first of those
+// rays' TraversalFailure (toWords), and last, of the failed rays those whose loops the driver
+// cut (kLoopCut).
+inline constexpr uint32_t kTraversalCheckWords = 32;
+inline constexpr uint32_t kTraversalRecordWord = 4;
+inline constexpr uint32_t kTraversalLoopCutWord = kTraversalCheckWords - 1;
+static_assert(kTraversalRecordWord + kTraversalFailureWords <= kTraversalLoopCutWord);
 
 class TraversalCheckPipeline {
 public:
@@ -35,7 +42,8 @@ graph::ResourceHandle addTraversalCheck(graph::FrameGraph& graph, const Traversa
                                         const PixelRect& rect);
 
 // Throws TraversalError naming the first brick and layer with failed rays, and a pixel of
-// one; slots are laid out brick-major (slot = brick * layers + layer).
+// one, with its recorded state (describe) when the traversal recorded one; slots are laid out
+// brick-major (slot = brick * layers + layer).
 void reportTraversalFailures(std::span<const uint32_t> counters, uint32_t layers);
 
 }  // namespace facetray::volume

@@ -42,8 +42,12 @@ inline constexpr uint32_t kNoFace = 0xFFFFFFFFu;
 inline constexpr uint32_t kNoFurtherLayer = 0xFFFFFFFFu;  // no entry, terminated or past the box
 inline constexpr uint32_t kStepLimitExceeded = 0xFFFFFFFEu;  // more steps than the array allows: corrupt
 inline constexpr uint32_t kExitNotFound = 0xFFFFFFFDu;  // a cell the ray is in has no exit face along it
+// The GPU driver ended the shader's loops early (llvmpipe ends all loops of an invocation after
+// 65535 iterations in all, LP_MAX_TGSI_LOOP_ITERATIONS): the shader only; the reference's
+// loops always run to their end.
+inline constexpr uint32_t kLoopCut = 0xFFFFFFFCu;
 constexpr bool isTraversalFailure(uint32_t exitDepth) {
-    return exitDepth == kStepLimitExceeded || exitDepth == kExitNotFound;
+    return exitDepth == kStepLimitExceeded || exitDepth == kExitNotFound || exitDepth == kLoopCut;
 }
 
 // Once per brick dispatch (push constants, std430, 64 bytes).

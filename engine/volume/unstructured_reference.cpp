@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "volume/ray_setup_reference.h"
@@ -45,9 +46,9 @@ void checkExitDepths(std::span<const uint32_t> exitDepth, uint32_t width, uint32
         if (!isTraversalFailure(exitDepth[i])) continue;
         throw TraversalError("brick " + std::to_string(brick) + ", depth layer " + std::to_string(layer) + ", pixel (" +
                              std::to_string(i % width) + ", " + std::to_string(i / width) + "): " +
-                             (exitDepth[i] == kStepLimitExceeded
-                                  ? "the traversal exceeded its step limit (a corrupt TSFSL array)"
-                                  : "the ray found no exit face from a cell it is in"));
+                             (exitDepth[i] == kStepLimitExceeded ? "the traversal exceeded its step limit (a corrupt TSFSL array)"
+                              : exitDepth[i] == kLoopCut         ? "the GPU driver cut the traversal's loops short"
+                                                                 : "the ray found no exit face from a cell it is in"));
     }
 }
 
@@ -78,9 +79,12 @@ uint32_t renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint
     for (uint32_t layer = 0; layer < maxLayers; ++layer) {
         const RaySetupLayer setup = referenceRaySetup(brick, frame.camera, width, height, tMin);
         for (size_t i = 0; i < pixels; ++i) entryDepth[i] = std::bit_cast<uint32_t>(setup.entryT[i]);
-        traverseLayer(frame, table, view, setup.entryFace, entryDepth, accumulation, exitDepth, threads, intervals);
+        const std::optional<TraversalFailure> failure =
+            traverseLayer(frame, table, view, setup.entryFace, entryDepth, accumulation, exitDepth, threads, intervals);
         ++layers;
-        checkExitDepths(exitDepth, width, index, layer);
+        if (failure)
+            throw TraversalError("the traversal of brick " + std::to_string(index) + ", depth layer " +
+                                 std::to_string(layer) + " failed at " + describe(*failure));
         bool more = false;
         for (size_t i = 0; i < pixels; ++i) {
             const bool next = exitDepth[i] != kNoFurtherLayer;

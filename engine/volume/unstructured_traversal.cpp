@@ -160,6 +160,12 @@ bool RecentFaces::contains(uint32_t a) const {
     return false;
 }
 
+std::array<uint32_t, kRecentFaces> RecentFaces::newestFirst() const {
+    std::array<uint32_t, kRecentFaces> order;
+    for (uint32_t i = 0; i < kRecentFaces; ++i) order[i] = address[(next + kRecentFaces - 1 - i) % kRecentFaces];
+    return order;
+}
+
 CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray, const ShearedRay& sheared,
                        mesh::tsfsl::FaceRef cell, float tCur, float tolerance, const RecentFaces& recent,
                        bool findEntry) {
@@ -245,7 +251,8 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
     recent.add(cell.address);
     VertexValue s0(0.0f);
     bool first = true;
-    for (uint32_t steps = 0;; ++steps) {
+    uint32_t steps = 0;
+    for (;; ++steps) {
         if (steps >= p.mode_counts.z) {
             result.exitDepth = kStepLimitExceeded;
             break;
@@ -306,14 +313,30 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
         s0 = s.s1;
         first = false;
     }
+    if (isTraversalFailure(result.exitDepth)) {
+        TraversalFailure& f = result.failure;
+        f.marker = result.exitDepth;
+        f.steps = steps;
+        f.entryFace = entryFace;
+        f.entryDepth = entryDepth;
+        f.origin = ray.origin;
+        f.direction = ray.direction;
+        f.interval = interval;
+        f.tCurrent = tCur;
+        f.cell = faceReference(cell.address, cell.cellInFront);
+        f.recent = recent.newestFirst();
+        f.accumulation = accumulation;
+    }
     if (state.sampled)
         result.accumulation = mip ? glm::vec4(state.largest, 0.0f, 0.0f, 1.0f) : glm::vec4(state.color, 1.0f - state.transmittance);
     return result;
 }
 
-void traverseLayer(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
-                   std::span<const uint32_t> entryFace, std::span<const uint32_t> entryDepth, AccumulationImage& image,
-                   std::vector<uint32_t>& exitDepth, unsigned threads, std::span<const glm::vec2> intervals) {
+std::optional<TraversalFailure> traverseLayer(const MarchFrame& frame, std::span<const glm::vec4> table,
+                                              const UnstructuredBrickView& brick, std::span<const uint32_t> entryFace,
+                                              std::span<const uint32_t> entryDepth, AccumulationImage& image,
+                                              std::vector<uint32_t>& exitDepth, unsigned threads,
+                                              std::span<const glm::vec2> intervals) {
     const size_t pixels = size_t(image.width) * image.height;
     if (image.width != frame.mode_table_size.z || image.height != frame.mode_table_size.w)
         throw std::invalid_argument("accumulation image size differs from the march frame's");
@@ -322,21 +345,34 @@ void traverseLayer(const MarchFrame& frame, std::span<const glm::vec4> table, co
     if (!intervals.empty() && intervals.size() != pixels)
         throw std::invalid_argument("the ray interval image differs in size from the accumulation image");
     exitDepth.assign(pixels, kNoFurtherLayer);
+    threads = std::max(1u, threads);
+    // Per thread the failed ray of its lowest pixel index.
+    std::vector<std::optional<TraversalFailure>> failures(threads);
     auto rows = [&](uint32_t firstRow, uint32_t stride) {
         for (uint32_t y = firstRow; y < image.height; y += stride)
             for (uint32_t x = 0; x < image.width; ++x) {
                 const size_t i = size_t(y) * image.width + x;
                 const scene::Ray ray = scene::packedCameraRay(frame.camera, x, y);
-                const LayerRayResult r = traverseRay(frame, table, brick, ray, entryFace[i], entryDepth[i], image.at(x, y),
-                                                         intervals.empty() ? kWholeRay : intervals[i]);
+                LayerRayResult r = traverseRay(frame, table, brick, ray, entryFace[i], entryDepth[i], image.at(x, y),
+                                               intervals.empty() ? kWholeRay : intervals[i]);
                 image.at(x, y) = r.accumulation;
                 exitDepth[i] = r.exitDepth;
+                if (isTraversalFailure(r.exitDepth) && !failures[firstRow]) {
+                    r.failure.pixelX = x;
+                    r.failure.pixelY = y;
+                    failures[firstRow] = r.failure;
+                }
             }
     };
-    threads = std::max(1u, threads);
-    std::vector<std::jthread> workers;
-    for (unsigned i = 1; i < threads; ++i) workers.emplace_back(rows, i, threads);
-    rows(0, threads);
+    {
+        std::vector<std::jthread> workers;
+        for (unsigned i = 1; i < threads; ++i) workers.emplace_back(rows, i, threads);
+        rows(0, threads);
+    }
+    std::optional<TraversalFailure> first;
+    for (const std::optional<TraversalFailure>& f : failures)
+        if (f && (!first || std::pair(f->pixelY, f->pixelX) < std::pair(first->pixelY, first->pixelX))) first = f;
+    return first;
 }
 
 }  // namespace facetray::volume

@@ -46,6 +46,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -55,6 +56,7 @@
 #include "volume/march_params.h"
 #include "volume/ray_face_intersection.h"
 #include "volume/reference_marcher.h"
+#include "volume/traversal_failure.h"
 #include "volume/unstructured_mean_value.h"
 #include "volume/unstructured_params.h"
 
@@ -79,6 +81,8 @@ struct CellSegment {
 struct LayerRayResult {
     glm::vec4 accumulation;
     uint32_t exitDepth = kNoFurtherLayer;
+    // The ray's state where it failed, when isTraversalFailure(exitDepth) (pixel 0, 0: traverseLayer sets it).
+    TraversalFailure failure;
 };
 
 // The inner loop of Figure 2.19: every face of `cell`, keeping the nearest exit hit (see
@@ -93,12 +97,12 @@ struct FaceHit {
     bool cellInFront = true;
     uint32_t triangle = 0;  // faceTriangle index
 };
-inline constexpr uint32_t kRecentFaces = 8;
 struct RecentFaces {
     uint32_t address[kRecentFaces];
     uint32_t next = 0;  // slot the next crossing overwrites
     void add(uint32_t a) { address[next] = a; next = (next + 1) % kRecentFaces; }
     bool contains(uint32_t a) const;
+    std::array<uint32_t, kRecentFaces> newestFirst() const;
 };
 struct CellCrossing {
     FaceHit exit, entry;
@@ -125,9 +129,12 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
 
 // Every pixel of one depth layer: entry images in, accumulation updated, exit depths out
 // (row-major like the images), each ray limited to its interval (empty: the whole ray). Rows
-// are split over `threads`; the result does not depend on it.
-void traverseLayer(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
-                   std::span<const uint32_t> entryFace, std::span<const uint32_t> entryDepth, AccumulationImage& image,
-                   std::vector<uint32_t>& exitDepth, unsigned threads = 1, std::span<const glm::vec2> intervals = {});
+// are split over `threads`; the result does not depend on it. Returns the failed ray of the
+// lowest pixel index, if any.
+std::optional<TraversalFailure> traverseLayer(const MarchFrame& frame, std::span<const glm::vec4> table,
+                                              const UnstructuredBrickView& brick, std::span<const uint32_t> entryFace,
+                                              std::span<const uint32_t> entryDepth, AccumulationImage& image,
+                                              std::vector<uint32_t>& exitDepth, unsigned threads = 1,
+                                              std::span<const glm::vec2> intervals = {});
 
 }  // namespace facetray::volume

@@ -14,6 +14,13 @@ using graph::ResourceHandle;
 
 namespace {
 
+// The traversal's push constants: the brick's parameters and the traversal-check slot that a
+// failed ray records itself in (x; the rest unused).
+struct TraversalPush {
+    UnstructuredBrickParams brick;
+    glm::uvec4 failureSlot;
+};
+
 // `values` in a texel buffer of `format`, `components` of them to a texel.
 template <typename T>
 gpu::TexelBuffer texelArray(gpu::Context& context, VkFormat format, uint32_t components, std::span<const T> values) {
@@ -116,17 +123,19 @@ UnstructuredPipelines::UnstructuredPipelines(gpu::Context& context)
                            gpu::BindingType::UniformTexelBuffer, gpu::BindingType::UniformTexelBuffer,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
-                           gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
-                          sizeof(UnstructuredBrickParams)}) {}
+                           gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
+                           gpu::BindingType::StorageBuffer},
+                          sizeof(TraversalPush)}) {}
 
 TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPipelines& pipelines,
                                          const VolumeFrameResources& frame, const UnstructuredVolume& volume,
                                          uint32_t brick, ResourceHandle entryFace, ResourceHandle entryDepth,
-                                         ResourceHandle accumulation, ResourceHandle rayInterval, uint32_t width,
-                                         uint32_t height, const PixelRect& rect) {
-    TraversalImages out{accumulation, graph.createImage("exit_depth", {width, height, VK_FORMAT_R32_UINT})};
-    UnstructuredBrickParams params = volume.params(brick);
-    params.pixel_rect = glm::ivec4(rect.x0, rect.y0, rect.x1, rect.y1);
+                                         ResourceHandle accumulation, ResourceHandle rayInterval,
+                                         const TraversalCheckSlot& check, uint32_t width, uint32_t height,
+                                         const PixelRect& rect) {
+    TraversalImages out{accumulation, graph.createImage("exit_depth", {width, height, VK_FORMAT_R32_UINT}), check.failures};
+    TraversalPush push{volume.params(brick), glm::uvec4(check.slot, 0u, 0u, 0u)};
+    push.brick.pixel_rect = glm::ivec4(rect.x0, rect.y0, rect.x1, rect.y1);
     graph.addPass(
         "tsfsl_traverse",
         [&](PassBuilder& b) {
@@ -135,14 +144,15 @@ TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPi
             b.read(rayInterval);
             out.accumulation = b.modify(accumulation);
             out.exitDepth = b.write(out.exitDepth);
+            out.failures = b.modify(check.failures);
         },
         [&pipelines, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth,
-         rayInterval, params, rect](PassContext& ctx) {
+         rayInterval, failures = out.failures, push, rect](PassContext& ctx) {
             gpu::BoundResource resources[] = {frame.frameBuffer(),   volume.words(brick), volume.vertices(brick),
                                               volume.values(brick),  frame.tableBuffer(), ctx.image(entryFace),
                                               ctx.image(entryDepth), ctx.image(acc),      ctx.image(exit),
-                                              ctx.image(rayInterval)};
-            pipelines.traverse().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(rect.width(), 8),
+                                              ctx.image(rayInterval), ctx.buffer(failures)};
+            pipelines.traverse().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
                                           gpu::groupCount(rect.height(), 8));
         });
     return out;

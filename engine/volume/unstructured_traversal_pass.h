@@ -8,8 +8,9 @@
 //   RaySetupImages entry = addRaySetup(graph, setupPipelines, volume.raySetupBrick(b), view, previousExit);
 //   TraversalImages out = addUnstructuredTraversal(graph, pipelines, frameResources, volume, b,
 //                                                  entry.entryFace, entry.entryDepth, accumulation,
-//                                                  rayInterval, width, height, rect);
+//                                                  rayInterval, {failures, slot}, width, height, rect);
 //   accumulation = out.accumulation; previousExit = out.exitDepth;
+//   failures = addTraversalCheck(graph, checkPipeline, out.exitDepth, out.failures, slot, rect);
 // between addClearAccumulation and addFinishComposite (structured_march_pass.h).
 #pragma once
 
@@ -89,6 +90,14 @@ private:
 struct TraversalImages {
     graph::ResourceHandle accumulation;  // the new version of the accumulation image
     graph::ResourceHandle exitDepth;     // r32ui, for the next layer's ray setup
+    graph::ResourceHandle failures;      // the new version of the failures buffer
+};
+
+// Where a failed ray records its state: a buffer of traversal-check slots
+// (traversal_check_pass.h) and this brick and layer's slot in it.
+struct TraversalCheckSlot {
+    graph::ResourceHandle failures;
+    uint32_t slot = 0;
 };
 
 // Adds "tsfsl_traverse" for one brick and depth layer: reads the ray-setup images and the
@@ -96,12 +105,13 @@ struct TraversalImages {
 // the accumulation image and writes a new exit_depth image (a transient of the graph), for
 // the pixels of `rect` only (the brick's projectedBoxRect, the one its ray setup used; pixels
 // outside it keep their accumulation and have no exit depth). exit_depth may hold
-// isTraversalFailure markers: addTraversalCheck counts them within the same rectangle.
+// isTraversalFailure markers: addTraversalCheck counts them within the same rectangle; the
+// first failed ray of the slot writes its TraversalFailure there (traversal_failure.h).
 TraversalImages addUnstructuredTraversal(graph::FrameGraph& graph, const UnstructuredPipelines& pipelines,
                                          const VolumeFrameResources& frame, const UnstructuredVolume& volume,
                                          uint32_t brick, graph::ResourceHandle entryFace,
                                          graph::ResourceHandle entryDepth, graph::ResourceHandle accumulation,
-                                         graph::ResourceHandle rayInterval, uint32_t width, uint32_t height,
-                                         const PixelRect& rect);
+                                         graph::ResourceHandle rayInterval, const TraversalCheckSlot& check,
+                                         uint32_t width, uint32_t height, const PixelRect& rect);
 
 }  // namespace facetray::volume

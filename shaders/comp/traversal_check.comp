@@ -1,16 +1,19 @@
 #version 460
 // Counts the rays of one brick and depth layer whose traversal failed (exit_depth holds
-// kStepLimitExceeded 0xFFFFFFFE or kExitNotFound 0xFFFFFFFD, engine/volume/unstructured_params.h),
+// kStepLimitExceeded 0xFFFFFFFE, kExitNotFound 0xFFFFFFFD or kLoopCut 0xFFFFFFFC,
+// engine/volume/unstructured_params.h),
 // so the host can report the brick instead of showing a silently wrong picture.
 //   binding 0  storage image   r32ui exit_depth (read)
 //   binding 1  storage buffer  uint failures[] (per brick and layer TRAVERSAL_CHECK_WORDS words:
-//                                                 failed rays, of them step limits, a failed pixel x | y << 16)
+//                                                 failed rays, of them step limits, a failed pixel x | y << 16;
+//                                                 the traversal writes the words after those; the last
+//                                                 word counts the loop cuts)
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
 layout(set = 0, binding = 0, r32ui) uniform readonly uimage2D exit_depth;
 layout(std430, set = 0, binding = 1) buffer Failures { uint failures[]; };
 
-const uint TRAVERSAL_CHECK_WORDS = 4u;  // kTraversalCheckWords of traversal_check_pass.h
+const uint TRAVERSAL_CHECK_WORDS = 32u;  // kTraversalCheckWords of traversal_check_pass.h
 
 layout(push_constant) uniform Params {
     ivec4 rect;  // the pixels the traversal dispatched: x0, y0, x1, y1 inclusive
@@ -22,9 +25,10 @@ void main() {
     const ivec2 pixel = ivec2(gl_GlobalInvocationID.xy) + params.rect.xy;
     if (any(greaterThan(pixel, params.rect.zw))) return;
     const uint depth = imageLoad(exit_depth, ivec2(pixel)).r;
-    if (depth != 0xFFFFFFFEu && depth != 0xFFFFFFFDu) return;
+    if (depth != 0xFFFFFFFEu && depth != 0xFFFFFFFDu && depth != 0xFFFFFFFCu) return;
     const uint base = TRAVERSAL_CHECK_WORDS * params.slot;
     // The first failure of the slot names its pixel (one to reproduce on the host).
     if (atomicAdd(failures[base], 1u) == 0u) failures[base + 2u] = uint(pixel.x) | (uint(pixel.y) << 16);
     if (depth == 0xFFFFFFFEu) atomicAdd(failures[base + 1u], 1u);
+    if (depth == 0xFFFFFFFCu) atomicAdd(failures[base + TRAVERSAL_CHECK_WORDS - 1u], 1u);
 }

@@ -18,7 +18,10 @@
 //   binding 7  storage image   rgba32f accumulation (read and written)
 //   binding 8  storage image   r32ui exit_depth     (written for every pixel)
 //   binding 9  storage image   rg32f ray_interval   (readonly) (near, far): samples only there
-//   push constants             UnstructuredBrickParams (std430, 64 bytes)
+//   binding 10 storage buffer  uint failures[]      traversal-check slots (traversal_check_pass.h):
+//                                                   the first failed ray of this dispatch's slot
+//                                                   writes its state (traversal_failure.h)
+//   push constants             UnstructuredBrickParams (std430, 64 bytes), then uvec4 failure_slot
 // Local size 8x8x1; dispatch ceil(rect width / 8) x ceil(rect height / 8) x 1 over pixel_rect:
 // exit_depth outside it is left unwritten (the next layer and the check read only the rect).
 
@@ -42,12 +45,14 @@ layout(set = 0, binding = 6, r32ui) uniform readonly uimage2D entry_depth_image;
 layout(set = 0, binding = 7, rgba32f) uniform image2D accumulation_image;
 layout(set = 0, binding = 8, r32ui) uniform writeonly uimage2D exit_depth_image;
 layout(set = 0, binding = 9, rg32f) uniform readonly image2D ray_interval_image;
+layout(std430, set = 0, binding = 10) buffer TraversalFailures { uint failures[]; };
 
 layout(push_constant, std430) uniform UnstructuredBrickParams {
     vec4 box_min;      // xyz: brick box; w: adaptive threshold
     vec4 box_max;      // xyz: brick box; w: relative t tolerance
     uvec4 mode_counts; // sampling mode, pointCount, step limit, face limit
     ivec4 pixel_rect;  // the pixels dispatched: x0, y0, x1, y1 inclusive
+    uvec4 failure_slot; // x: the traversal-check slot of this brick and layer
 } brick;
 
 #include "tsfsl.glsl"
@@ -61,6 +66,7 @@ const uint NO_FACE = 0xFFFFFFFFu;
 const uint NO_FURTHER_LAYER = 0xFFFFFFFFu;
 const uint STEP_LIMIT_EXCEEDED = 0xFFFFFFFEu;
 const uint EXIT_NOT_FOUND = 0xFFFFFFFDu;
+const uint LOOP_CUT = 0xFFFFFFFCu;
 const float FAR_AWAY = 3.0e38;
 const float MAX_SUB_STEPS = 1048576.0;
 const float MEAN_VALUE_VERTEX_EPSILON = 1.0e-4;
@@ -95,7 +101,54 @@ void addRecent(uint address) {
     recentNewer = uvec4(address, recentNewer.xyz);
 }
 
+// Set where a loop ended with its condition still true: the driver cut the invocation's loops
+// short (llvmpipe ends every loop of an invocation once all its loops together have iterated
+// 65535 times, LP_MAX_TGSI_LOOP_ITERATIONS). The ray is then marked LOOP_CUT, not drawn wrong.
+bool loopCut = false;
+
 bool isRecent(uint address) { return any(equal(recentNewer, uvec4(address))) || any(equal(recentOlder, uvec4(address))); }
+
+// kTraversalCheckWords and kTraversalRecordWord of traversal_check_pass.h.
+const uint TRAVERSAL_CHECK_WORDS = 32u;
+const uint TRAVERSAL_RECORD_WORD = 4u;
+
+// The first failed ray of the slot writes its TraversalFailure (traversal_failure.h, toWords):
+// enough to replay exactly this ray on the host.
+void recordFailure(uvec2 pixel, uint marker, uint steps, uint entryFace, uint entryDepth, Ray ray, vec2 interval,
+                   float tCur, FaceRef cell, vec4 accumulation) {
+    const uint base = TRAVERSAL_CHECK_WORDS * brick.failure_slot.x;
+    if (atomicAdd(failures[base + 3u], 1u) != 0u) return;
+    const uint r = base + TRAVERSAL_RECORD_WORD;
+    failures[r] = pixel.x | (pixel.y << 16);
+    failures[r + 1u] = marker;
+    failures[r + 2u] = steps;
+    failures[r + 3u] = entryFace;
+    failures[r + 4u] = entryDepth;
+    // No loops here: after a cut every loop of the invocation runs at most once.
+    failures[r + 5u] = floatBitsToUint(ray.origin.x);
+    failures[r + 6u] = floatBitsToUint(ray.origin.y);
+    failures[r + 7u] = floatBitsToUint(ray.origin.z);
+    failures[r + 8u] = floatBitsToUint(ray.direction.x);
+    failures[r + 9u] = floatBitsToUint(ray.direction.y);
+    failures[r + 10u] = floatBitsToUint(ray.direction.z);
+    failures[r + 11u] = floatBitsToUint(interval.x);
+    failures[r + 12u] = floatBitsToUint(interval.y);
+    failures[r + 13u] = floatBitsToUint(tCur);
+    failures[r + 14u] = cell.address | (cell.cellInFront ? TSFSL_FLAG_BIT : 0u);
+    failures[r + 15u] = recentNewer.x;
+    failures[r + 16u] = recentNewer.y;
+    failures[r + 17u] = recentNewer.z;
+    failures[r + 18u] = recentNewer.w;
+    failures[r + 19u] = recentOlder.x;
+    failures[r + 20u] = recentOlder.y;
+    failures[r + 21u] = recentOlder.z;
+    failures[r + 22u] = recentOlder.w;
+    const uvec4 a = floatBitsToUint(accumulation);
+    failures[r + 23u] = a.x;
+    failures[r + 24u] = a.y;
+    failures[r + 25u] = a.z;
+    failures[r + 26u] = a.w;
+}
 
 // The ray parameters [t_enter, t_exit) of the ray (t >= 0) inside the brick box (as the
 // reference's intersectBrick).
@@ -123,7 +176,9 @@ vec2 vertexValue(uint address, uint header, uint v) {
     if (v < brick.mode_counts.y) return storedValue(v);
     const uint ring = tsfslSize(header) - TSFSL_FAN_EXTRA_WORDS;
     vec2 sum = vec2(0.0);
-    for (uint i = 0u; i < ring; ++i) sum += storedValue(TSFSL_WORD(address + 3u + i));
+    uint i = 0u;
+    for (; i < ring; ++i) sum += storedValue(TSFSL_WORD(address + 3u + i));
+    loopCut = loopCut || i < ring;
     return sum / float(ring);
 }
 
@@ -146,14 +201,17 @@ vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
         const float orientation = face.cellInFront ? 1.0 : -1.0;
         const uint triangles = faceTriangleCount(header);
         const vec2 centroidValue = triangles > 2u ? vertexValue(face.address, header, brick.mode_counts.y) : vec2(0.0);
-        for (uint i = 0u; i < triangles; ++i) {
+        uint i = 0u;
+        for (; i < triangles; ++i) {
             const uvec3 tri = faceTriangle(face.address, header, i);
             const vec2 f0 = triangles > 2u ? centroidValue : storedValue(tri.x);
             addMeanValueTriangle(sums, x, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z), f0,
                                  storedValue(tri.y), storedValue(tri.z), orientation, vertexEpsilon);
         }
+        loopCut = loopCut || i < triangles;
         face = nextFace(face, header, unusedCell);
     } while (face.address != start.address && !sums.exact && ++faces < brick.mode_counts.w);
+    loopCut = loopCut || (face.address != start.address && !sums.exact && faces < brick.mode_counts.w);
     return meanValueResult(sums, fallback);
 }
 
@@ -196,7 +254,8 @@ bool compositeSegment(inout vec3 color, inout float transmittance, inout float l
     const float h = len / n;
     const float exponent = h * inverseUnitDistance;
     const bool mip = frame.mode_table_size.x == MARCH_MODE_MAXIMUM_INTENSITY;
-    for (float j = 0.0; j < n; j += 1.0) {
+    float j = 0.0;
+    for (; j < n; j += 1.0) {
         const float t = a + (j + 0.5) * h;
         const vec2 here = segmentValue(s, t);
         const float value = windowScalar(here.x, frame.window_and_step.x, frame.window_and_step.y);
@@ -211,6 +270,7 @@ bool compositeSegment(inout vec3 color, inout float transmittance, inout float l
         transmittance *= 1.0 - alpha;
         if (transmittance < frame.background_and_termination.w) return true;
     }
+    loopCut = loopCut || j < n;
     return false;
 }
 
@@ -253,9 +313,12 @@ void main() {
     vec2 s0 = vec2(0.0);
     bool first = true;
     uint exitDepth = NO_FURTHER_LAYER;
-    for (uint steps = 0u;; ++steps) {
+    uint steps = 0u;
+    bool ended = false;  // by one of the breaks below, not by a cut
+    for (;; ++steps) {
         if (steps >= brick.mode_counts.z) {
             exitDepth = STEP_LIMIT_EXCEEDED;
+            ended = true;
             break;
         }
         // Inner loop: every face of the cell (crossCell in the reference).
@@ -280,7 +343,8 @@ void main() {
                 const uint ring = fan ? data + 2u : data + 1u;
                 const vec3 apex = shearVertex(sheared, apexPosition);
                 vec3 b = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring)));
-                for (uint i = 0u; i < triangles; ++i) {
+                uint i = 0u;
+                for (; i < triangles; ++i) {
                     const uint next = fan && i + 1u == triangles ? 0u : i + 1u;
                     const vec3 c = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring + next)));
                     // (apex, q1, q2) winds with its normal out of the current cell.
@@ -299,22 +363,29 @@ void main() {
                         if (t <= tCur + tolerance && t > entryHit.t) entryHit = FaceHit(t, faceWord, i);
                     }
                 }
+                loopCut = loopCut || i < triangles;
             }
             face = nextFace(face, header, cellIndex);
         } while (face.address != cell.address && ++faces < brick.mode_counts.w);
         if (face.address != cell.address) {
+            // Open after the face bound (a corrupt array), or cut before it.
+            loopCut = loopCut || faces < brick.mode_counts.w;
             exitDepth = STEP_LIMIT_EXCEEDED;
+            ended = true;
             break;
         }
         if (!hitFound(exitHit)) exitHit = hitFound(behind) ? behind : behindAny;
         if (!hitFound(exitHit)) {
             exitDepth = EXIT_NOT_FOUND;
+            ended = true;
             break;
         }
         // The mesh boundary where the ray enters it inside this brick's box.
         if (first && boundary && (entryFace & TSFSL_ON_MESH_BOUNDARY_BIT) != 0u && tEntry >= tb0 && hitFound(entryHit) &&
-            compositeBoundary(color, transmittance, sampled, ray, entryHit, true))
+            compositeBoundary(color, transmittance, sampled, ray, entryHit, true)) {
+            ended = true;
             break;
+        }
 
         Segment s = Segment(tCur, max(exitHit.t, tCur), vec2(0.0), vec2(0.0), vec2(0.0), false);
         if (mode == SAMPLING_CONSTANT) {
@@ -337,12 +408,15 @@ void main() {
 
         if (compositeSegment(color, transmittance, largest, sampled, s, max(tCur, tb0), min(s.t1, tb1),
                              inverseUnitDistance) ||
-            s.t1 >= tb1)
+            s.t1 >= tb1) {
+            ended = true;
             break;
+        }
         if (hitCellInFront(exitHit) && (TSFSL_WORD(hitAddress(exitHit)) & TSFSL_LINK_MASK) == TSFSL_NO_LINK) {
             // Faces without a cell behind them inside the box lie on the mesh boundary.
             if (boundary && s.t1 >= tb0) compositeBoundary(color, transmittance, sampled, ray, exitHit, false);
             exitDepth = floatBitsToUint(s.t1);
+            ended = true;
             break;
         }
         cell = FaceRef(hitAddress(exitHit), !hitCellInFront(exitHit));
@@ -351,7 +425,11 @@ void main() {
         s0 = s.s1;
         first = false;
     }
+    if (loopCut || !ended) exitDepth = LOOP_CUT;
     imageStore(exit_depth_image, texel, uvec4(exitDepth));
+    if (exitDepth == STEP_LIMIT_EXCEEDED || exitDepth == EXIT_NOT_FOUND || exitDepth == LOOP_CUT)
+        recordFailure(pixel, exitDepth, steps, entryFace, imageLoad(entry_depth_image, texel).r, ray, interval, tCur,
+                      cell, accumulation);
     if (sampled)
         imageStore(accumulation_image, texel, mip ? vec4(largest, 0.0, 0.0, 1.0) : vec4(color, 1.0 - transmittance));
 }

@@ -9,5 +9,5 @@ facetray_add_test(unstructured_cell_test SOURCES cell_crossing_test.cpp mean_val
                   LIBS facetray_unstructured_test_support)
 facetray_add_test(unstructured_reference_test SOURCES reference_render_test.cpp boundary_model_test.cpp
                   LIBS facetray_unstructured_test_support)
-facetray_add_test(unstructured_pass_test SOURCES traversal_pass_test.cpp
+facetray_add_test(unstructured_pass_test SOURCES traversal_pass_test.cpp traversal_failure_test.cpp single_ray_gpu.cpp
                   LIBS facetray_unstructured_test_support facetray_volume facetray_io)

@@ -19,6 +19,7 @@
 #include "unstructured/unstructured_support.h"
 #include "volume/ray_setup_pass.h"
 #include "volume/surface_pass.h"
+#include "volume/traversal_check_pass.h"
 #include "volume/structured_march_pass.h"
 #include "volume/unstructured_reference.h"
 #include "volume/unstructured_traversal_pass.h"
@@ -74,19 +75,24 @@ protected:
         graph::ResourceHandle accumulation =
             volume::addClearAccumulation(graph, graph.createImage("accumulation", {kSize, kSize, VK_FORMAT_R32G32B32A32_SFLOAT}));
         const graph::ResourceHandle interval = volume::addClearRayInterval(graph, kSize, kSize);
+        gpu::Buffer failureBuffer(context(), s.bricked->bricks.size() * kMaxLayers * volume::kTraversalCheckWords * sizeof(uint32_t));
+        graph::ResourceHandle failures =
+            volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", failureBuffer));
         for (uint32_t b : volume::brickOrder(s.bricked->tree, setup.frame.camera)) {
             graph::ResourceHandle previousExit;
             for (uint32_t layer = 0; layer < kMaxLayers; ++layer) {
                 const volume::RaySetupImages entry = volume::addRaySetup(
                     graph, *setup_, device.raySetupBrick(b), {setup.frame.camera, kSize, kSize, std::nullopt}, previousExit);
                 const volume::TraversalImages out = volume::addUnstructuredTraversal(
-                    graph, *traverse_, frame, device, b, entry.entryFace, entry.entryDepth, accumulation, interval, kSize,
-                    kSize, volume::wholeImage(kSize, kSize));
+                    graph, *traverse_, frame, device, b, entry.entryFace, entry.entryDepth, accumulation, interval,
+                    {failures, b * kMaxLayers + layer}, kSize, kSize, volume::wholeImage(kSize, kSize));
                 accumulation = out.accumulation;
                 previousExit = out.exitDepth;
+                failures = out.failures;
                 graph.markOutput(out.exitDepth);
             }
         }
+        graph.markOutput(failures);
         const graph::ResourceHandle output = volume::addFinishComposite(
             graph, *volumePipelines_, frame, accumulation, graph.importImage("color", color), kSize, kSize);
         graph.markOutput(output);
@@ -103,6 +109,9 @@ protected:
             ++exitImages;
         }
         EXPECT_EQ(exitImages, s.bricked->bricks.size() * kMaxLayers);
+        const std::vector<uint32_t> records = failureBuffer.download<uint32_t>();
+        for (size_t slot = 0; slot < records.size(); slot += volume::kTraversalCheckWords)
+            EXPECT_EQ(records[slot + 3], 0u) << "slot " << slot / volume::kTraversalCheckWords << " recorded a failed ray";
         const std::vector<std::byte> texels = color.download();
         io::RgbaImage image{kSize, kSize, std::vector<float>(kSize * kSize * 4)};
         std::memcpy(image.pixels.data(), texels.data(), image.pixels.size() * sizeof(float));
