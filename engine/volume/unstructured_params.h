@@ -12,7 +12,8 @@
 //   binding 6  storage image   r32ui entry_depth              floatBitsToUint(t) of the entry
 //   binding 7  storage image   rgba32f accumulation           read and written
 //   binding 8  storage image   r32ui exit_depth               written for every pixel
-//   push constants             UnstructuredBrickParams (std430, 64 bytes)
+//   (bindings 9 and 10 and the push constants' tail: unstructured_traverse.comp)
+//   push constants             UnstructuredBrickParams (std430, 64 bytes), then the traversal-check slot
 // Local size 8x8; dispatch ceil(rect width / 8) x ceil(rect height / 8) over pixel_rect.
 #pragma once
 
