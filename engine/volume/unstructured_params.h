@@ -12,7 +12,8 @@
 //   binding 6  storage image   r32ui entry_depth              floatBitsToUint(t) of the entry
 //   binding 7  storage image   rgba32f accumulation           read and written
 //   binding 8  storage image   r32ui exit_depth               written for every pixel
-//   push constants             UnstructuredBrickParams (std430, 64 bytes)
+//   (bindings 9 and 10 and the push constants' tail: unstructured_traverse.comp)
+//   push constants             UnstructuredBrickParams (std430, 64 bytes), then the traversal-check slot
 // Local size 8x8; dispatch ceil(rect width / 8) x ceil(rect height / 8) over pixel_rect.
 #pragma once
 
@@ -42,8 +43,12 @@ inline constexpr uint32_t kNoFace = 0xFFFFFFFFu;
 inline constexpr uint32_t kNoFurtherLayer = 0xFFFFFFFFu;  // no entry, terminated or past the box
 inline constexpr uint32_t kStepLimitExceeded = 0xFFFFFFFEu;  // more steps than the array allows: corrupt
 inline constexpr uint32_t kExitNotFound = 0xFFFFFFFDu;  // a cell the ray is in has no exit face along it
+// The GPU driver ended the shader's loops early (llvmpipe ends all loops of an invocation after
+// 65535 iterations in all, LP_MAX_TGSI_LOOP_ITERATIONS): the shader only; the reference's
+// loops always run to their end.
+inline constexpr uint32_t kLoopCut = 0xFFFFFFFCu;
 constexpr bool isTraversalFailure(uint32_t exitDepth) {
-    return exitDepth == kStepLimitExceeded || exitDepth == kExitNotFound;
+    return exitDepth == kStepLimitExceeded || exitDepth == kExitNotFound || exitDepth == kLoopCut;
 }
 
 // Once per brick dispatch (push constants, std430, 64 bytes).
