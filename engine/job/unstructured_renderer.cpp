@@ -235,7 +235,8 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
         const uint32_t b = order_[i];
         const volume::PixelRect rect = volume::projectedBoxRect(frame_.camera, width_, height_, bricked_.bricks[b].box);
         if (rect.empty()) continue;  // behind the eye or off screen
-        const volume::RaySetupView view{frame_.camera, width_, height_, rect};
+        const volume::RaySetupView view{frame_.camera, width_, height_, rect, 0,
+                                        volume::largestFacePixels(bricked_.bricks[b], frame_.camera)};
         graph::ResourceHandle previousExit;  // none: the first layer starts at the eye
         const volume::BrickKind kind = bricks_.kind(b);
         for (uint32_t layer = 0; layer < maxLayers_; ++layer) {

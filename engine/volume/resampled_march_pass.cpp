@@ -11,7 +11,8 @@ ShellBuffers::ShellBuffers(gpu::Context& context, const BoundaryShell& shell)
       vertices(gpu::deviceArray(context, shell.entry.tsfsl.vertices)),
       entryFaces(gpu::deviceArray(context, shell.entry.boundaryFaces)),
       exitFaces(gpu::deviceArray(context, shell.exit.boundaryFaces)),
-      faceCount(uint32_t(shell.entry.boundaryFaces.size())) {}
+      faceCount(uint32_t(shell.entry.boundaryFaces.size())),
+      maxFaceTriangles(largestFaceTriangleCount(shell.entry.tsfsl.words, shell.entry.boundaryFaces)) {}
 
 VkDeviceSize ShellBuffers::bytes() const {
     return words.size() + vertices.size() + entryFaces.size() + exitFaces.size();

@@ -25,8 +25,9 @@ struct ShellBuffers {
     ShellBuffers(gpu::Context& context, const BoundaryShell& shell);
     gpu::Buffer words, vertices, entryFaces, exitFaces;
     uint32_t faceCount = 0;
-    RaySetupBrick entry() const { return {words, vertices, entryFaces, faceCount}; }
-    RaySetupBrick exit() const { return {words, vertices, exitFaces, faceCount}; }
+    uint32_t maxFaceTriangles = 0;  // the same faces either way
+    RaySetupBrick entry() const { return {words, vertices, entryFaces, faceCount, maxFaceTriangles}; }
+    RaySetupBrick exit() const { return {words, vertices, exitFaces, faceCount, maxFaceTriangles}; }
     VkDeviceSize bytes() const;
 };
 

@@ -57,6 +57,7 @@ UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context
             uint32_t(brick.globalCells.size()),
             brick.tsfsl.pointCount,
             uint32_t(brick.boundaryFaces.size()),
+            largestFaceTriangleCount(brick.tsfsl.words, brick.boundaryFaces),
             texelArray(context, VK_FORMAT_R32_UINT, 1, std::span<const uint32_t>(brick.tsfsl.words)),
             texelArray(context, VK_FORMAT_R32G32B32_SFLOAT, 3, std::span<const float>(brick.tsfsl.vertices)),
             gpu::deviceArray(context, brick.boundaryFaces),
@@ -107,7 +108,7 @@ void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues,
 
 RaySetupBrick UnstructuredVolume::raySetupBrick(uint32_t brick) const {
     const DeviceBrick& b = bricks_[brick];
-    return {b.words.buffer(), b.vertices.buffer(), b.boundaryFaces, b.boundaryFaceCount};
+    return {b.words.buffer(), b.vertices.buffer(), b.boundaryFaces, b.boundaryFaceCount, b.maxFaceTriangles};
 }
 
 VkDeviceSize UnstructuredVolume::residentBytes() const {

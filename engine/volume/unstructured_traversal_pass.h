@@ -68,7 +68,7 @@ public:
 private:
     struct DeviceBrick {
         UnstructuredBrickParams params{};
-        uint32_t cellCount = 0, pointCount = 0, boundaryFaceCount = 0;
+        uint32_t cellCount = 0, pointCount = 0, boundaryFaceCount = 0, maxFaceTriangles = 0;
         gpu::TexelBuffer words, vertices;
         gpu::Buffer boundaryFaces;
         gpu::TexelBuffer values;

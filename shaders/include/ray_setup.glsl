@@ -13,7 +13,7 @@
 //   binding 2  storage buffer  uint boundaryFaces[]  the brick's boundary entries (faces marked
 //                                                    turned around are rasterised reversed)
 //   binding 3  storage image   r32ui start depth     floatBitsToUint(tMin); not finite (0xFFFFFFFF): skip
-//   push constants             RaySetupPush (engine/volume/ray_setup_pass.h, 112 bytes)
+//   push constants             RaySetupPush (engine/volume/ray_setup_pass.h, 128 bytes)
 // Local size 64; dispatch ceil(boundary faces / 64) groups.
 #ifndef FACETRAY_RAY_SETUP_GLSL
 #define FACETRAY_RAY_SETUP_GLSL
@@ -27,6 +27,7 @@ layout(push_constant, std430) uniform RaySetupPush {
     PackedCamera camera;
     uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
+    uvec4 rows;   // x: row slices; invocation (face, slice) takes the rows y = slice mod rows.x
 } setup;
 
 layout(std430, set = 0, binding = 0) readonly buffer Words { uint words[]; };
@@ -137,13 +138,16 @@ uint triangleNearestTBits(vec3 p[3]) {
     return lower > 0.0 ? floatBitsToUint(lower) : 0u;
 }
 
-void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference) {
+void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint slice) {
     if (facesAwayFromCamera(p0, p1, p2)) return;
     const vec3 p[3] = vec3[3](p0, p1, p2);
     const uint tLowerBits = triangleNearestTBits(p);
     const ivec4 tri = projectedTriangleRect(p);
     const ivec4 r = ivec4(max(tri.xy, setup.rect.xy), min(tri.zw, setup.rect.zw));
-    for (int y = r.y; y <= r.w; ++y)
+    // This invocation's rows only (raySetupRowSlices): the driver cuts longer loops short.
+    const uint slices = setup.rows.x;
+    const int firstRow = r.y + int((slice + slices - uint(r.y) % slices) % slices);
+    for (int y = firstRow; y <= r.w; y += int(slices))
         for (int x = r.x; x <= r.z; ++x) {
             const ivec2 pixel = ivec2(x, y);
             // Only a finite t >= 0 starts a layer; 0xFFFFFFFF (done) and the traversal's other
@@ -158,7 +162,7 @@ void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference) {
         }
 }
 
-void rasteriseBoundaryFace(uint entryIndex) {
+void rasteriseBoundaryFace(uint entryIndex, uint slice) {
     const uint entry = boundaryFaces[entryIndex];
     const uint address = entry & TSFSL_LINK_MASK;
     const uint faceReference = entry & (TSFSL_LINK_MASK | TSFSL_FLAG_BIT | TSFSL_ON_MESH_BOUNDARY_BIT);
@@ -168,12 +172,13 @@ void rasteriseBoundaryFace(uint entryIndex) {
         const uvec3 v = faceTriangle(address, header, i);
         const bool turned = (entry & BOUNDARY_ENTRY_TURNED_AROUND_BIT) != 0u;
         rasteriseTriangle(vertexPosition(v.x), vertexPosition(turned ? v.z : v.y), vertexPosition(turned ? v.y : v.z),
-                          faceReference);
+                          faceReference, slice);
     }
 }
 
 void main() {
-    if (gl_GlobalInvocationID.x < setup.sizes.z) rasteriseBoundaryFace(gl_GlobalInvocationID.x);
+    // Dispatched (face groups, row slices): gl_WorkGroupID.y is the slice.
+    if (gl_GlobalInvocationID.x < setup.sizes.z) rasteriseBoundaryFace(gl_GlobalInvocationID.x, gl_WorkGroupID.y);
 }
 
 #endif

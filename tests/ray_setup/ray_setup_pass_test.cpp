@@ -31,17 +31,18 @@ constexpr uint32_t N = kImageSize;
 
 struct DeviceBrick {
     gpu::Buffer words, vertices, boundaryFaces;
-    uint32_t boundaryFaceCount;
+    uint32_t boundaryFaceCount, maxFaceTriangles;
     DeviceBrick(gpu::Context& context, const Brick& brick)
         : words(context, brick.tsfsl.words.size() * sizeof(uint32_t)),
           vertices(context, brick.tsfsl.vertices.size() * sizeof(float)),
           boundaryFaces(context, std::max<size_t>(brick.boundaryFaces.size(), 1) * sizeof(uint32_t)),
-          boundaryFaceCount(uint32_t(brick.boundaryFaces.size())) {
+          boundaryFaceCount(uint32_t(brick.boundaryFaces.size())),
+          maxFaceTriangles(volume::largestFaceTriangleCount(brick.tsfsl.words, brick.boundaryFaces)) {
         words.upload<uint32_t>(brick.tsfsl.words);
         vertices.upload<float>(brick.tsfsl.vertices);
         if (boundaryFaceCount) boundaryFaces.upload<uint32_t>(brick.boundaryFaces);
     }
-    volume::RaySetupBrick view() const { return {words, vertices, boundaryFaces, boundaryFaceCount}; }
+    volume::RaySetupBrick view() const { return {words, vertices, boundaryFaces, boundaryFaceCount, maxFaceTriangles}; }
 };
 
 class RaySetupPass : public testing::GpuTest {
@@ -278,6 +279,33 @@ INSTANTIATE_TEST_SUITE_P(Meshes, RaySetupPassMeshes,
                                            MeshCase{"poly", "gen:poly?cells=400", 100},
                                            MeshCase{"hotRoomDual", "hotRoomDual", 3000}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace facetray::ray_setup_test
+
+namespace facetray::ray_setup_test {
+namespace {
+
+// The row slices keep each invocation's pixel loop under llvmpipe's 65535 iterations (with
+// room for its other loops), with as few slices as that takes.
+TEST(RaySetupRowSlices, KeepEveryInvocationUnderTheDriversLoopLimit) {
+    constexpr uint64_t kBudget = 60000;
+    for (uint32_t rows : {1u, 40u, 512u, 4096u})
+        for (uint32_t columns : {1u, 64u, 1024u, 4096u})
+            for (uint32_t triangles : {0u, 1u, 2u, 12u}) {
+                const uint32_t slices = volume::raySetupRowSlices(rows, columns, triangles);
+                ASSERT_GE(slices, 1u);
+                ASSERT_LE(slices, rows);
+                const uint64_t perRow = uint64_t(std::max(triangles, 1u)) * (columns + 1);
+                const auto iterations = [&](uint32_t n) { return (rows + n - 1) / n * perRow; };
+                if (perRow <= kBudget) {
+                    EXPECT_LE(iterations(slices), kBudget) << rows << " x " << columns;
+                }
+                if (slices > 1) {
+                    EXPECT_GT(iterations(slices - 1), kBudget) << rows << " x " << columns;
+                }
+            }
+}
 
 }  // namespace
 }  // namespace facetray::ray_setup_test

@@ -212,5 +212,58 @@ TEST(ProjectedCellSize, ShrinksWithDistanceAndFollowsTheImageResolution) {
     EXPECT_NEAR(volume::projectedCellPixels(brick, camera.packed(100, 100)), diameter / 0.1, 1e-3);
 }
 
+// largestFacePixels bounds what the ray setup loops over: every boundary face's projected
+// vertices span no more pixels than it says, from near, far, off axis and orthographic.
+TEST(LargestFacePixels, BoundsTheProjectedExtentOfEveryBoundaryFace) {
+    const mesh::bricks::Brick brick = ray_setup_test::wholeMeshBrick(tsfsl_test::hexBlock(3, 2, 2));
+    const auto& words = brick.tsfsl.words;
+    const std::span<const float> vertices(brick.tsfsl.vertices);
+    scene::Camera camera;
+    camera.focal_point = {1.5f, 1, 1};
+    camera.view_angle_deg = 60.0f;
+    int unbounded = 0;
+    for (const glm::vec3 position : {glm::vec3(1.5f, 1, 4.5f), glm::vec3(8, 6, 9), glm::vec3(-2, 0.5f, 3.2f)})
+        for (const scene::Projection projection : {scene::Projection::Perspective, scene::Projection::Orthographic}) {
+            camera.position = position;
+            camera.projection = projection;
+            camera.parallel_scale = 2.0f;
+            const scene::PackedCamera packed = camera.packed(200, 160);
+            const float bound = volume::largestFacePixels(brick, packed);
+            if (!std::isfinite(bound)) {  // the grown box reaches the eye plane: no bound claimed
+                ++unbounded;
+                continue;
+            }
+            // Pixel coordinates of a point: where the ray from the eye (or along forward) meets
+            // the image plane, in pixel_dx and pixel_dy steps from the corner.
+            const glm::vec3 dx(packed.pixel_dx), dy(packed.pixel_dy), corner(packed.corner), eye(packed.eye);
+            const glm::vec3 forward(packed.forward);
+            const auto pixelOf = [&](glm::vec3 p) {
+                glm::vec3 onPlane;
+                if (packed.eye.w != 0.0f) onPlane = p - glm::dot(p - eye, forward) * forward;
+                else onPlane = eye + (p - eye) / glm::dot(p - eye, forward);
+                const glm::vec3 d = onPlane - (packed.eye.w != 0.0f ? corner - glm::dot(corner - eye, forward) * forward : corner);
+                return glm::vec2(glm::dot(d, dx) / glm::dot(dx, dx), glm::dot(d, dy) / glm::dot(dy, dy));
+            };
+            float largest = 0.0f;
+            for (uint32_t entry : brick.boundaryFaces) {
+                const uint32_t address = entry & mesh::tsfsl::kLinkMask;
+                const uint32_t header = words[address];
+                glm::vec2 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+                for (uint32_t i = 0; i < volume::faceTriangleCount(header); ++i) {
+                    const glm::uvec3 tri = volume::faceTriangle(words, address, header, i);
+                    for (uint32_t v : {tri.x, tri.y, tri.z}) {
+                        const glm::vec2 q = pixelOf(volume::vertexPosition(vertices, v));
+                        lo = glm::min(lo, q);
+                        hi = glm::max(hi, q);
+                    }
+                }
+                largest = std::max({largest, hi.x - lo.x, hi.y - lo.y});
+            }
+            EXPECT_GT(largest, 1.0f);
+            EXPECT_LE(largest, bound) << position.x << " " << position.y << " " << position.z;
+        }
+    EXPECT_LE(unbounded, 1);
+}
+
 }  // namespace
 }  // namespace facetray::unstructured_test

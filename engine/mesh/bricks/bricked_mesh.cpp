@@ -19,8 +19,11 @@ Brick makeBrick(const Mesh& mesh, const CellFaces& cellFaces, const std::vector<
     sub.mesh.sourceName = mesh.sourceName + " (brick " + std::to_string(brickIndex) + ")";
     Brick brick;
     brick.box = box;
-    for (uint32_t c : cells)
+    for (uint32_t c : cells) {
         brick.maxCellDiameter = std::max(brick.maxCellDiameter, glm::length(cellBoxes[c].extent()));
+        brick.cellBounds.extend(cellBoxes[c].lo);
+        brick.cellBounds.extend(cellBoxes[c].hi);
+    }
     brick.tsfsl = tsfsl::buildTsfsl(sub.mesh);
     for (uint32_t f = 0; f < sub.mesh.faceCount(); ++f) {
         if (!sub.mesh.isBoundaryFace(f)) continue;

@@ -18,6 +18,7 @@ inline constexpr uint32_t kDefaultMaxCellsPerBrick = 65536;
 struct Brick {
     Bounds box;                          // the kD-tree leaf box; cells may reach beyond it
     double maxCellDiameter = 0.0;        // largest cell bounding-box diagonal (when to sample constant, §2.4.2.3)
+    Bounds cellBounds;                   // the bounds of its cells, which may reach beyond `box`
     std::vector<uint32_t> globalCells;   // local cell -> mesh cell
     std::vector<uint32_t> globalPoints;  // local vertex -> mesh point (the first pointCount vertices)
     std::vector<uint32_t> globalFaces;   // local face -> mesh face
