@@ -1,9 +1,9 @@
 #include "volume/ray_setup_pass.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "mesh/tsfsl/layout.h"
+#include "volume/driver_loop_limit.h"
 #include "volume/unstructured_face_geometry.h"
 
 namespace facetray::volume {
@@ -32,17 +32,6 @@ RaySetupPipelines::RaySetupPipelines(gpu::Context& context)
                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                        gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
                       sizeof(RaySetupPush)}) {}
-
-uint32_t raySetupRowSlices(uint32_t rows, uint32_t columns, uint32_t maxFaceTriangles) {
-    // Loop iterations one invocation may spend, with room for its other loops (triangles,
-    // clipping): the driver's limit is 65535.
-    constexpr uint64_t kIterations = 60000;
-    const uint64_t triangles = std::max(maxFaceTriangles, 1u);
-    // Per invocation and triangle: ceil(rows / n) rows, each one iteration plus one per column.
-    const uint64_t perRow = triangles * (uint64_t(columns) + 1);
-    const uint64_t rowsPerSlice = std::max<uint64_t>(1, kIterations / perRow);
-    return uint32_t(std::clamp<uint64_t>((rows + rowsPerSlice - 1) / rowsPerSlice, 1, std::max(rows, 1u)));
-}
 
 uint32_t largestFaceTriangleCount(std::span<const uint32_t> words, std::span<const uint32_t> faceReferences) {
     uint32_t largest = 0;
@@ -82,15 +71,12 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
                              std::min(rect.y1, whole.y1));
     // Nothing to rasterise: the cleared images are the answer (and empty buffers cannot be bound).
     const bool idle = brick.boundaryFaceCount == 0 || rect.empty() || clipped.z < clipped.x || clipped.w < clipped.y;
-    // A triangle's pixel box: within the rect, and no wider than the largest face (plus the
-    // pixels its rounding may add).
-    const auto side = [&view](int32_t rectSide) {
-        const float face = view.largestFacePixels;
-        return std::isfinite(face) && face + 2.0f < float(rectSide) ? uint32_t(std::ceil(face)) + 2u : uint32_t(rectSide);
-    };
+    // Each invocation of a face loops over the pixel boxes of its triangles: within the rect,
+    // and no wider than the largest face (plus the pixels its rounding may add).
+    const auto side = [&view](int32_t rectSide) { return coveredSide(view.largestFacePixels, 2u, uint32_t(rectSide)); };
     const uint32_t slices = idle ? 1u
-                                 : raySetupRowSlices(side(clipped.w - clipped.y + 1), side(clipped.z - clipped.x + 1),
-                                                     brick.maxFaceTriangles);
+                                 : rowSlices(side(clipped.w - clipped.y + 1), side(clipped.z - clipped.x + 1),
+                                             brick.maxFaceTriangles);
     const RaySetupPush push{view.camera, glm::uvec4(view.width, view.height, brick.boundaryFaceCount, view.startUlps),
                             clipped, glm::uvec4(slices, 0u, 0u, 0u)};
     const glm::uvec2 groups(gpu::groupCount(brick.boundaryFaceCount, kFaceGroupSize), slices);

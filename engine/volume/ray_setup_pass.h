@@ -28,17 +28,9 @@ struct RaySetupPush {
     scene::PackedCamera camera;
     glm::uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     glm::ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
-    glm::uvec4 rows;   // x: row slices (raySetupRowSlices); each invocation takes every x-th row
+    glm::uvec4 rows;   // x: row slices (rowSlices); each invocation takes every x-th row
 };
 static_assert(sizeof(RaySetupPush) == 128);
-
-// How many invocations share each boundary face, each taking every n-th pixel row of the
-// face's triangles, so that no invocation loops more than the driver lets it: llvmpipe ends
-// every loop of an invocation, without a word, once all its loops together have iterated
-// 65535 times, and one invocation looping over every pixel of a face seen close up (a
-// 256x256-pixel triangle) would be cut short. rows x columns: the pixels a triangle can
-// cover; maxFaceTriangles: the most triangles a face is drawn as.
-uint32_t raySetupRowSlices(uint32_t rows, uint32_t columns, uint32_t maxFaceTriangles);
 
 // The most triangles any of the listed faces of a TSFSL array is drawn as (faceTriangle).
 uint32_t largestFaceTriangleCount(std::span<const uint32_t> words, std::span<const uint32_t> faceReferences);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "volume/driver_loop_limit.h"
+
 namespace facetray::volume {
 
 using graph::FrameGraph;
@@ -16,7 +18,16 @@ constexpr uint32_t kPickMode = 1u, kHasPrevious = 2u;
 struct RasterParams {
     scene::PackedCamera camera;
     glm::uvec4 sizes;
+    glm::uvec4 rows;  // x: row slices; thread (triangle, slice) takes every x-th row from the slice-th
 };
+
+// A triangle's pixel box is at most its span (largestSpanPixels) and the pixels the raster's
+// rounding adds (up to 4, one more for the GPU's rounding of the projection), and the image.
+uint32_t rasterRowSlices(const DeviceSurfaces& surfaces, const scene::PackedCamera& camera, uint32_t width,
+                         uint32_t height) {
+    const float span = largestSpanPixels(surfaces.bounds(), surfaces.largestTriangle(), camera);
+    return rowSlices(coveredSide(span, 5u, height), coveredSide(span, 5u, width), 1u);
+}
 
 void addRasterPass(FrameGraph& graph, const SurfacePipelines& pipelines, const DeviceSurfaces& surfaces,
                    const RasterParams& params, const char* name, ResourceHandle previous, ResourceHandle& depth,
@@ -37,7 +48,8 @@ void addRasterPass(FrameGraph& graph, const SurfacePipelines& pipelines, const D
             // Layer 0 has no previous depth; the shader does not read the image it gets instead.
             gpu::BoundResource resources[] = {surfaces.vertices(), ctx.image(previous.valid() ? previous : depth),
                                               ctx.image(depth), ctx.image(triangle)};
-            pipelines.raster().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(surfaces.triangleCount(), 64), 1);
+            pipelines.raster().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(surfaces.triangleCount(), 64),
+                                        params.rows.x);
         });
 }
 
@@ -63,7 +75,13 @@ DeviceSurfaces::DeviceSurfaces(gpu::Context& context, const SurfaceMesh& surface
     : triangles_(uint32_t(surfaces.triangleCount())),
       vertices_(gpu::deviceArray(context, surfaces.vertices)),
       materialOf_(gpu::deviceArray(context, surfaces.materialOf)),
-      materials_(gpu::deviceArray(context, surfaces.materials)) {}
+      materials_(gpu::deviceArray(context, surfaces.materials)) {
+    for (size_t t = 0; t < surfaces.triangleCount(); ++t) {
+        const glm::dvec3 a(surfaces.vertices[3 * t]), b(surfaces.vertices[3 * t + 1]), c(surfaces.vertices[3 * t + 2]);
+        for (const glm::dvec3& p : {a, b, c}) bounds_.extend(p);
+        largestTriangle_ = std::max({largestTriangle_, glm::distance(a, b), glm::distance(b, c), glm::distance(c, a)});
+    }
+}
 
 SurfaceLayerImages addSurfaceLayer(FrameGraph& graph, const SurfacePipelines& pipelines, const VolumeFrameResources& frame,
                                    const DeviceSurfaces& surfaces, const scene::PackedCamera& camera, uint32_t width,
@@ -83,7 +101,9 @@ SurfaceLayerImages addSurfaceLayer(FrameGraph& graph, const SurfacePipelines& pi
             ctx.image(depth).recordClear(ctx.commandBuffer(), noDepth);
             ctx.image(triangle).recordClear(ctx.commandBuffer(), noTriangle);
         });
-    RasterParams params{camera, {width, height, surfaces.triangleCount(), previousDepth.valid() ? kHasPrevious : 0u}};
+    RasterParams params{camera,
+                        {width, height, surfaces.triangleCount(), previousDepth.valid() ? kHasPrevious : 0u},
+                        {rasterRowSlices(surfaces, camera, width, height), 0u, 0u, 0u}};
     addRasterPass(graph, pipelines, surfaces, params, "surface_depth", previousDepth, depth, triangle);
     params.sizes.w |= kPickMode;
     addRasterPass(graph, pipelines, surfaces, params, "surface_pick", previousDepth, depth, triangle);

@@ -14,6 +14,7 @@
 
 #include "gpu/compute_pipeline.h"
 #include "gpu/memory.h"
+#include "mesh/mesh.h"
 #include "graph/frame_graph.h"
 #include "volume/structured_march_pass.h"
 #include "volume/surface_layers.h"
@@ -36,6 +37,10 @@ class DeviceSurfaces {
 public:
     DeviceSurfaces(gpu::Context& context, const SurfaceMesh& surfaces);
     uint32_t triangleCount() const { return triangles_; }
+    // Every vertex lies in bounds(); no two of a triangle are further apart than
+    // largestTriangle(): what bounds the pixels one triangle covers (largestSpanPixels).
+    const mesh::Bounds& bounds() const { return bounds_; }
+    double largestTriangle() const { return largestTriangle_; }
     const gpu::Buffer& vertices() const { return vertices_; }
     const gpu::Buffer& materialOf() const { return materialOf_; }
     const gpu::Buffer& materials() const { return materials_; }
@@ -43,6 +48,8 @@ public:
 
 private:
     uint32_t triangles_;
+    mesh::Bounds bounds_;
+    double largestTriangle_ = 0.0;
     gpu::Buffer vertices_, materialOf_, materials_;
 };
 
@@ -51,7 +58,10 @@ struct SurfaceLayerImages {
     graph::ResourceHandle depth;  // r32ui, the depth's float bits (infinity: no surface)
 };
 
-// Peels the next layer behind `previousDepth` (invalid: the first layer).
+// Peels the next layer behind `previousDepth` (invalid: the first layer). A thread per
+// triangle loops over the triangle's pixels; the rows are shared among as many threads
+// (rowSlices) as keep each under the driver's loop limit, from a bound on the pixels a
+// triangle covers (the whole image where the surfaces reach the eye plane).
 SurfaceLayerImages addSurfaceLayer(graph::FrameGraph& graph, const SurfacePipelines& pipelines,
                                    const VolumeFrameResources& frame, const DeviceSurfaces& surfaces,
                                    const scene::PackedCamera& camera, uint32_t width, uint32_t height,

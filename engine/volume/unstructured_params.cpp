@@ -7,6 +7,7 @@
 #include <string>
 
 #include "mesh/tsfsl/traversal.h"
+#include "volume/driver_loop_limit.h"
 
 namespace facetray::volume {
 
@@ -42,22 +43,7 @@ float projectedCellPixels(const mesh::bricks::Brick& brick, const scene::PackedC
 }
 
 float largestFacePixels(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera) {
-    const double pixel = glm::length(glm::dvec3(glm::vec3(camera.pixel_dy)));
-    const double diameter = brick.maxCellDiameter;
-    if (camera.eye.w != 0.0f) return float(diameter / pixel);
-    const glm::dvec3 eye(glm::vec3(camera.eye)), forward(glm::vec3(camera.forward));
-    if (brick.cellBounds.empty()) return std::numeric_limits<float>::infinity();
-    const glm::dvec3 lo = brick.cellBounds.lo, hi = brick.cellBounds.hi;
-    double nearest = std::numeric_limits<double>::infinity(), offset = 0.0;
-    for (int corner = 0; corner < 8; ++corner) {
-        const glm::dvec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
-        const double depth = glm::dot(p - eye, forward);
-        if (!(depth > 0.0)) return std::numeric_limits<float>::infinity();
-        nearest = std::min(nearest, depth);
-        // The box is convex and in front: its projection is the hull of its corners'.
-        offset = std::max(offset, glm::length((p - eye) - depth * forward) / depth);
-    }
-    return float((1.0 + offset) * diameter / (nearest * pixel));
+    return largestSpanPixels(brick.cellBounds, brick.maxCellDiameter, camera);
 }
 
 }  // namespace facetray::volume

@@ -1,10 +1,11 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// One pass of depth peeling over surface triangles, a thread per triangle looping over its
-// pixel rectangle (engine/volume/surface_pass.h). Mode 0 keeps, per pixel, the nearest hit
-// behind the previous layer (atomicMin of the depth's bits: positive floats order as their
-// bits); mode 1, run after it, keeps the lowest triangle at exactly that depth, so ties
-// resolve as in renderSurfaceLayersReference whatever order the threads run in.
+// One pass of depth peeling over surface triangles, threads (triangle, slice) looping over
+// every n-th row of the triangle's pixel rectangle, n row slices so that no thread loops more
+// than the driver lets it (engine/volume/surface_pass.h). Mode 0 keeps, per pixel, the
+// nearest hit behind the previous layer (atomicMin of the depth's bits: positive floats order
+// as their bits); mode 1, run after it, keeps the lowest triangle at exactly that depth, so
+// ties resolve as in renderSurfaceLayersReference whatever order the threads run in.
 //   binding 0  storage buffer  vec4 vertices[] (three per triangle: xyz, value)
 //   binding 1  storage image   r32ui previous layer depth (read; push flag: none for layer 0)
 //   binding 2  storage image   r32ui depth bits (atomic)
@@ -16,6 +17,7 @@ layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
 layout(push_constant) uniform Params {
     PackedCamera camera;
     uvec4 sizes;  // image width, height, triangle count, mode | (has previous layer << 1)
+    uvec4 rows;   // x: row slices; dispatched (triangle groups, row slices)
 } params;
 
 layout(std430, set = 0, binding = 0) readonly buffer Vertices { vec4 vertices[]; };
@@ -51,7 +53,9 @@ void main() {
     }
     const bool pick = (params.sizes.w & 1u) != 0u;
     const bool hasPrevious = (params.sizes.w & 2u) != 0u;
-    for (int y = lo.y; y <= hi.y; ++y)
+    // This thread's rows only (rowSlices in driver_loop_limit.h): the driver cuts longer loops short.
+    const uint slice = gl_WorkGroupID.y, slices = params.rows.x;
+    for (int y = lo.y + int(slice); y <= hi.y; y += int(slices))
         for (int x = lo.x; x <= hi.x; ++x) {
             const ivec2 texel = ivec2(x, y);
             float t, u, v;

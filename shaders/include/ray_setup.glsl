@@ -144,7 +144,7 @@ void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint slice
     const uint tLowerBits = triangleNearestTBits(p);
     const ivec4 tri = projectedTriangleRect(p);
     const ivec4 r = ivec4(max(tri.xy, setup.rect.xy), min(tri.zw, setup.rect.zw));
-    // This invocation's rows only (raySetupRowSlices): the driver cuts longer loops short.
+    // This invocation's rows only (rowSlices in driver_loop_limit.h): the driver cuts longer loops short.
     const uint slices = setup.rows.x;
     const int firstRow = r.y + int((slice + slices - uint(r.y) % slices) % slices);
     for (int y = firstRow; y <= r.w; y += int(slices))

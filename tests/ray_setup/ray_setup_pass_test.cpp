@@ -282,30 +282,3 @@ INSTANTIATE_TEST_SUITE_P(Meshes, RaySetupPassMeshes,
 
 }  // namespace
 }  // namespace facetray::ray_setup_test
-
-namespace facetray::ray_setup_test {
-namespace {
-
-// The row slices keep each invocation's pixel loop under llvmpipe's 65535 iterations (with
-// room for its other loops), with as few slices as that takes.
-TEST(RaySetupRowSlices, KeepEveryInvocationUnderTheDriversLoopLimit) {
-    constexpr uint64_t kBudget = 60000;
-    for (uint32_t rows : {1u, 40u, 512u, 4096u})
-        for (uint32_t columns : {1u, 64u, 1024u, 4096u})
-            for (uint32_t triangles : {0u, 1u, 2u, 12u}) {
-                const uint32_t slices = volume::raySetupRowSlices(rows, columns, triangles);
-                ASSERT_GE(slices, 1u);
-                ASSERT_LE(slices, rows);
-                const uint64_t perRow = uint64_t(std::max(triangles, 1u)) * (columns + 1);
-                const auto iterations = [&](uint32_t n) { return (rows + n - 1) / n * perRow; };
-                if (perRow <= kBudget) {
-                    EXPECT_LE(iterations(slices), kBudget) << rows << " x " << columns;
-                }
-                if (slices > 1) {
-                    EXPECT_GT(iterations(slices - 1), kBudget) << rows << " x " << columns;
-                }
-            }
-}
-
-}  // namespace
-}  // namespace facetray::ray_setup_test

@@ -4,13 +4,16 @@
 // the volume on both of its sides; bad slices are refused by key.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 
+#include "graph/frame_graph.h"
 #include "io/gltf_export.h"
 #include "job/renderer.h"
 #include "mesh/generators/generate.h"
 #include "support/gpu_test.h"
 #include "support/image_compare.h"
+#include "volume/surface_pass.h"
 
 namespace facetray::job {
 namespace {
@@ -113,6 +116,72 @@ TEST_F(SurfaceRenderTest, ContextGeometryRendersAsTheReference) {
                                       "context_half");
     const io::RgbaImage opaque = render(scene(R"([{"path": ")" + glb.string() + R"(", "shaded": false}])"), "context_opaque");
     EXPECT_GT(difference(half, opaque), 1.0);
+}
+
+// Triangles covering most of a 384x384 image: a thread per triangle loops over the
+// triangle's pixels, more than one invocation may loop over on llvmpipe (65535 iterations of
+// all its loops), so its rows are shared among invocations (rowSlices); cut short, each
+// triangle would end after its first ~170 rows. A quad in front of the eye, and a slope that
+// reaches behind the eye (its pixels are looked for in the whole image) and crosses the quad:
+// in front of it in the lower quarter of the image, behind it above, so each of the two
+// layers covers nearly every pixel and the pass that peels behind a layer is covered too.
+TEST_F(SurfaceRenderTest, TrianglesCoveringTheImageMatchTheReference) {
+    constexpr uint32_t kSide = 384, kLayers = 2;
+    scene::Camera camera;
+    camera.position = {0.0f, 0.0f, 3.0f};
+    scene::TransferFunction transfer;
+    transfer.colors = {{0.0f, glm::vec3(1.0f)}, {1.0f, glm::vec3(1.0f)}};
+    transfer.opacity = {{0.0f, 1.0f}, {1.0f, 1.0f}};
+    const std::vector<glm::vec4> table = transfer.sampleTable();
+    const volume::MarchFrame frame = volume::makeMarchFrame(camera, transfer, {}, table.size(), kSide, kSide);
+    volume::SurfaceMesh surfaces;
+    surfaces.materials = {{glm::vec4(0.9f, 0.5f, 0.2f, 0.6f), glm::uvec4(0u, 1u, 0u, 0u)},
+                          {glm::vec4(0.2f, 0.6f, 0.9f, 1.0f), glm::uvec4(0u, 1u, 0u, 0u)}};
+    const auto add = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c, uint32_t material) {
+        for (const glm::vec3& p : {a, b, c}) surfaces.vertices.emplace_back(p, 0.0f);
+        surfaces.materialOf.push_back(material);
+    };
+    add({-2, -2, 0}, {2, -2, 0.3f}, {2, 2, 0}, 0);
+    add({-2, -2, 0}, {2, 2, 0}, {-2, 2, -0.3f}, 0);
+    add({-6, -3, 6}, {6, -3, 6}, {0, 3, -8}, 1);
+
+    volume::SurfacePipelines pipelines(context());
+    volume::DeviceSurfaces device(context(), surfaces);
+    volume::VolumeFrameResources resources(context());
+    resources.update(frame, table);
+    graph::FrameGraph graph;
+    graph::ResourceHandle previous;
+    for (uint32_t k = 0; k < kLayers; ++k) {
+        const volume::SurfaceLayerImages layer =
+            volume::addSurfaceLayer(graph, pipelines, resources, device, frame.camera, kSide, kSide, previous);
+        graph.markOutput(layer.color);
+        graph.markOutput(layer.depth);
+        previous = layer.depth;
+    }
+    graph::ResourcePool pool(context());
+    graph::ExecuteOptions options;
+    options.dumpImages = true;
+    const graph::ExecuteResult result = graph.execute(context(), pool, options);
+    std::vector<io::RgbaImage> colors;
+    for (const graph::DumpedImage& d : result.dumps)
+        if (d.pass == "surface_shade") {
+            colors.push_back({kSide, kSide, std::vector<float>(size_t(kSide) * kSide * 4)});
+            std::memcpy(colors.back().pixels.data(), d.texels.data(), colors.back().pixels.size() * sizeof(float));
+        }
+    ASSERT_EQ(colors.size(), kLayers);
+
+    const std::vector<volume::SurfaceLayer> reference = volume::renderSurfaceLayersReference(surfaces, frame, table, kLayers);
+    ASSERT_EQ(reference.size(), kLayers);
+    for (uint32_t k = 0; k < kLayers; ++k) {
+        io::RgbaImage expected{kSide, kSide, {}};
+        size_t covered = 0;
+        for (const glm::vec4& c : reference[k].color) {
+            expected.pixels.insert(expected.pixels.end(), {c.r, c.g, c.b, c.a});
+            covered += c.a > 0.0f ? 1 : 0;
+        }
+        ASSERT_GT(covered, size_t(2) * 65535) << "layer " << k << " must cover more pixels than one loop may run";
+        testing::expectImagesMatch("surfaces_covering_the_image_layer_" + std::to_string(k), colors[k], expected, 2e-3, 2e-5);
+    }
 }
 
 TEST(SliceScenes, BadSlicesAreRefusedByKey) {

@@ -1,0 +1,35 @@
+// llvmpipe (Mesa's lavapipe) ends every loop of a shader invocation, without a word, once all
+// its loops together have iterated 65535 times (gallivm's LP_MAX_TGSI_LOOP_ITERATIONS, one
+// count per batch of 8 lanes run in lockstep, so a batch counts as its longest lanes). What
+// the passes whose loops follow the data do to stay under it: the rasterising passes share a
+// primitive's pixel rows among invocations, the splat blend takes a tile's list in chunks.
+#pragma once
+
+#include <cstdint>
+
+#include "mesh/mesh.h"
+#include "scene/camera.h"
+
+namespace facetray::volume {
+
+// The loop iterations one invocation may spend, with room for its other loops.
+inline constexpr uint32_t kLoopIterationBudget = 60000;
+
+// How many invocations share each primitive, each taking every n-th pixel row of its
+// triangles, so that none loops more than kLoopIterationBudget times (one iteration per row
+// and one per pixel): rows x columns bound the pixel box of one triangle, trianglesPerInvocation
+// how many triangles one invocation rasterises (0 counts as 1).
+uint32_t rowSlices(uint32_t rows, uint32_t columns, uint32_t trianglesPerInvocation);
+
+// A bound on the pixels, along x or y, between two points at most `length` apart that lie in
+// `bounds`: with depth at least d there, they project at most (1 + u) length / d apart, u the
+// largest image-plane offset of the bounds. Infinity where the bounds reach the eye plane
+// (perspective) or are empty.
+float largestSpanPixels(const mesh::Bounds& bounds, double length, const scene::PackedCamera& camera);
+
+// The most pixels a primitive spanning `spanPixels` (largestSpanPixels) covers along one side
+// of an image or rectangle `side` pixels long, its pixel box rounded outwards by up to
+// `margin` pixels.
+uint32_t coveredSide(float spanPixels, uint32_t margin, uint32_t side);
+
+}  // namespace facetray::volume
