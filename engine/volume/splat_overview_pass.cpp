@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "volume/driver_loop_limit.h"
+
 namespace facetray::volume {
 
 using graph::FrameGraph;
@@ -39,7 +41,10 @@ DeviceSplats::DeviceSplats(gpu::Context& context, const SplatBins& bins, std::sp
       values_(gpu::deviceArray(context, values)),
       colors_(context, std::max<VkDeviceSize>(bins.screen.size(), 1) * sizeof(glm::vec4)),
       tileStart_(gpu::deviceArray<uint32_t>(context, bins.tileStart)),
-      tileSplats_(gpu::deviceArray<uint32_t>(context, bins.tileSplats)) {}
+      tileSplats_(gpu::deviceArray<uint32_t>(context, bins.tileSplats)) {
+    for (size_t t = 0; t + 1 < bins.tileStart.size(); ++t)
+        largestTile_ = std::max(largestTile_, bins.tileStart[t + 1] - bins.tileStart[t]);
+}
 
 void DeviceSplats::updateValues(std::span<const glm::vec2> values) {
     if (std::max<VkDeviceSize>(values.size(), 1) * sizeof(glm::vec2) != values_.size())
@@ -64,20 +69,23 @@ ResourceHandle addSplatOverview(FrameGraph& graph, const SplatPipelines& pipelin
                                               splats.cell(),       splats.values(),     splats.colors()};
             pipelines.classify().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(splats.splatCount(), 64), 1);
         });
-    graph.addPass(
-        "splat_blend",
-        [&](PassBuilder& b) {
-            b.read(colors);
-            accumulation = b.write(accumulation);
-        },
-        [&pipelines, &frame, &splats, accumulation, width, height](PassContext& ctx) {
-            const glm::uvec4 params(splats.tilesX(), 0u, 0u, 0u);
-            gpu::BoundResource resources[] = {frame.frameBuffer(), frame.tableBuffer(), splats.screen(),
-                                              splats.colors(),     splats.tileStart(),  splats.tileSplats(),
-                                              ctx.image(accumulation)};
-            pipelines.blend().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(width, 16),
-                                       gpu::groupCount(height, 16));
-        });
+    // Each blend loops over at most kLoopIterationBudget entries of a tile's list.
+    const uint32_t chunks = std::max(1u, (splats.largestTile() + kLoopIterationBudget - 1) / kLoopIterationBudget);
+    for (uint32_t chunk = 0; chunk < chunks; ++chunk)
+        graph.addPass(
+            "splat_blend",
+            [&](PassBuilder& b) {
+                b.read(colors);
+                accumulation = chunk == 0 ? b.write(accumulation) : b.modify(accumulation);
+            },
+            [&pipelines, &frame, &splats, accumulation, width, height, chunk](PassContext& ctx) {
+                const glm::uvec4 params(splats.tilesX(), chunk * kLoopIterationBudget, kLoopIterationBudget, 0u);
+                gpu::BoundResource resources[] = {frame.frameBuffer(), frame.tableBuffer(), splats.screen(),
+                                                  splats.colors(),     splats.tileStart(),  splats.tileSplats(),
+                                                  ctx.image(accumulation)};
+                pipelines.blend().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(width, 16),
+                                           gpu::groupCount(height, 16));
+            });
     return accumulation;
 }
 

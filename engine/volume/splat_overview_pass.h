@@ -1,7 +1,9 @@
 // The GPU side of the splat overview (splat_overview.h has the mathematics): the binned
 // splats and their cells' values resident on the device, and the two passes of a frame,
 // "splat_classify" (colour per splat: the only pass a new time step changes) and
-// "splat_blend" (per pixel, its tile's splats front to back into the accumulation image).
+// "splat_blend" (per pixel, its tile's splats front to back into the accumulation image; as
+// many of them as chunks of kLoopIterationBudget entries make up the longest tile list, each
+// going on from the one before, since the driver cuts longer loops short).
 #pragma once
 
 #include <span>
@@ -33,6 +35,7 @@ public:
 
     uint32_t splatCount() const { return splats_; }
     uint32_t tilesX() const { return tilesX_; }
+    uint32_t largestTile() const { return largestTile_; }  // the most splats a tile lists
     const gpu::Buffer& screen() const { return screen_; }
     const gpu::Buffer& cell() const { return cell_; }
     const gpu::Buffer& values() const { return values_; }
@@ -42,7 +45,7 @@ public:
     VkDeviceSize residentBytes() const;
 
 private:
-    uint32_t splats_, tilesX_;
+    uint32_t splats_, tilesX_, largestTile_ = 0;
     gpu::Buffer screen_, cell_, values_, colors_, tileStart_, tileSplats_;
 };
 

@@ -2,14 +2,16 @@
 #extension GL_GOOGLE_include_directive : require
 // The splat overview's image, a thread per pixel: its tile's splats front to back, Gaussian
 // footprints, until the transparency falls below the termination; as renderSplatsReference
-// in engine/volume/splat_overview.cpp.
+// in engine/volume/splat_overview.cpp. One dispatch blends at most params.tiles.z entries of
+// each tile's list, from entry params.tiles.y on, after what the dispatches before it left in
+// the image: the driver cuts longer loops short (engine/volume/splat_overview_pass.h).
 //   binding 0  uniform buffer  MarchFrame (std140): termination, image size
 //   binding 1  storage buffer  vec4 transfer_table[] (not read; march_frame.glsl declares it)
 //   binding 2  storage buffer  vec4 screen[]      per sorted splat
 //   binding 3  storage buffer  vec4 colors[]      per sorted splat (splat_classify)
 //   binding 4  storage buffer  uint tile_start[]  per tile, then the total
 //   binding 5  storage buffer  uint tile_splats[] sorted splat indices per tile
-//   binding 6  storage image   rgba32f accumulation (written)
+//   binding 6  storage image   rgba32f accumulation (written; read by every dispatch but the first)
 #define MARCH_FRAME_BINDING 0
 #define TRANSFER_TABLE_BINDING 1
 #include "march_frame.glsl"
@@ -19,13 +21,13 @@ const float SPLAT_CUTOFF_SIGMAS = 2.5;
 
 layout(local_size_x = 16, local_size_y = 16, local_size_z = 1) in;
 
-layout(push_constant) uniform Params { uvec4 tiles; } params;  // x: tiles per row
+layout(push_constant) uniform Params { uvec4 tiles; } params;  // x: tiles per row, y: first entry, z: entries
 
 layout(std430, set = 0, binding = 2) readonly buffer Screen { vec4 screen[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Colors { vec4 colors[]; };
 layout(std430, set = 0, binding = 4) readonly buffer TileStart { uint tile_start[]; };
 layout(std430, set = 0, binding = 5) readonly buffer TileSplats { uint tile_splats[]; };
-layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D accumulation_image;
+layout(set = 0, binding = 6, rgba32f) uniform image2D accumulation_image;
 
 void main() {
     const uvec2 pixel = gl_GlobalInvocationID.xy;
@@ -33,9 +35,18 @@ void main() {
     const uint tile = (pixel.y / SPLAT_TILE_SIZE) * params.tiles.x + pixel.x / SPLAT_TILE_SIZE;
     const vec2 centre = vec2(pixel) + 0.5;
     const float termination = frame.background_and_termination.w;
+    const uint first = tile_start[tile] + params.tiles.y;
+    const uint end = min(tile_start[tile + 1u], first + params.tiles.z);
     vec3 color = vec3(0.0);
     float transmittance = 1.0;
-    for (uint k = tile_start[tile]; k < tile_start[tile + 1u] && transmittance >= termination; ++k) {
+    if (params.tiles.y > 0u) {
+        // A later chunk of the list goes on from the earlier ones' colour and transparency.
+        if (first >= end) return;
+        const vec4 before = imageLoad(accumulation_image, ivec2(pixel));
+        color = before.rgb;
+        transmittance = 1.0 - before.a;
+    }
+    for (uint k = first; k < end && transmittance >= termination; ++k) {
         const uint i = tile_splats[k];
         const vec4 s = screen[i];
         const vec2 d = centre - s.xy;

@@ -4,13 +4,16 @@
 // into each tile its footprint touches in depth order, and draws DOI 0 in the context style.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <gtest/gtest.h>
 
+#include "graph/frame_graph.h"
 #include "job/renderer.h"
 #include "support/gpu_test.h"
 #include "support/image_compare.h"
 #include "volume/splat_overview.h"
+#include "volume/splat_overview_pass.h"
 
 namespace facetray::job {
 namespace {
@@ -138,6 +141,57 @@ TEST(SplatOverview, NearestSplatHidesTheOthersAndTilesListEverySplatInDepthOrder
                     << "splat " << i << " tile " << tx << "," << ty;
             }
         }
+}
+
+// A tile listing more splats than one invocation may loop over on llvmpipe (65535 iterations
+// of all its loops): 70,000 small faint splats at one spot in front of a large opaque one.
+// Every pixel of the tile loops over the whole list (most of the small splats miss it), so
+// the list is blended in chunks of dispatches; cut short, the tile would lack the opaque
+// splat that its neighbours show.
+TEST_F(SplatRenderTest, ATileOfMoreSplatsThanOneLoopMayRunMatchesTheReference) {
+    constexpr uint32_t kSide = 32, kFaint = 70000;
+    scene::Camera camera;
+    camera.position = {0, 0, 5};
+    camera.projection = scene::Projection::Orthographic;
+    camera.parallel_scale = 1.0f;  // 16 pixels per unit
+    scene::TransferFunction transfer = rampTransfer();
+    transfer.opacity = {{0.0f, 1.0f}, {1.0f, 1.0f}};
+    const std::vector<glm::vec4> table = transfer.sampleTable();
+    const volume::MarchFrame frame = volume::makeMarchFrame(camera, transfer, {}, table.size(), kSide, kSide);
+    volume::SplatCells cells;
+    std::vector<glm::vec2> values;
+    for (uint32_t i = 0; i < kFaint; ++i) {
+        // Around pixel (8, 8), the middle of tile 0, from z = 1 towards the eye.
+        cells.centres.emplace_back(-0.5f + 1e-3f * float(i % 7), 0.5f - 1e-3f * float(i % 5), 1.0f + 1e-5f * float(i));
+        cells.radii.push_back(1e-3f);
+        values.emplace_back(0.0f, 0.0f);  // DOI 0: the context's faint grey
+    }
+    cells.centres.emplace_back(-0.5f, 0.5f, -1.0f);
+    cells.radii.push_back(0.42f);  // sigma 4 pixels: reaches into the tiles beside
+    values.emplace_back(1.0f, 1.0f);
+    const volume::SplatStyle style;
+    const volume::SplatBins bins = volume::binSplats(cells, frame.camera, kSide, kSide, 1.0f);
+    ASSERT_GT(bins.tileStart[1] - bins.tileStart[0], 65535u) << "tile 0 must list more splats than one loop may run";
+
+    volume::SplatPipelines pipelines(context());
+    volume::DeviceSplats device(context(), bins, values);
+    volume::VolumeFrameResources resources(context());
+    resources.update(frame, table);
+    gpu::Image accumulation(context(), kSide, kSide, VK_FORMAT_R32G32B32A32_SFLOAT);
+    graph::FrameGraph graph;
+    graph.markOutput(volume::addSplatOverview(graph, pipelines, resources, device, style,
+                                              graph.importImage("accumulation", accumulation), kSide, kSide));
+    graph::ResourcePool pool(context());
+    graph.execute(context(), pool);
+    io::RgbaImage image{kSide, kSide, std::vector<float>(size_t(kSide) * kSide * 4)};
+    const std::vector<std::byte> texels = accumulation.download();
+    std::memcpy(image.pixels.data(), texels.data(), image.pixels.size() * sizeof(float));
+
+    io::RgbaImage expected{kSide, kSide, {}};
+    for (const glm::vec4& p : volume::renderSplatsReference(bins, values, frame, table, style).pixels)
+        expected.pixels.insert(expected.pixels.end(), {p.r, p.g, p.b, p.a});
+    ASSERT_GT(expected.pixels[4 * (8 * kSide + 5)], 0.5f) << "the opaque splat's red shows in tile 0";
+    testing::expectImagesMatch("splats_crowded_tile", image, expected, 2e-3, 1e-4);
 }
 
 TEST(SplatScenes, RefusesWhatTheOverviewCannotDraw) {
