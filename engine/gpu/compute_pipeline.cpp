@@ -80,6 +80,17 @@ void ComputePipeline::release() {
 
 void ComputePipeline::dispatch(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants,
                                uint32_t groupsX, uint32_t groupsY, uint32_t groupsZ) const {
+    bind(cmd, resources, pushConstants);
+    vkCmdDispatch(cmd, groupsX, groupsY, groupsZ);
+}
+
+void ComputePipeline::dispatchIndirect(VkCommandBuffer cmd, std::span<const BoundResource> resources,
+                                       const void* pushConstants, const Buffer& args, VkDeviceSize offset) const {
+    bind(cmd, resources, pushConstants);
+    vkCmdDispatchIndirect(cmd, args.handle(), offset);
+}
+
+void ComputePipeline::bind(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants) const {
     if (resources.size() != desc_.bindings.size())
         throw std::invalid_argument(desc_.shader + ": dispatch binds " + std::to_string(resources.size()) +
                                     " resources but the pipeline declares " + std::to_string(desc_.bindings.size()));
@@ -114,7 +125,6 @@ void ComputePipeline::dispatch(VkCommandBuffer cmd, std::span<const BoundResourc
                                       static_cast<uint32_t>(writes.size()), writes.data());
     if (desc_.pushConstantBytes)
         vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, desc_.pushConstantBytes, pushConstants);
-    vkCmdDispatch(cmd, groupsX, groupsY, groupsZ);
 }
 
 }  // namespace facetray::gpu

@@ -46,8 +46,14 @@ public:
     // Binds the resources in binding order, pushes the constants and dispatches groups.
     void dispatch(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants,
                   uint32_t groupsX, uint32_t groupsY = 1, uint32_t groupsZ = 1) const;
+    // The same with the group counts read on the device from `args` at `offset` (three
+    // uint32: x, y, z; zero groups dispatch nothing). `args` needs VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT.
+    void dispatchIndirect(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants,
+                          const Buffer& args, VkDeviceSize offset) const;
 
 private:
+    // Binds the pipeline and the resources and pushes the constants.
+    void bind(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants) const;
     void create();
     void release();
 

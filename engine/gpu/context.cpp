@@ -1,5 +1,6 @@
 #include "gpu/context.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -200,7 +201,13 @@ void Context::pickPhysicalDevice(bool preferCpu) {
     if (!physical_)
         throw GpuError("no Vulkan device with VK_KHR_push_descriptor and a compute queue was found "
                        "(install mesa-vulkan-drivers for the CPU device lavapipe)", VK_ERROR_INCOMPATIBLE_DRIVER);
-    vkGetPhysicalDeviceProperties(physical_, &properties_);
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, &subgroup};
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    vkGetPhysicalDeviceProperties2(physical_, &properties);
+    properties_ = properties.properties;
+    driverId_ = driver.driverID;
+    subgroupSize_ = std::max(subgroup.subgroupSize, 1u);
     vkGetPhysicalDeviceMemoryProperties(physical_, &memoryProperties_);
     deviceName_ = properties_.deviceName;
 }

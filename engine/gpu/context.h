@@ -89,6 +89,9 @@ public:
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
     const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memoryProperties_; }
     double timestampPeriodNs() const { return properties_.limits.timestampPeriod; }
+    VkDriverId driverId() const { return driverId_; }
+    // Invocations that run in lockstep (on llvmpipe: the lanes of one SIMD batch).
+    uint32_t subgroupSize() const { return subgroupSize_; }
     bool timestampsSupported() const { return timestampValidBits_ != 0; }
 
     PFN_vkCmdPushDescriptorSetKHR cmdPushDescriptorSet = nullptr;
@@ -128,6 +131,8 @@ private:
     VkFence fence_ = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memoryProperties_{};
+    VkDriverId driverId_{};
+    uint32_t subgroupSize_ = 1;
     std::string deviceName_;
     std::function<void(const std::string&)> onValidationMessage_;
     uint32_t validationMessages_ = 0;

@@ -138,6 +138,10 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       // Slots for the high-quality depth layers, so that setQuality keeps the buffer.
       traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * sceneLayers_ * volume::kTraversalCheckWords *
                                               sizeof(uint32_t)),
+      // For the full output size, so that setQuality keeps it too.
+      traversalResume_(context, outWidth_, outHeight_, uint32_t(bricked_.bricks.size()) * sceneLayers_,
+                       volume::deviceRayBudget(context)),
+      dispatches_(uint32_t(bricked_.bricks.size()) * sceneLayers_),
       pool_(context) {
     checkOptics(scene);
     frameResources_.update(frame_, table_);
@@ -228,8 +232,19 @@ uint32_t UnstructuredRenderer::surfaceLayerCount() const {
     return surfaces_.opaque() ? 1u : maxSurfaceLayers_;
 }
 
+UnstructuredRenderer::TraversalBuffers UnstructuredRenderer::importTraversalBuffers(graph::FrameGraph& graph,
+                                                                                  bool clear) const {
+    TraversalBuffers buffers{graph.importBuffer("traversal_failures", traversalFailures_),
+                             graph.importBuffer("traversal_resume", traversalResume_.buffer())};
+    if (clear) {
+        buffers.failures = volume::addClearTraversalFailures(graph, buffers.failures);
+        buffers.resume = volume::addClearTraversalResume(graph, buffers.resume, traversalResume_);
+    }
+    return buffers;
+}
+
 graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
-                                                      graph::ResourceHandle interval, graph::ResourceHandle& failures,
+                                                      graph::ResourceHandle interval, TraversalBuffers& traversal,
                                                       size_t first, size_t last) const {
     for (size_t i = first; i < last; ++i) {
         const uint32_t b = order_[i];
@@ -255,21 +270,23 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
             const uint32_t slot = b * maxLayers_ + layer;
             const volume::TraversalImages out =
                 volume::addUnstructuredTraversal(graph, traversalPipelines_, frameResources_, volume, b, entry.entryFace,
-                                                 entry.entryDepth, accumulation, interval, {failures, slot}, width_,
+                                                 entry.entryDepth, accumulation, interval, {traversal.failures, slot},
+                                                 {traversal.resume, &traversalResume_, dispatches_[slot]}, width_,
                                                  height_, rect);
             accumulation = out.accumulation;
             previousExit = out.exitDepth;
-            failures = volume::addTraversalCheck(graph, checkPipeline_, out.exitDepth, out.failures, slot, rect);
+            traversal.resume = out.resume;
+            traversal.failures = volume::addTraversalCheck(graph, checkPipeline_, out.exitDepth, out.failures, slot, rect);
         }
     }
     return accumulation;
 }
 
 graph::ResourceHandle UnstructuredRenderer::addVolume(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
-                                                      graph::ResourceHandle& failures, size_t first, size_t last) const {
+                                                      TraversalBuffers& traversal, size_t first, size_t last) const {
     const uint32_t surfaceLayers = surfaceLayerCount();
     if (surfaceLayers == 0)
-        return addBricks(graph, accumulation, volume::addClearRayInterval(graph, width_, height_), failures, first, last);
+        return addBricks(graph, accumulation, volume::addClearRayInterval(graph, width_, height_), traversal, first, last);
     std::vector<volume::SurfaceLayerImages> layers;
     for (uint32_t k = 0; k < surfaceLayers; ++k)
         layers.push_back(volume::addSurfaceLayer(graph, surfacePipelines_, frameResources_, deviceSurfaces_, frame_.camera,
@@ -281,7 +298,7 @@ graph::ResourceHandle UnstructuredRenderer::addVolume(graph::FrameGraph& graph, 
         const graph::ResourceHandle interval =
             volume::addRayInterval(graph, surfacePipelines_, k == 0 ? graph::ResourceHandle{} : layers[k - 1].depth,
                                    k < surfaceLayers ? layers[k].depth : graph::ResourceHandle{}, width_, height_);
-        accumulation = addBricks(graph, accumulation, interval, failures, first, last);
+        accumulation = addBricks(graph, accumulation, interval, traversal, first, last);
         if (k < surfaceLayers)
             accumulation =
                 volume::addSurfaceComposite(graph, surfacePipelines_, accumulation, layers[k].color, width_, height_);
@@ -289,7 +306,7 @@ graph::ResourceHandle UnstructuredRenderer::addVolume(graph::FrameGraph& graph, 
     return accumulation;
 }
 
-FrameReport UnstructuredRenderer::renderBatches(io::RgbaImage& image, bool dumpImages, size_t bricksPerBatch,
+FrameReport UnstructuredRenderer::renderAttempt(io::RgbaImage& image, bool dumpImages, size_t bricksPerBatch,
                                                 const ProgressCallback* show) {
     FrameReport total;
     const size_t n = order_.size();
@@ -299,12 +316,9 @@ FrameReport UnstructuredRenderer::renderBatches(io::RgbaImage& image, bool dumpI
         const size_t last = std::min(n, done + std::max<size_t>(bricksPerBatch, 1));
         graph::FrameGraph graph;
         graph::ResourceHandle accumulation = graph.importImage("accumulation", accumulation_);
-        graph::ResourceHandle failures = graph.importBuffer("traversal_failures", traversalFailures_);
-        if (done == 0) {
-            failures = volume::addClearTraversalFailures(graph, failures);
-            accumulation = volume::addClearAccumulation(graph, accumulation);
-        }
-        accumulation = addVolume(graph, accumulation, failures, done, last);
+        TraversalBuffers traversal = importTraversalBuffers(graph, done == 0);
+        if (done == 0) accumulation = volume::addClearAccumulation(graph, accumulation);
+        accumulation = addVolume(graph, accumulation, traversal, done, last);
         volume::addFinishComposite(graph, volumePipelines_, frameResources_, accumulation,
                                    graph.importImage("color", color_), width_, height_);
         io::RgbaImage rendered;
@@ -316,8 +330,27 @@ FrameReport UnstructuredRenderer::renderBatches(io::RgbaImage& image, bool dumpI
         done = last;
         if (show) (*show)(image, uint32_t(done), uint32_t(n));
     } while (done < n);
+    return total;
+}
+
+FrameReport UnstructuredRenderer::renderBatches(io::RgbaImage& image, bool dumpImages, size_t bricksPerBatch,
+                                                const ProgressCallback* show) {
+    FrameReport total;
+    bool again = false;
+    do {
+        FrameReport attempt = renderAttempt(image, dumpImages, bricksPerBatch, show);
+        total.frameMs += attempt.frameMs;
+        total.passes.insert(total.passes.end(), attempt.passes.begin(), attempt.passes.end());
+        total.dumps = std::move(attempt.dumps);
+        again = growTraversalDispatches();
+    } while (again);
     volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
     return total;
+}
+
+bool UnstructuredRenderer::growTraversalDispatches() {
+    return traversalResume_.loopRunsPerRay() != 0 &&
+           dispatches_.growWhereRaysWaited(traversalResume_.records(), traversalResume_.layout(), maxLayers_);
 }
 
 FrameReport UnstructuredRenderer::renderFrame(io::RgbaImage& image, bool dumpImages) {
@@ -330,12 +363,17 @@ FrameReport UnstructuredRenderer::renderProgressive(io::RgbaImage& image, uint32
 }
 
 FrameReport UnstructuredRenderer::renderAccumulation(io::RgbaImage& accumulation) {
-    graph::FrameGraph graph;
-    graph::ResourceHandle image = volume::addClearAccumulation(graph, graph.importImage("accumulation", accumulation_));
-    graph::ResourceHandle failures =
-        volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", traversalFailures_));
-    addVolume(graph, image, failures, 0, order_.size());
-    FrameReport report = runFrameGraph(graph, context_, pool_, accumulation_, false, accumulation);
+    FrameReport report;
+    do {
+        graph::FrameGraph graph;
+        graph::ResourceHandle image =
+            volume::addClearAccumulation(graph, graph.importImage("accumulation", accumulation_));
+        TraversalBuffers traversal = importTraversalBuffers(graph, true);
+        addVolume(graph, image, traversal, 0, order_.size());
+        const FrameReport attempt = runFrameGraph(graph, context_, pool_, accumulation_, false, accumulation);
+        report.frameMs += attempt.frameMs;
+        report.passes.insert(report.passes.end(), attempt.passes.begin(), attempt.passes.end());
+    } while (growTraversalDispatches());
     volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
     return report;
 }

@@ -69,18 +69,30 @@ public:
     const HybridBricks& bricks() const { return bricks_; }
 
 private:
+    // The traversal's failure counters and waiting rays as the frame graph versions them.
+    struct TraversalBuffers {
+        graph::ResourceHandle failures, resume;
+    };
+    // Both imported into `graph`, cleared when `clear` (a frame's first batch).
+    TraversalBuffers importTraversalBuffers(graph::FrameGraph& graph, bool clear) const;
     // Adds the layers of bricks order_[first, last) to the graph, each ray limited to `interval`.
     graph::ResourceHandle addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
-                                    graph::ResourceHandle interval, graph::ResourceHandle& failures, size_t first,
+                                    graph::ResourceHandle interval, TraversalBuffers& traversal, size_t first,
                                     size_t last) const;
     // Bricks order_[first, last) with the surfaces between them in visibility order (all the
     // bricks in one batch where there are surfaces).
     graph::ResourceHandle addVolume(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
-                                    graph::ResourceHandle& failures, size_t first, size_t last) const;
+                                    TraversalBuffers& traversal, size_t first, size_t last) const;
     // How many surface layers a frame peels: one suffices where every surface is opaque.
     uint32_t surfaceLayerCount() const;
     // Renders order_ in batches, `show` (when set) after each; fills image at the output size.
+    // Renders again, with more traversal dispatches, while rays were left waiting.
     FrameReport renderBatches(io::RgbaImage& image, bool dumpImages, size_t bricksPerBatch, const ProgressCallback* show);
+    // One try of renderBatches.
+    FrameReport renderAttempt(io::RgbaImage& image, bool dumpImages, size_t bricksPerBatch, const ProgressCallback* show);
+    // After a frame: more dispatches for the bricks and layers whose rays were left waiting
+    // after their last (traversal_resume_pass.h); true when the frame must be rendered again.
+    bool growTraversalDispatches();
     void enlarge(const io::RgbaImage& rendered, io::RgbaImage& image) const;
     // Per-brick sampling for field_: its brick values, re-classification and brick order (the
     // cell means, which no camera changes, stay).
@@ -126,6 +138,8 @@ private:
     gpu::Image accumulation_;  // kept between the batches of a progressive frame
     gpu::Image color_;
     gpu::Buffer traversalFailures_;  // per brick and depth layer volume::kTraversalCheckWords words
+    volume::TraversalResumeBuffer traversalResume_;
+    volume::TraversalDispatches dispatches_;  // per brick and depth layer, learnt from the frames so far
     graph::ResourcePool pool_;
 };
 

@@ -2,7 +2,8 @@
 // its loops together have iterated 65535 times (gallivm's LP_MAX_TGSI_LOOP_ITERATIONS, one
 // count per batch of 8 lanes run in lockstep, so a batch counts as its longest lanes). What
 // the passes whose loops follow the data do to stay under it: the rasterising passes share a
-// primitive's pixel rows among invocations, the splat blend takes a tile's list in chunks.
+// primitive's pixel rows among invocations, the splat blend takes a tile's list in chunks,
+// the traversal stops rays after a budget and resumes them (traversal_budget.h).
 #pragma once
 
 #include <cstdint>
@@ -12,6 +13,8 @@
 
 namespace facetray::volume {
 
+// Loop iterations llvmpipe allows all loops of one batch together.
+inline constexpr uint32_t kDriverLoopIterationLimit = 65535;
 // The loop iterations one invocation may spend, with room for its other loops.
 inline constexpr uint32_t kLoopIterationBudget = 60000;
 

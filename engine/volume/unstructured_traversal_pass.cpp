@@ -14,12 +14,16 @@ using graph::ResourceHandle;
 
 namespace {
 
-// The traversal's push constants: the brick's parameters and the traversal-check slot that a
-// failed ray records itself in (x; the rest unused).
+// The traversal's push constants: the brick's parameters; the traversal-check slot that a
+// failed ray records itself in and the dispatch (x: slot, y: dispatch, 0 the first, z:
+// records per slot, w: loop budget per ray, 0 none); the resume buffer's layout (x: list
+// word, y: list capacity, z: state word).
 struct TraversalPush {
     UnstructuredBrickParams brick;
-    glm::uvec4 failureSlot;
+    glm::uvec4 slotDispatch;
+    glm::uvec4 resumeLayout;
 };
+static_assert(sizeof(TraversalPush) == 96);
 
 // `values` in a texel buffer of `format`, `components` of them to a texel.
 template <typename T>
@@ -125,37 +129,61 @@ UnstructuredPipelines::UnstructuredPipelines(gpu::Context& context)
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
-                           gpu::BindingType::StorageBuffer},
+                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
                           sizeof(TraversalPush)}) {}
 
 TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPipelines& pipelines,
                                          const VolumeFrameResources& frame, const UnstructuredVolume& volume,
                                          uint32_t brick, ResourceHandle entryFace, ResourceHandle entryDepth,
                                          ResourceHandle accumulation, ResourceHandle rayInterval,
-                                         const TraversalCheckSlot& check, uint32_t width, uint32_t height,
-                                         const PixelRect& rect) {
-    TraversalImages out{accumulation, graph.createImage("exit_depth", {width, height, VK_FORMAT_R32_UINT}), check.failures};
-    TraversalPush push{volume.params(brick), glm::uvec4(check.slot, 0u, 0u, 0u)};
+                                         const TraversalCheckSlot& check, const TraversalResume& resume,
+                                         uint32_t width, uint32_t height, const PixelRect& rect) {
+    TraversalImages out{accumulation, graph.createImage("exit_depth", {width, height, VK_FORMAT_R32_UINT}), check.failures,
+                        resume.buffer};
+    const TraversalResumeLayout& layout = resume.resume->layout();
+    const uint32_t budget = resume.resume->loopRunsPerRay();
+    if (budget != 0 && width * height > layout.listCapacity)
+        throw std::invalid_argument("the traversal resume buffer holds " + std::to_string(layout.listCapacity) +
+                                    " pixels, the image has " + std::to_string(width * height));
+    if (resume.dispatches == 0 || resume.dispatches > layout.recordsPerSlot)
+        throw std::invalid_argument("the traversal of brick " + std::to_string(brick) + " asks for " +
+                                    std::to_string(resume.dispatches) + " dispatches, the resume buffer has " +
+                                    std::to_string(layout.recordsPerSlot));
+    TraversalPush push{volume.params(brick), glm::uvec4(check.slot, 0u, layout.recordsPerSlot, budget),
+                       glm::uvec4(layout.listWord, layout.listCapacity, layout.stateWord, 0u)};
     push.brick.pixel_rect = glm::ivec4(rect.x0, rect.y0, rect.x1, rect.y1);
-    graph.addPass(
-        "tsfsl_traverse",
-        [&](PassBuilder& b) {
-            b.read(entryFace);
-            b.read(entryDepth);
-            b.read(rayInterval);
-            out.accumulation = b.modify(accumulation);
-            out.exitDepth = b.write(out.exitDepth);
-            out.failures = b.modify(check.failures);
-        },
-        [&pipelines, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth,
-         rayInterval, failures = out.failures, push, rect](PassContext& ctx) {
-            gpu::BoundResource resources[] = {frame.frameBuffer(),   volume.words(brick), volume.vertices(brick),
-                                              volume.values(brick),  frame.tableBuffer(), ctx.image(entryFace),
-                                              ctx.image(entryDepth), ctx.image(acc),      ctx.image(exit),
-                                              ctx.image(rayInterval), ctx.buffer(failures)};
-            pipelines.traverse().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
-                                          gpu::groupCount(rect.height(), 8));
-        });
+    for (uint32_t dispatch = 0; dispatch < resume.dispatches; ++dispatch) {
+        push.slotDispatch.y = dispatch;
+        // The arguments the previous dispatch counted its waiting rays into.
+        const VkDeviceSize argsOffset =
+            (VkDeviceSize(check.slot) * layout.recordsPerSlot + std::max(dispatch, 1u) - 1) * kResumeRecordWords *
+            sizeof(uint32_t);
+        graph.addPass(
+            dispatch == 0 ? "tsfsl_traverse" : "tsfsl_resume",
+            [&](PassBuilder& b) {
+                b.read(entryFace);
+                b.read(entryDepth);
+                b.read(rayInterval);
+                out.accumulation = b.modify(out.accumulation);
+                out.exitDepth = dispatch == 0 ? b.write(out.exitDepth) : b.modify(out.exitDepth);
+                out.failures = b.modify(out.failures);
+                out.resume = b.modify(out.resume);
+            },
+            [&pipelines, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth,
+             rayInterval, failures = out.failures, waiting = out.resume, push, rect, dispatch,
+             argsOffset](PassContext& ctx) {
+                gpu::BoundResource resources[] = {frame.frameBuffer(),    volume.words(brick), volume.vertices(brick),
+                                                  volume.values(brick),   frame.tableBuffer(), ctx.image(entryFace),
+                                                  ctx.image(entryDepth),  ctx.image(acc),      ctx.image(exit),
+                                                  ctx.image(rayInterval), ctx.buffer(failures), ctx.buffer(waiting)};
+                if (dispatch == 0)
+                    pipelines.traverse().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
+                                                  gpu::groupCount(rect.height(), 8));
+                else
+                    pipelines.traverse().dispatchIndirect(ctx.commandBuffer(), resources, &push, ctx.buffer(waiting),
+                                                          argsOffset);
+            });
+    }
     return out;
 }
 

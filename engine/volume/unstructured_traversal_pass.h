@@ -8,10 +8,12 @@
 //   RaySetupImages entry = addRaySetup(graph, setupPipelines, volume.raySetupBrick(b), view, previousExit);
 //   TraversalImages out = addUnstructuredTraversal(graph, pipelines, frameResources, volume, b,
 //                                                  entry.entryFace, entry.entryDepth, accumulation,
-//                                                  rayInterval, {failures, slot}, width, height, rect);
-//   accumulation = out.accumulation; previousExit = out.exitDepth;
+//                                                  rayInterval, {failures, slot},
+//                                                  {resume, &resumeBuffer, dispatches[slot]}, width, height, rect);
+//   accumulation = out.accumulation; previousExit = out.exitDepth; resume = out.resume;
 //   failures = addTraversalCheck(graph, checkPipeline, out.exitDepth, out.failures, slot, rect);
-// between addClearAccumulation and addFinishComposite (structured_march_pass.h).
+// between addClearAccumulation and addFinishComposite (structured_march_pass.h); then, if
+// dispatches.growWhereRaysWaited(resumeBuffer.records(), ...), the same frame again.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +26,7 @@
 #include "mesh/bricks/bricked_mesh.h"
 #include "volume/ray_setup_pass.h"
 #include "volume/structured_march_pass.h"
+#include "volume/traversal_resume_pass.h"
 #include "volume/unstructured_params.h"
 #include "volume/unstructured_reference.h"
 
@@ -91,6 +94,7 @@ struct TraversalImages {
     graph::ResourceHandle accumulation;  // the new version of the accumulation image
     graph::ResourceHandle exitDepth;     // r32ui, for the next layer's ray setup
     graph::ResourceHandle failures;      // the new version of the failures buffer
+    graph::ResourceHandle resume;        // the new version of the resume buffer
 };
 
 // Where a failed ray records its state: a buffer of traversal-check slots
@@ -100,7 +104,9 @@ struct TraversalCheckSlot {
     uint32_t slot = 0;
 };
 
-// Adds "tsfsl_traverse" for one brick and depth layer: reads the ray-setup images and the
+// Adds "tsfsl_traverse" for one brick and depth layer, and after it resume.dispatches - 1
+// "tsfsl_resume" dispatches that carry on the rays that used their loop budget
+// (traversal_resume_pass.h; zero groups where none waits). Reads the ray-setup images and the
 // rg32f ray interval (surface_pass.h: addRayInterval, addClearRayInterval), modifies
 // the accumulation image and writes a new exit_depth image (a transient of the graph), for
 // the pixels of `rect` only (the brick's projectedBoxRect, the one its ray setup used; pixels
@@ -112,6 +118,7 @@ TraversalImages addUnstructuredTraversal(graph::FrameGraph& graph, const Unstruc
                                          uint32_t brick, graph::ResourceHandle entryFace,
                                          graph::ResourceHandle entryDepth, graph::ResourceHandle accumulation,
                                          graph::ResourceHandle rayInterval, const TraversalCheckSlot& check,
-                                         uint32_t width, uint32_t height, const PixelRect& rect);
+                                         const TraversalResume& resume, uint32_t width, uint32_t height,
+                                         const PixelRect& rect);
 
 }  // namespace facetray::volume

@@ -21,9 +21,16 @@
 //   binding 10 storage buffer  uint failures[]      traversal-check slots (traversal_check_pass.h):
 //                                                   the first failed ray of this dispatch's slot
 //                                                   writes its state (traversal_failure.h)
-//   push constants             UnstructuredBrickParams (std430, 64 bytes), then uvec4 failure_slot
-// Local size 8x8x1; dispatch ceil(rect width / 8) x ceil(rect height / 8) x 1 over pixel_rect:
-// exit_depth outside it is left unwritten (the next layer and the check read only the rect).
+//   binding 11 storage buffer  uint resume[]        rays waiting for the next dispatch
+//                                                   (traversal_resume_pass.h)
+//   push constants             UnstructuredBrickParams (std430, 64 bytes), then uvec4 slot_dispatch,
+//                              uvec4 resume_layout (TraversalPush of unstructured_traversal_pass.cpp)
+// Local size 8x8x1. The first dispatch of a brick and layer: ceil(rect width / 8) x
+// ceil(rect height / 8) x 1 over pixel_rect (exit_depth outside it is left unwritten: the
+// next layer and the check read only the rect). A ray that has run its loop budget stops at
+// a cell boundary and waits; every later dispatch (indirect, one invocation per waiting ray)
+// carries on the rays the one before it left waiting; rays the last one leaves waiting are
+// seen by the host in the records, which renders the frame again with more dispatches.
 
 #define MARCH_FRAME_BINDING 0
 #define TRANSFER_TABLE_BINDING 4
@@ -46,13 +53,16 @@ layout(set = 0, binding = 7, rgba32f) uniform image2D accumulation_image;
 layout(set = 0, binding = 8, r32ui) uniform writeonly uimage2D exit_depth_image;
 layout(set = 0, binding = 9, rg32f) uniform readonly image2D ray_interval_image;
 layout(std430, set = 0, binding = 10) buffer TraversalFailures { uint failures[]; };
+layout(std430, set = 0, binding = 11) buffer TraversalResume { uint resume[]; };
 
 layout(push_constant, std430) uniform UnstructuredBrickParams {
     vec4 box_min;      // xyz: brick box; w: adaptive threshold
     vec4 box_max;      // xyz: brick box; w: relative t tolerance
     uvec4 mode_counts; // sampling mode, pointCount, step limit, face limit
     ivec4 pixel_rect;  // the pixels dispatched: x0, y0, x1, y1 inclusive
-    uvec4 failure_slot; // x: the traversal-check slot of this brick and layer
+    uvec4 slot_dispatch; // x: the traversal-check slot of this brick and layer, y: dispatch (0 the
+                         // first), z: records per slot, w: loop runs per ray (0: no budget)
+    uvec4 resume_layout; // x: list word, y: list capacity, z: state word
 } brick;
 
 #include "tsfsl.glsl"
@@ -106,6 +116,9 @@ void addRecent(uint address) {
 // 65535 times, LP_MAX_TGSI_LOOP_ITERATIONS). The ray is then marked LOOP_CUT, not drawn wrong.
 bool loopCut = false;
 
+// Loop runs of this ray in this dispatch, every loop's iterations counted (traversal_budget.h).
+uint work = 0u;
+
 bool isRecent(uint address) { return any(equal(recentNewer, uvec4(address))) || any(equal(recentOlder, uvec4(address))); }
 
 // kTraversalCheckWords and kTraversalRecordWord of traversal_check_pass.h.
@@ -116,7 +129,7 @@ const uint TRAVERSAL_RECORD_WORD = 4u;
 // enough to replay exactly this ray on the host.
 void recordFailure(uvec2 pixel, uint marker, uint steps, uint entryFace, uint entryDepth, Ray ray, vec2 interval,
                    float tCur, FaceRef cell, vec4 accumulation) {
-    const uint base = TRAVERSAL_CHECK_WORDS * brick.failure_slot.x;
+    const uint base = TRAVERSAL_CHECK_WORDS * brick.slot_dispatch.x;
     if (atomicAdd(failures[base + 3u], 1u) != 0u) return;
     const uint r = base + TRAVERSAL_RECORD_WORD;
     failures[r] = pixel.x | (pixel.y << 16);
@@ -179,6 +192,7 @@ vec2 vertexValue(uint address, uint header, uint v) {
     uint i = 0u;
     for (; i < ring; ++i) sum += storedValue(TSFSL_WORD(address + 3u + i));
     loopCut = loopCut || i < ring;
+    work += i;
     return sum / float(ring);
 }
 
@@ -209,6 +223,7 @@ vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
                                  storedValue(tri.y), storedValue(tri.z), orientation, vertexEpsilon);
         }
         loopCut = loopCut || i < triangles;
+        work += i + 1u;
         face = nextFace(face, header, unusedCell);
     } while (face.address != start.address && !sums.exact && ++faces < brick.mode_counts.w);
     loopCut = loopCut || (face.address != start.address && !sums.exact && faces < brick.mode_counts.w);
@@ -268,18 +283,80 @@ bool compositeSegment(inout vec3 color, inout float transmittance, inout float l
         const float alpha = correctOpacity(c.a, exponent);
         color += transmittance * alpha * c.rgb;
         transmittance *= 1.0 - alpha;
-        if (transmittance < frame.background_and_termination.w) return true;
+        if (transmittance < frame.background_and_termination.w) {
+            work += uint(j) + 1u;
+            return true;
+        }
     }
     loopCut = loopCut || j < n;
+    work += uint(j);
     return false;
 }
 
-void main() {
-    const uvec2 pixel = gl_GlobalInvocationID.xy + uvec2(brick.pixel_rect.xy);
-    if (any(greaterThan(ivec2(pixel), brick.pixel_rect.zw))) return;
-    const ivec2 texel = ivec2(pixel);
-    imageStore(exit_depth_image, texel, uvec4(NO_FURTHER_LAYER));
+// The resume buffer (traversal_resume_pass.h): kResumeRecordWords and kResumeStateWords.
+const uint RESUME_RECORD_WORDS = 4u;
+const uint RESUME_STATE_WORDS = 17u;
+uint resumeRecord(uint dispatchIndex) {
+    return RESUME_RECORD_WORDS * (brick.slot_dispatch.x * brick.slot_dispatch.z + dispatchIndex);
+}
+uint resumeList(uint dispatchIndex) { return brick.resume_layout.x + (dispatchIndex & 1u) * brick.resume_layout.y; }
+uint pixelIndex(uvec2 pixel) { return pixel.y * frame.mode_table_size.z + pixel.x; }
+uint resumeState(uvec2 pixel) { return brick.resume_layout.z + RESUME_STATE_WORDS * pixelIndex(pixel); }
 
+// The pixel of the waiting ray this invocation carries on, false past the last one.
+bool waitingPixel(uint dispatchIndex, out uvec2 pixel) {
+    const uint waiting = gl_WorkGroupID.x * (gl_WorkGroupSize.x * gl_WorkGroupSize.y) + gl_LocalInvocationIndex;
+    if (waiting >= resume[resumeRecord(dispatchIndex - 1u) + 3u]) return false;
+    const uint p = resume[resumeList(dispatchIndex - 1u) + waiting];
+    pixel = uvec2(p % frame.mode_table_size.z, p / frame.mode_table_size.z);
+    return true;
+}
+
+// Leaves the ray waiting for the next dispatch: its state, then its pixel in the list that
+// dispatch reads, counted in the indirect arguments (one group per 64 rays).
+void suspendRay(uvec2 pixel, FaceRef cell, float tCur, vec2 s0, uint steps, vec4 layerAccumulation) {
+    const uint state = resumeState(pixel);
+    resume[state] = cell.address | (cell.cellInFront ? TSFSL_FLAG_BIT : 0u);
+    resume[state + 1u] = floatBitsToUint(tCur);
+    resume[state + 2u] = floatBitsToUint(s0.x);
+    resume[state + 3u] = floatBitsToUint(s0.y);
+    resume[state + 4u] = steps;
+    resume[state + 5u] = recentNewer.x;
+    resume[state + 6u] = recentNewer.y;
+    resume[state + 7u] = recentNewer.z;
+    resume[state + 8u] = recentNewer.w;
+    resume[state + 9u] = recentOlder.x;
+    resume[state + 10u] = recentOlder.y;
+    resume[state + 11u] = recentOlder.z;
+    resume[state + 12u] = recentOlder.w;
+    const uvec4 a = floatBitsToUint(layerAccumulation);
+    resume[state + 13u] = a.x;
+    resume[state + 14u] = a.y;
+    resume[state + 15u] = a.z;
+    resume[state + 16u] = a.w;
+    const uint record = resumeRecord(brick.slot_dispatch.y);
+    const uint i = atomicAdd(resume[record + 3u], 1u);
+    resume[resumeList(brick.slot_dispatch.y) + i] = pixelIndex(pixel);
+    if (i % (gl_WorkGroupSize.x * gl_WorkGroupSize.y) == 0u) atomicAdd(resume[record], 1u);
+    if (i == 0u) {
+        resume[record + 1u] = 1u;
+        resume[record + 2u] = 1u;
+    }
+}
+
+void main() {
+    const uint dispatchIndex = brick.slot_dispatch.y;
+    uvec2 pixel;
+    if (dispatchIndex == 0u) {
+        pixel = gl_GlobalInvocationID.xy + uvec2(brick.pixel_rect.xy);
+        if (any(greaterThan(ivec2(pixel), brick.pixel_rect.zw))) return;
+        imageStore(exit_depth_image, ivec2(pixel), uvec4(NO_FURTHER_LAYER));
+    } else if (!waitingPixel(dispatchIndex, pixel)) {
+        return;
+    }
+    const ivec2 texel = ivec2(pixel);
+
+    // A waiting ray passed these tests in the first dispatch and passes them again.
     const uint entryFace = imageLoad(entry_face_image, texel).r;
     if (entryFace == NO_FACE) return;
     const float tEntry = uintBitsToFloat(imageLoad(entry_depth_image, texel).r);
@@ -309,13 +386,31 @@ void main() {
 
     FaceRef cell = FaceRef(entryFace & TSFSL_LINK_MASK, (entryFace & TSFSL_FLAG_BIT) != 0u);
     float tCur = tEntry;
-    addRecent(cell.address);
     vec2 s0 = vec2(0.0);
     bool first = true;
-    uint exitDepth = NO_FURTHER_LAYER;
     uint steps = 0u;
-    bool ended = false;  // by one of the breaks below, not by a cut
+    vec4 layerAccumulation = accumulation;
+    if (dispatchIndex == 0u) {
+        addRecent(cell.address);
+    } else {
+        const uint state = resumeState(pixel);
+        const uint cellWord = resume[state];
+        cell = FaceRef(cellWord & TSFSL_LINK_MASK, (cellWord & TSFSL_FLAG_BIT) != 0u);
+        tCur = uintBitsToFloat(resume[state + 1u]);
+        s0 = uintBitsToFloat(uvec2(resume[state + 2u], resume[state + 3u]));
+        steps = resume[state + 4u];
+        recentNewer = uvec4(resume[state + 5u], resume[state + 6u], resume[state + 7u], resume[state + 8u]);
+        recentOlder = uvec4(resume[state + 9u], resume[state + 10u], resume[state + 11u], resume[state + 12u]);
+        layerAccumulation = uintBitsToFloat(uvec4(resume[state + 13u], resume[state + 14u], resume[state + 15u],
+                                                  resume[state + 16u]));
+        first = false;
+    }
+    const uint budget = brick.slot_dispatch.w;
+    uint exitDepth = NO_FURTHER_LAYER;
+    bool ended = false;      // by one of the breaks below, not by a cut
+    bool suspended = false;  // the budget ran out at a cell boundary
     for (;; ++steps) {
+        ++work;
         if (steps >= brick.mode_counts.z) {
             exitDepth = STEP_LIMIT_EXCEEDED;
             ended = true;
@@ -364,7 +459,9 @@ void main() {
                     }
                 }
                 loopCut = loopCut || i < triangles;
+                work += i;
             }
+            ++work;
             face = nextFace(face, header, cellIndex);
         } while (face.address != cell.address && ++faces < brick.mode_counts.w);
         if (face.address != cell.address) {
@@ -424,12 +521,24 @@ void main() {
         tCur = s.t1;
         s0 = s.s1;
         first = false;
+        if (budget != 0u && work >= budget) {
+            suspended = true;
+            ended = true;
+            break;
+        }
     }
-    if (loopCut || !ended) exitDepth = LOOP_CUT;
-    imageStore(exit_depth_image, texel, uvec4(exitDepth));
-    if (exitDepth == STEP_LIMIT_EXCEEDED || exitDepth == EXIT_NOT_FOUND || exitDepth == LOOP_CUT)
-        recordFailure(pixel, exitDepth, steps, entryFace, imageLoad(entry_depth_image, texel).r, ray, interval, tCur,
-                      cell, accumulation);
+    if (loopCut || !ended) {
+        exitDepth = LOOP_CUT;
+        suspended = false;
+    }
+    if (suspended) {
+        suspendRay(pixel, cell, tCur, s0, steps + 1u, layerAccumulation);
+    } else {
+        imageStore(exit_depth_image, texel, uvec4(exitDepth));
+        if (exitDepth == STEP_LIMIT_EXCEEDED || exitDepth == EXIT_NOT_FOUND || exitDepth == LOOP_CUT)
+            recordFailure(pixel, exitDepth, steps, entryFace, imageLoad(entry_depth_image, texel).r, ray, interval,
+                          tCur, cell, layerAccumulation);
+    }
     if (sampled)
         imageStore(accumulation_image, texel, mip ? vec4(largest, 0.0, 0.0, 1.0) : vec4(color, 1.0 - transmittance));
 }

@@ -46,16 +46,19 @@ GpuRayResult gpuTraverseRay(gpu::Context& context, const mesh::bricks::Brick& br
     gpu::Image accumulationImage = pixelImage(context, VK_FORMAT_R32G32B32A32_SFLOAT, accumulation);
     gpu::Image intervalImage = pixelImage(context, VK_FORMAT_R32G32_SFLOAT, interval);
     gpu::Buffer checkBuffer(context, volume::kTraversalCheckWords * sizeof(uint32_t));
+    const volume::TraversalResumeBuffer resume(context, 1, 1, 1, volume::deviceRayBudget(context));
     GpuRayResult result{};
     {
         graph::FrameGraph graph;
         const volume::PixelRect rect = volume::wholeImage(1, 1);
         const graph::ResourceHandle failures =
             volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", checkBuffer));
+        const graph::ResourceHandle waiting =
+            volume::addClearTraversalResume(graph, graph.importBuffer("traversal_resume", resume.buffer()), resume);
         const volume::TraversalImages out = volume::addUnstructuredTraversal(
             graph, pipelines, frame, device, 0, graph.importImage("entry_face", faceImage),
             graph.importImage("entry_depth", depthImage), graph.importImage("accumulation", accumulationImage),
-            graph.importImage("ray_interval", intervalImage), {failures, 0}, 1, 1, rect);
+            graph.importImage("ray_interval", intervalImage), {failures, 0}, {waiting, &resume, 1}, 1, 1, rect);
         graph.markOutput(volume::addTraversalCheck(graph, checkPipeline, out.exitDepth, out.failures, 0, rect));
         graph.markOutput(out.accumulation);
         graph.markOutput(out.exitDepth);

@@ -28,7 +28,8 @@ struct GpuRayResult {
 volume::MarchFrame singleRayFrame(const volume::MarchFrame& frame, const scene::Ray& ray);
 
 // `ray` as traverseRay takes it, traversed by unstructured_traverse.comp (and the traversal
-// check) in the frame singleRayFrame(setup.frame, ray).
+// check) in the frame singleRayFrame(setup.frame, ray), in one dispatch with the device's loop
+// budget.
 GpuRayResult gpuTraverseRay(gpu::Context& context, const mesh::bricks::Brick& brick, const volume::BrickValues& values,
                             const volume::UnstructuredSampling& sampling, const FrameSetup& setup, const scene::Ray& ray,
                             uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation, glm::vec2 interval);

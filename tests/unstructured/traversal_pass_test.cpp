@@ -65,53 +65,93 @@ protected:
         return t;
     }
 
+    // The loop budget per ray and dispatch (0: the device's) and the dispatches per brick and
+    // layer to begin with; more where rays were left waiting, as the renderer does.
+    struct Budget {
+        uint32_t loopRunsPerRay;
+        uint32_t dispatches;
+    };
+    static constexpr Budget kDeviceBudget{0, 1};
+    // What the frames took: how often the frame was rendered, and of the last one the resume
+    // records (per slot and dispatch {groups, 1, 1, rays left waiting}) and dispatches per slot.
+    struct Resumes {
+        uint32_t frames = 0;
+        std::vector<uint32_t> records;
+        uint32_t recordsPerSlot = 0;
+        std::vector<uint32_t> dispatches;
+    };
+
     // Renders on the GPU: per brick front to back, kMaxLayers layers of ray setup + traversal.
-    io::RgbaImage gpuImage(const Scene& s, const FrameSetup& setup, const std::vector<volume::UnstructuredSampling>& sampling) {
+    io::RgbaImage gpuImage(const Scene& s, const FrameSetup& setup, const std::vector<volume::UnstructuredSampling>& sampling,
+                           const Budget& budget = kDeviceBudget, Resumes* resumes = nullptr) {
         volume::UnstructuredVolume device(context(), *s.bricked, valuesFor(s, sampling), sampling);
         volume::VolumeFrameResources frame(context());
         frame.update(setup.frame, setup.table);
         gpu::Image color(context(), kSize, kSize, VK_FORMAT_R32G32B32A32_SFLOAT);
-        graph::FrameGraph graph;
-        graph::ResourceHandle accumulation =
-            volume::addClearAccumulation(graph, graph.createImage("accumulation", {kSize, kSize, VK_FORMAT_R32G32B32A32_SFLOAT}));
-        const graph::ResourceHandle interval = volume::addClearRayInterval(graph, kSize, kSize);
-        gpu::Buffer failureBuffer(context(), s.bricked->bricks.size() * kMaxLayers * volume::kTraversalCheckWords * sizeof(uint32_t));
-        graph::ResourceHandle failures =
-            volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", failureBuffer));
-        for (uint32_t b : volume::brickOrder(s.bricked->tree, setup.frame.camera)) {
-            graph::ResourceHandle previousExit;
-            for (uint32_t layer = 0; layer < kMaxLayers; ++layer) {
-                const volume::RaySetupImages entry = volume::addRaySetup(
-                    graph, *setup_, device.raySetupBrick(b), {setup.frame.camera, kSize, kSize, std::nullopt}, previousExit);
-                const volume::TraversalImages out = volume::addUnstructuredTraversal(
-                    graph, *traverse_, frame, device, b, entry.entryFace, entry.entryDepth, accumulation, interval,
-                    {failures, b * kMaxLayers + layer}, kSize, kSize, volume::wholeImage(kSize, kSize));
-                accumulation = out.accumulation;
-                previousExit = out.exitDepth;
-                failures = out.failures;
-                graph.markOutput(out.exitDepth);
+        const uint32_t slots = uint32_t(s.bricked->bricks.size()) * kMaxLayers;
+        gpu::Buffer failureBuffer(context(), slots * volume::kTraversalCheckWords * sizeof(uint32_t));
+        const volume::TraversalResumeBuffer resumeBuffer(
+            context(), kSize, kSize, slots, budget.loopRunsPerRay ? budget.loopRunsPerRay : volume::deviceRayBudget(context()));
+        volume::TraversalDispatches dispatches(slots, budget.dispatches);
+        graph::ExecuteResult result;
+        uint32_t frames = 0;
+        do {
+            graph::FrameGraph graph;
+            graph::ResourceHandle accumulation = volume::addClearAccumulation(
+                graph, graph.createImage("accumulation", {kSize, kSize, VK_FORMAT_R32G32B32A32_SFLOAT}));
+            const graph::ResourceHandle interval = volume::addClearRayInterval(graph, kSize, kSize);
+            graph::ResourceHandle failures =
+                volume::addClearTraversalFailures(graph, graph.importBuffer("traversal_failures", failureBuffer));
+            graph::ResourceHandle resume = volume::addClearTraversalResume(
+                graph, graph.importBuffer("traversal_resume", resumeBuffer.buffer()), resumeBuffer);
+            for (uint32_t b : volume::brickOrder(s.bricked->tree, setup.frame.camera)) {
+                graph::ResourceHandle previousExit;
+                for (uint32_t layer = 0; layer < kMaxLayers; ++layer) {
+                    const uint32_t slot = b * kMaxLayers + layer;
+                    const volume::RaySetupImages entry = volume::addRaySetup(
+                        graph, *setup_, device.raySetupBrick(b), {setup.frame.camera, kSize, kSize, std::nullopt}, previousExit);
+                    const volume::TraversalImages out = volume::addUnstructuredTraversal(
+                        graph, *traverse_, frame, device, b, entry.entryFace, entry.entryDepth, accumulation, interval,
+                        {failures, slot}, {resume, &resumeBuffer, dispatches[slot]}, kSize, kSize,
+                        volume::wholeImage(kSize, kSize));
+                    accumulation = out.accumulation;
+                    previousExit = out.exitDepth;
+                    failures = out.failures;
+                    resume = out.resume;
+                    graph.markOutput(out.exitDepth);
+                }
             }
-        }
-        graph.markOutput(failures);
-        const graph::ResourceHandle output = volume::addFinishComposite(
-            graph, *volumePipelines_, frame, accumulation, graph.importImage("color", color), kSize, kSize);
-        graph.markOutput(output);
-        graph::ResourcePool pool(context());
-        graph::ExecuteOptions options;
-        options.dumpImages = true;
-        const graph::ExecuteResult result = graph.execute(context(), pool, options);
-        size_t exitImages = 0;
+            graph.markOutput(failures);
+            graph.markOutput(resume);
+            const graph::ResourceHandle output = volume::addFinishComposite(
+                graph, *volumePipelines_, frame, accumulation, graph.importImage("color", color), kSize, kSize);
+            graph.markOutput(output);
+            graph::ResourcePool pool(context());
+            graph::ExecuteOptions options;
+            options.dumpImages = true;
+            result = graph.execute(context(), pool, options);
+            ++frames;
+        } while (dispatches.growWhereRaysWaited(resumeBuffer.records(), resumeBuffer.layout(), kMaxLayers));
+        // Per brick and layer the exit depths its last dispatch left (resumes follow the traversal).
+        std::vector<const graph::DumpedImage*> exitImages;
         for (const graph::DumpedImage& d : result.dumps) {
             if (d.resource != "exit_depth") continue;
-            std::vector<uint32_t> exit(kSize * kSize);
-            std::memcpy(exit.data(), d.texels.data(), exit.size() * sizeof(uint32_t));
-            EXPECT_NO_THROW(volume::checkExitDepths(exit, kSize, uint32_t(exitImages / kMaxLayers), uint32_t(exitImages % kMaxLayers)));
-            ++exitImages;
+            if (d.pass == "tsfsl_traverse") exitImages.push_back(&d);
+            else if (!exitImages.empty()) exitImages.back() = &d;
         }
-        EXPECT_EQ(exitImages, s.bricked->bricks.size() * kMaxLayers);
+        EXPECT_EQ(exitImages.size(), slots);
+        for (size_t i = 0; i < exitImages.size(); ++i) {
+            std::vector<uint32_t> exit(kSize * kSize);
+            std::memcpy(exit.data(), exitImages[i]->texels.data(), exit.size() * sizeof(uint32_t));
+            EXPECT_NO_THROW(volume::checkExitDepths(exit, kSize, uint32_t(i / kMaxLayers), uint32_t(i % kMaxLayers)));
+        }
         const std::vector<uint32_t> records = failureBuffer.download<uint32_t>();
         for (size_t slot = 0; slot < records.size(); slot += volume::kTraversalCheckWords)
             EXPECT_EQ(records[slot + 3], 0u) << "slot " << slot / volume::kTraversalCheckWords << " recorded a failed ray";
+        if (resumes) {
+            *resumes = {frames, resumeBuffer.records(), resumeBuffer.layout().recordsPerSlot, {}};
+            for (uint32_t slot = 0; slot < slots; ++slot) resumes->dispatches.push_back(dispatches[slot]);
+        }
         const std::vector<std::byte> texels = color.download();
         io::RgbaImage image{kSize, kSize, std::vector<float>(kSize * kSize * 4)};
         std::memcpy(image.pixels.data(), texels.data(), image.pixels.size() * sizeof(float));
@@ -136,12 +176,13 @@ protected:
     }
 
     void expectMatches(const std::string& label, const Scene& s, const FrameSetup& setup,
-                       const std::vector<volume::UnstructuredSampling>& sampling) {
+                       const std::vector<volume::UnstructuredSampling>& sampling,
+                       const Budget& budget = kDeviceBudget, Resumes* resumes = nullptr) {
         const io::RgbaImage reference = referenceImage(s, setup, sampling);
         size_t covered = 0;
         for (size_t i = 3; i < reference.pixels.size(); i += 4) covered += reference.pixels[i] > 0.01f;
         ASSERT_GT(covered, kSize * kSize / 5) << label << ": the reference image is almost empty";
-        const io::RgbaImage actual = gpuImage(s, setup, sampling);
+        const io::RgbaImage actual = gpuImage(s, setup, sampling, budget, resumes);
         const testing::ImageDifference d = testing::compareImages(actual, reference, kMaxError);
         std::cout << label << ": max " << d.maxError << ", mean " << d.meanError << "\n";
         testing::expectImagesMatch(label, actual, reference, kMaxError, kMeanError);
@@ -211,6 +252,43 @@ TEST_F(TraversalPass, SamplingChosenPerBrickMatchesTheReference) {
         sampling.push_back({b % 2 ? SamplingMode::Constant : SamplingMode::MeanValue, 0.0f});
     const scene::Camera camera = ray_setup_test::viewOf(s.box, {0.2f, 0.9f, -0.4f}, scene::Projection::Perspective);
     expectMatches("traverse_poly_per_brick", s, makeFrame(camera, transfer(s), 0.01f, volume::MarchMode::EmissionAbsorption, kSize, 1.0f / 255.0f), sampling);
+}
+
+// A loop budget below what one cell takes: every ray stops after each cell and waits for the
+// next dispatch, so the picture comes from many resumed dispatches and must not change.
+// Linear sampling starts from one dispatch per brick and layer, so the frame is rendered again
+// with more until no ray is left waiting; the others start with enough.
+TEST_F(TraversalPass, RaysResumedAfterEveryCellMatchTheReference) {
+    const mesh::Mesh poly = mesh::generateMesh("gen:poly?cells=1200");
+    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(poly, 500);
+    std::vector<float> points;
+    for (const glm::dvec3& p : poly.points) points.push_back(float(0.5 + 0.5 * std::sin(5.0 * p.x - 2.0 * p.y)));
+    const auto cellValues = volume::gatherBrickValues(bricked, hashedCellField(poly.cellCount), mesh::FieldLocation::Cell);
+    const auto pointValues = volume::gatherBrickValues(bricked, points, mesh::FieldLocation::Point);
+    const Scene s{&bricked, &cellValues, &pointValues, mesh::meshBounds(poly), 0.0f, 1.0f, 0.125f};
+    const scene::Camera camera = ray_setup_test::viewOf(s.box, {0.4f, -0.8f, 0.45f}, scene::Projection::Perspective);
+    const FrameSetup setup = makeFrame(camera, transfer(s), float(glm::length(s.box.extent())) / 150.0f,
+                                       volume::MarchMode::EmissionAbsorption, kSize, 1.0f / 255.0f);
+    for (const SamplingMode mode : {SamplingMode::Linear, SamplingMode::Constant, SamplingMode::MeanValue}) {
+        const Budget budget{8, mode == SamplingMode::Linear ? 1u : 48u};
+        Resumes resumes;
+        expectMatches("traverse_poly_resumed_" + std::to_string(int(mode)), s, setup,
+                      std::vector(bricked.bricks.size(), volume::UnstructuredSampling{mode, 0.0f}), budget, &resumes);
+        uint32_t deepest = 0;  // the last dispatch that left rays waiting, plus one
+        for (uint32_t slot = 0; slot < resumes.dispatches.size(); ++slot)
+            for (uint32_t d = 0; d < resumes.dispatches[slot]; ++d) {
+                const size_t record = 4 * (size_t(slot) * resumes.recordsPerSlot + d);
+                const uint32_t waiting = resumes.records[record + 3];
+                if (waiting > 0) deepest = std::max(deepest, d + 1);
+                EXPECT_EQ(resumes.records[record], (waiting + 63) / 64) << "slot " << slot << ", dispatch " << d;
+                if (d + 1 == resumes.dispatches[slot]) {
+                    EXPECT_EQ(waiting, 0u) << "slot " << slot << " left rays waiting";
+                }
+            }
+        EXPECT_GE(deepest, 5u) << "rays should have waited for several dispatches";
+        if (mode == SamplingMode::Linear) EXPECT_GE(resumes.frames, 4u) << "one dispatch grows to the 5+ needed";
+        else EXPECT_EQ(resumes.frames, 1u);
+    }
 }
 
 TEST_F(TraversalPass, HotRoomDualTemperatureMatchesTheReference) {
