@@ -37,17 +37,27 @@ void ComputePipeline::create() {
     std::vector<VkDescriptorSetLayoutBinding> bindings;
     for (uint32_t i = 0; i < desc_.bindings.size(); ++i)
         bindings.push_back({i, descriptorType(desc_.bindings[i]), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+    const uint32_t pushBytes = desc_.parametersInStorageBuffer ? 0 : desc_.pushConstantBytes;
+    if (desc_.parametersInStorageBuffer) {
+        // vkCmdUpdateBuffer writes at most 65536 bytes, in whole words.
+        if (desc_.pushConstantBytes == 0 || desc_.pushConstantBytes % 4 != 0 || desc_.pushConstantBytes > 65536)
+            throw std::invalid_argument(desc_.shader + ": " + std::to_string(desc_.pushConstantBytes) +
+                                        " parameter bytes cannot be written into a storage buffer");
+        bindings.push_back({uint32_t(desc_.bindings.size()), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+                            VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+        parameters_ = std::make_unique<Buffer>(context_, desc_.pushConstantBytes);
+    }
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
     setInfo.bindingCount = static_cast<uint32_t>(bindings.size());
     setInfo.pBindings = bindings.data();
     check(vkCreateDescriptorSetLayout(context_.device(), &setInfo, nullptr, &setLayout_), "vkCreateDescriptorSetLayout");
 
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, desc_.pushConstantBytes};
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes};
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layoutInfo.setLayoutCount = 1;
     layoutInfo.pSetLayouts = &setLayout_;
-    layoutInfo.pushConstantRangeCount = desc_.pushConstantBytes ? 1 : 0;
+    layoutInfo.pushConstantRangeCount = pushBytes ? 1 : 0;
     layoutInfo.pPushConstantRanges = &range;
     check(vkCreatePipelineLayout(context_.device(), &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
 
@@ -90,6 +100,26 @@ void ComputePipeline::dispatchIndirect(VkCommandBuffer cmd, std::span<const Boun
     vkCmdDispatchIndirect(cmd, args.handle(), offset);
 }
 
+void ComputePipeline::setParameters(VkCommandBuffer cmd, const void* parameters) const {
+    if (!desc_.parametersInStorageBuffer) {
+        if (desc_.pushConstantBytes)
+            vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, desc_.pushConstantBytes, parameters);
+        return;
+    }
+    // After the dispatches that read the last parameters, before the one that reads these.
+    VkMemoryBarrier read{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    read.srcAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    read.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &read, 0,
+                         nullptr, 0, nullptr);
+    vkCmdUpdateBuffer(cmd, parameters_->handle(), 0, desc_.pushConstantBytes, parameters);
+    VkMemoryBarrier written{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    written.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    written.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &written, 0,
+                         nullptr, 0, nullptr);
+}
+
 void ComputePipeline::bind(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants) const {
     if (resources.size() != desc_.bindings.size())
         throw std::invalid_argument(desc_.shader + ": dispatch binds " + std::to_string(resources.size()) +
@@ -119,12 +149,21 @@ void ComputePipeline::bind(VkCommandBuffer cmd, std::span<const BoundResource> r
         }
         writes.push_back(write);
     }
+    VkDescriptorBufferInfo parametersInfo{};
+    if (parameters_) {
+        parametersInfo = {parameters_->handle(), 0, VK_WHOLE_SIZE};
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstBinding = uint32_t(resources.size());
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        write.pBufferInfo = &parametersInfo;
+        writes.push_back(write);
+    }
+    setParameters(cmd, pushConstants);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
     if (!writes.empty())
         context_.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0,
                                       static_cast<uint32_t>(writes.size()), writes.data());
-    if (desc_.pushConstantBytes)
-        vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, desc_.pushConstantBytes, pushConstants);
 }
 
 }  // namespace facetray::gpu

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,6 +23,12 @@ struct ComputePipelineDesc {
     std::string shader;                 // file name in shaders/comp, e.g. "march_structured.comp"
     std::vector<BindingType> bindings;  // binding i of set 0
     uint32_t pushConstantBytes = 0;
+    // The pushConstantBytes parameters reach the shader as a storage buffer at binding
+    // bindings.size() (written before each dispatch) instead of as push constants. lavapipe
+    // (Mesa 22.3) specialises a shader whose branch or loop conditions read push constants or
+    // uniform buffers to their values at every dispatch: ~10 ms of shader compilation each for
+    // the traversal, and memory that is not given back. Values from storage buffers it leaves.
+    bool parametersInStorageBuffer = false;
 };
 
 // One resource bound to one binding of a dispatch: exactly one of the three is set.
@@ -52,6 +59,8 @@ public:
                           const Buffer& args, VkDeviceSize offset) const;
 
 private:
+    // Writes the parameters where the shader reads them (push constants or their buffer).
+    void setParameters(VkCommandBuffer cmd, const void* parameters) const;
     // Binds the pipeline and the resources and pushes the constants.
     void bind(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants) const;
     void create();
@@ -62,6 +71,7 @@ private:
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
+    std::unique_ptr<Buffer> parameters_;  // with parametersInStorageBuffer
 };
 
 inline uint32_t groupCount(uint32_t items, uint32_t groupSize) { return (items + groupSize - 1) / groupSize; }

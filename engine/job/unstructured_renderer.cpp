@@ -141,7 +141,7 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       // For the full output size, so that setQuality keeps it too.
       traversalResume_(context, outWidth_, outHeight_, uint32_t(bricked_.bricks.size()) * sceneLayers_,
                        volume::deviceRayBudget(context)),
-      dispatches_(uint32_t(bricked_.bricks.size()) * sceneLayers_),
+      dispatches_(uint32_t(bricked_.bricks.size()) * sceneLayers_, volume::kInitialTraversalDispatches),
       pool_(context) {
     checkOptics(scene);
     frameResources_.update(frame_, table_);

@@ -20,14 +20,14 @@ VkDeviceSize ShellBuffers::bytes() const {
 
 ResampledMarchPipeline::ResampledMarchPipeline(gpu::Context& context)
     : march_(context, {"march_resampled.comp",
-                       {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer,
+                       {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageBuffer},
-                       sizeof(ResampledBrickParams)}) {}
+                       sizeof(ResampledBrickParams), true}) {}
 
 ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelines& setup,
                                  const ResampledMarchPipeline& pipeline, const VolumeFrameResources& frame,

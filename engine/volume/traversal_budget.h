@@ -44,6 +44,11 @@ struct TraversalResumeLayout {
 uint32_t raysLeftWaiting(std::span<const uint32_t> records, const TraversalResumeLayout& layout, uint32_t slot,
                          uint32_t dispatch);
 
+// Dispatches per brick and layer to begin with: 16 x 6143 loop runs per ray (on 8 lanes), more
+// than the mean-value rays of a million polyhedra in 32 bricks needed. A dispatch that finds
+// no ray waiting dispatches zero groups (~0.05 ms on lavapipe).
+inline constexpr uint32_t kInitialTraversalDispatches = 16;
+
 // Dispatches per slot (brick * layers + layer), `initial` each to begin with.
 class TraversalDispatches {
 public:

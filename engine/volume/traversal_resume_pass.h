@@ -1,10 +1,9 @@
 // Where the TSFSL traversal keeps rays between its dispatches (traversal_budget.h): a ray
 // that has used its loop budget stops at a cell boundary, writes its state and joins a list;
 // the next dispatch of the same brick and layer (vkCmdDispatchIndirect) reads the list and
-// carries those rays on. A brick and layer gets as many dispatches as its rays needed last
-// time (TraversalDispatches): llvmpipe spends ~9 ms binding the traversal's resources for a
-// dispatch even with zero groups, so none is recorded that is not expected to be needed, and
-// a frame whose rays were left waiting after their last dispatch is rendered again with more.
+// carries those rays on. A brick and layer gets kInitialTraversalDispatches dispatches, more
+// where its rays needed more before (TraversalDispatches): a frame whose rays were left
+// waiting after their last dispatch is rendered again with twice as many there.
 // One device buffer of 32-bit words:
 //   [0, listWord)       per slot (brick * layers + layer) and dispatch: {groups, 1, 1, rays},
 //                       the indirect arguments of the next dispatch and the rays left waiting
@@ -17,7 +16,6 @@
 #pragma once
 
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "gpu/context.h"

@@ -3,7 +3,7 @@
 // shaders/comp/unstructured_traverse.comp; the GLSL twin is shaders/include/unstructured_params.glsl.
 //
 // Shader interface (descriptor set 0):
-//   binding 0  uniform buffer  MarchFrame (std140)            the frame, as the structured marcher
+//   binding 0  storage buffer  MarchFrame                     the frame, as the structured marcher
 //   binding 1  storage buffer  uint words[]                   the brick's TSFSL array
 //   binding 2  storage buffer  float vertices[]               x, y, z per vertex (12 bytes each)
 //   binding 3  storage buffer  float values[]                 cell values (constant mode) or point values
@@ -12,8 +12,10 @@
 //   binding 6  storage image   r32ui entry_depth              floatBitsToUint(t) of the entry
 //   binding 7  storage image   rgba32f accumulation           read and written
 //   binding 8  storage image   r32ui exit_depth               written for every pixel
-//   (bindings 9 and 10 and the push constants' tail: unstructured_traverse.comp)
-//   push constants             UnstructuredBrickParams (std430, 64 bytes), then the traversal-check slot
+//   (bindings 9 to 11 and the parameters' tail: unstructured_traverse.comp)
+//   binding 12 storage buffer  UnstructuredBrickParams (std430, 64 bytes), then the traversal-check
+//                              slot, dispatch and resume layout (parameters in a storage buffer:
+//                              gpu/compute_pipeline.h, parametersInStorageBuffer)
 // Local size 8x8; dispatch ceil(rect width / 8) x ceil(rect height / 8) over pixel_rect.
 #pragma once
 
@@ -51,7 +53,7 @@ constexpr bool isTraversalFailure(uint32_t exitDepth) {
     return exitDepth == kStepLimitExceeded || exitDepth == kExitNotFound || exitDepth == kLoopCut;
 }
 
-// Once per brick dispatch (push constants, std430, 64 bytes).
+// Once per brick dispatch (std430, 64 bytes).
 struct UnstructuredBrickParams {
     glm::vec4 box_min;  // xyz: the brick box; w: adaptive threshold (segment length)
     glm::vec4 box_max;  // xyz: the brick box; w: t tolerance per unit of |t| + box diagonal

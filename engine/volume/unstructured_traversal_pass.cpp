@@ -124,13 +124,13 @@ VkDeviceSize UnstructuredVolume::residentBytes() const {
 
 UnstructuredPipelines::UnstructuredPipelines(gpu::Context& context)
     : traverse_(context, {"unstructured_traverse.comp",
-                          {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
+                          {gpu::BindingType::StorageBuffer, gpu::BindingType::UniformTexelBuffer,
                            gpu::BindingType::UniformTexelBuffer, gpu::BindingType::UniformTexelBuffer,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
-                          sizeof(TraversalPush)}) {}
+                          sizeof(TraversalPush), true}) {}
 
 TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPipelines& pipelines,
                                          const VolumeFrameResources& frame, const UnstructuredVolume& volume,

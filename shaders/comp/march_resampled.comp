@@ -14,7 +14,7 @@
 // renderResampledBrickReference in engine/volume/resampled_march_reference.cpp.
 //
 // Descriptor set 0 (mirrored in engine/volume/resampled_march_pass.h):
-//   binding 0   uniform buffer  MarchFrame (std140, 160 bytes)
+//   binding 0   storage buffer  MarchFrame (160 bytes)
 //   binding 1   storage buffer  vec2 voxels[] (scalar, DOI), x fastest (unused for empty bricks)
 //   binding 2   storage buffer  vec4 transfer_table[]
 //   binding 3   storage buffer  uint words[]      the entry shell (exit faces share its addresses)
@@ -27,10 +27,13 @@
 //   binding 10  storage image   r32ui next_start  where the next layer starts (written in the rect)
 //   binding 11  storage image   rg32f ray_interval (near, far): samples only there
 //   binding 12  storage buffer  uint occupancy[]  macro-cell header and flags (read where resolution.w is 1)
-//   push constants              ResampledBrickParams (std430, 80 bytes)
+//   binding 13  storage buffer  ResampledBrickParams (std430, 80 bytes); frame and parameters in
+//                               storage buffers so that lavapipe does not recompile the shader
+//                               for every dispatch (gpu/compute_pipeline.h)
 // Local size 8x8x1; dispatch over pixel_rect.
 
 #define MARCH_FRAME_BINDING 0
+#define MARCH_FRAME_IN_STORAGE_BUFFER
 #define TRANSFER_TABLE_BINDING 2
 #include "march_frame.glsl"
 #include "optical_model.glsl"
@@ -55,7 +58,7 @@ layout(std430, set = 0, binding = 12) readonly buffer Occupancy {
     uint occupied[];
 };
 
-layout(push_constant, std430) uniform ResampledBrickParams {
+layout(std430, set = 0, binding = 13) readonly buffer ResampledBrickParams {
     vec4 bounds_min;   // xyz: brick box; w: 1 with voxels, 0 for an empty brick (boundary only)
     vec4 bounds_max;   // xyz: brick box; w: 1 to tint the samples (the resampled-brick view)
     vec4 voxel_scale;  // xyz: (resolution - 1) / (bounds_max - bounds_min)

@@ -4,6 +4,7 @@
 // bits, which order like the floats since t > 0). Bindings 0-3: see ray_setup.glsl.
 //   binding 4  storage image  r32ui entry depth, cleared to 0xFFFFFFFF, atomically lowered
 
+#define RAY_SETUP_PARAMETERS_BINDING 5
 #include "ray_setup.glsl"
 
 layout(set = 0, binding = 4, r32ui) uniform coherent uimage2D entryDepth;

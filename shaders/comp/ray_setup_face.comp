@@ -6,6 +6,7 @@
 //   binding 4  storage image  r32ui entry depth, as ray_setup_depth.comp left it (read only)
 //   binding 5  storage image  r32ui entry face, cleared to 0xFFFFFFFF, atomically lowered
 
+#define RAY_SETUP_PARAMETERS_BINDING 6
 #include "ray_setup.glsl"
 
 layout(set = 0, binding = 4, r32ui) uniform readonly uimage2D entryDepth;

@@ -8,7 +8,7 @@
 // same operations in the same order.
 //
 // Descriptor set 0 (mirrored in engine/volume/unstructured_params.h):
-//   binding 0  uniform buffer  MarchFrame (std140, 160 bytes)
+//   binding 0  storage buffer  MarchFrame (160 bytes)
 //   binding 1  uniform texel buffer  r32ui    the brick's TSFSL array
 //   binding 2  uniform texel buffer  rgb32f   x, y, z per vertex
 //   binding 3  uniform texel buffer  rg32f    (scalar, DOI) per local cell (constant) or point
@@ -23,8 +23,12 @@
 //                                                   writes its state (traversal_failure.h)
 //   binding 11 storage buffer  uint resume[]        rays waiting for the next dispatch
 //                                                   (traversal_resume_pass.h)
-//   push constants             UnstructuredBrickParams (std430, 64 bytes), then uvec4 slot_dispatch,
-//                              uvec4 resume_layout (TraversalPush of unstructured_traversal_pass.cpp)
+//   binding 12 storage buffer  the dispatch's parameters: UnstructuredBrickParams (std430, 64
+//                              bytes), then uvec4 slot_dispatch, uvec4 resume_layout (TraversalPush
+//                              of unstructured_traversal_pass.cpp). Frame and parameters come in
+//                              storage buffers, not as uniforms or push constants, so that
+//                              lavapipe does not recompile the shader for every dispatch
+//                              (gpu/compute_pipeline.h, parametersInStorageBuffer).
 // Local size 8x8x1. The first dispatch of a brick and layer: ceil(rect width / 8) x
 // ceil(rect height / 8) x 1 over pixel_rect (exit_depth outside it is left unwritten: the
 // next layer and the check read only the rect). A ray that has run its loop budget stops at
@@ -33,6 +37,7 @@
 // seen by the host in the records, which renders the frame again with more dispatches.
 
 #define MARCH_FRAME_BINDING 0
+#define MARCH_FRAME_IN_STORAGE_BUFFER
 #define TRANSFER_TABLE_BINDING 4
 #include "march_frame.glsl"
 #include "optical_model.glsl"
@@ -55,7 +60,7 @@ layout(set = 0, binding = 9, rg32f) uniform readonly image2D ray_interval_image;
 layout(std430, set = 0, binding = 10) buffer TraversalFailures { uint failures[]; };
 layout(std430, set = 0, binding = 11) buffer TraversalResume { uint resume[]; };
 
-layout(push_constant, std430) uniform UnstructuredBrickParams {
+layout(std430, set = 0, binding = 12) readonly buffer UnstructuredBrickParams {
     vec4 box_min;      // xyz: brick box; w: adaptive threshold
     vec4 box_max;      // xyz: brick box; w: relative t tolerance
     uvec4 mode_counts; // sampling mode, pointCount, step limit, face limit

@@ -15,8 +15,15 @@ const uint MARCH_MODE_EMISSION_ABSORPTION = 0u;
 const uint MARCH_MODE_MAXIMUM_INTENSITY = 1u;
 const uint MARCH_MODE_ISO_SURFACE = 2u;
 
-// Once per frame (uniform buffer, 160 bytes).
-layout(std140, set = 0, binding = MARCH_FRAME_BINDING) uniform MarchFrame {
+// Once per frame (160 bytes): a uniform buffer, or a storage buffer where the including shader
+// defines MARCH_FRAME_IN_STORAGE_BUFFER (values lavapipe will not specialise the shader to:
+// gpu/compute_pipeline.h, parametersInStorageBuffer).
+#ifdef MARCH_FRAME_IN_STORAGE_BUFFER
+#define MARCH_FRAME_BLOCK layout(std430, set = 0, binding = MARCH_FRAME_BINDING) readonly buffer
+#else
+#define MARCH_FRAME_BLOCK layout(std140, set = 0, binding = MARCH_FRAME_BINDING) uniform
+#endif
+MARCH_FRAME_BLOCK MarchFrame {
     PackedCamera camera;
     vec4 window_and_step;             // s_min, 1 / (s_max - s_min), step / unit_distance, step
     vec4 background_and_termination;  // background rgb, termination transmittance

@@ -13,7 +13,10 @@
 //   binding 2  storage buffer  uint boundaryFaces[]  the brick's boundary entries (faces marked
 //                                                    turned around are rasterised reversed)
 //   binding 3  storage image   r32ui start depth     floatBitsToUint(tMin); not finite (0xFFFFFFFF): skip
-//   push constants             RaySetupPush (engine/volume/ray_setup_pass.h, 128 bytes)
+//   binding RAY_SETUP_PARAMETERS_BINDING (defined by the including shader, after its own)
+//              storage buffer  RaySetupPush (engine/volume/ray_setup_pass.h, 128 bytes), not
+//                              push constants: lavapipe would recompile the shader for every
+//                              dispatch (gpu/compute_pipeline.h, parametersInStorageBuffer)
 // Local size 64; dispatch ceil(boundary faces / 64) groups.
 #ifndef FACETRAY_RAY_SETUP_GLSL
 #define FACETRAY_RAY_SETUP_GLSL
@@ -23,7 +26,10 @@
 
 layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
 
-layout(push_constant, std430) uniform RaySetupPush {
+#ifndef RAY_SETUP_PARAMETERS_BINDING
+#error "define RAY_SETUP_PARAMETERS_BINDING before including ray_setup.glsl"
+#endif
+layout(std430, set = 0, binding = RAY_SETUP_PARAMETERS_BINDING) readonly buffer RaySetupPush {
     PackedCamera camera;
     uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
