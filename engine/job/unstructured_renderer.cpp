@@ -141,7 +141,9 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       // For the full output size, so that setQuality keeps it too.
       traversalResume_(context, outWidth_, outHeight_, uint32_t(bricked_.bricks.size()) * sceneLayers_,
                        volume::deviceRayBudget(context)),
-      dispatches_(uint32_t(bricked_.bricks.size()) * sceneLayers_, volume::kInitialTraversalDispatches),
+      // Without a budget (drivers without a loop limit) no ray waits: one dispatch each.
+      dispatches_(uint32_t(bricked_.bricks.size()) * sceneLayers_,
+                  traversalResume_.loopRunsPerRay() ? volume::kInitialTraversalDispatches : 1),
       pool_(context) {
     checkOptics(scene);
     frameResources_.update(frame_, table_);

@@ -67,8 +67,18 @@ void reportTraversalFailures(std::span<const uint32_t> counters, uint32_t layers
                                       ? describe(traversalFailureFromWords(words.subspan(kTraversalRecordWord, kTraversalFailureWords)))
                                       : "pixel (" + std::to_string(words[2] & 0xFFFFu) + ", " +
                                             std::to_string(words[2] >> 16) + ")";
+        // The first failing slot is described; the others are counted.
+        size_t otherSlots = 0, otherRays = 0;
+        for (size_t later = slot + 1; later < counters.size() / kTraversalCheckWords; ++later)
+            if (const uint32_t rays = counters[later * kTraversalCheckWords]; rays > 0) {
+                ++otherSlots;
+                otherRays += rays;
+            }
+        const std::string others = otherSlots == 0 ? std::string()
+                                                   : "; " + std::to_string(otherRays) + " more rays failed in " +
+                                                         std::to_string(otherSlots) + " more bricks and layers";
         throw TraversalError("the traversal of brick " + std::to_string(slot / layers) + ", depth layer " +
-                             std::to_string(slot % layers) + " failed for " + failed + ", one at " + where);
+                             std::to_string(slot % layers) + " failed for " + failed + ", one at " + where + others);
     }
 }
 

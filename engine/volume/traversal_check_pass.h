@@ -42,8 +42,9 @@ graph::ResourceHandle addTraversalCheck(graph::FrameGraph& graph, const Traversa
                                         const PixelRect& rect);
 
 // Throws TraversalError naming the first brick and layer with failed rays, and a pixel of
-// one, with its recorded state (describe) when the traversal recorded one; slots are laid out
-// brick-major (slot = brick * layers + layer).
+// one, with its recorded state (describe) when the traversal recorded one, and counting the
+// failed rays of the other bricks and layers; slots are laid out brick-major (slot = brick *
+// layers + layer).
 void reportTraversalFailures(std::span<const uint32_t> counters, uint32_t layers);
 
 }  // namespace facetray::volume

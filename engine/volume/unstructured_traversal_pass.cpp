@@ -14,7 +14,7 @@ using graph::ResourceHandle;
 
 namespace {
 
-// The traversal's push constants: the brick's parameters; the traversal-check slot that a
+// The traversal's parameters: the brick's; the traversal-check slot that a
 // failed ray records itself in and the dispatch (x: slot, y: dispatch, 0 the first, z:
 // records per slot, w: loop budget per ray, 0 none); the resume buffer's layout (x: list
 // word, y: list capacity, z: state word).

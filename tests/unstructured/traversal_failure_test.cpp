@@ -6,6 +6,8 @@
 #include <bit>
 #include <cstring>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -127,6 +129,25 @@ TEST(TraversalFailure, TraverseLayerReturnsTheFailedRayOfTheLowestPixel) {
     const scene::Ray ray = scene::packedCameraRay(b.setup.frame.camera, first.x, first.y);
     EXPECT_EQ(failure->origin, ray.origin);
     EXPECT_EQ(failure->direction, ray.direction);
+}
+
+// The check's counters of three bricks with one layer each: the message describes the first
+// failing brick and counts the rays of the others (before, they went unmentioned).
+TEST(TraversalFailure, TheReportCountsTheFailuresOfTheOtherBricks) {
+    std::vector<uint32_t> counters(3 * volume::kTraversalCheckWords, 0);
+    counters[1 * volume::kTraversalCheckWords] = 4;  // brick 1: 4 rays found no exit
+    counters[1 * volume::kTraversalCheckWords + 2] = 7u | (9u << 16);
+    counters[2 * volume::kTraversalCheckWords] = 3;  // brick 2: 3 rays, of them 3 cut
+    counters[2 * volume::kTraversalCheckWords + volume::kTraversalLoopCutWord] = 3;
+    try {
+        volume::reportTraversalFailures(counters, 1);
+        FAIL() << "no error";
+    } catch (const volume::TraversalError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("brick 1, depth layer 0 failed for 4 rays"), std::string::npos) << message;
+        EXPECT_NE(message.find("pixel (7, 9)"), std::string::npos) << message;
+        EXPECT_NE(message.find("3 more rays failed in 1 more bricks and layers"), std::string::npos) << message;
+    }
 }
 
 class TraversalFailureRecord : public testing::GpuTest {};
