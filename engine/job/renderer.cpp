@@ -116,6 +116,11 @@ void applyOverrides(scene::Scene& scene, const SceneOverrides& overrides) {
     if (overrides.gpuBudgetMib) scene.render.gpu_budget_mib = *overrides.gpuBudgetMib;
 }
 
+void addTimings(FrameReport& total, const FrameReport& part) {
+    total.frameMs += part.frameMs;
+    total.passes.insert(total.passes.end(), part.passes.begin(), part.passes.end());
+}
+
 void copyOptics(const scene::Scene& from, scene::Scene& to) {
     to.transfer = from.transfer;
     to.transferRangeGiven = from.transferRangeGiven;

@@ -27,6 +27,10 @@ struct FrameReport {
     std::vector<graph::DumpedImage> dumps;   // with dumpImages: every image every pass wrote
 };
 
+// Adds `part`'s host time and pass timings to `total`: one frame rendered in several
+// submissions (batches, or again with more traversal dispatches). The dumps stay apart.
+void addTimings(FrameReport& total, const FrameReport& part);
+
 // How the bricks are held (thesis §2.3.1): their original cells, resampled voxels, or nothing
 // (DOI 0 everywhere: only the mesh boundary can show).
 struct BrickCounts {

@@ -325,8 +325,7 @@ FrameReport UnstructuredRenderer::renderAttempt(io::RgbaImage& image, bool dumpI
                                    graph.importImage("color", color_), width_, height_);
         io::RgbaImage rendered;
         FrameReport report = runFrameGraph(graph, context_, pool_, color_, dumpImages, rendered);
-        total.frameMs += report.frameMs;
-        total.passes.insert(total.passes.end(), report.passes.begin(), report.passes.end());
+        addTimings(total, report);
         for (auto& dump : report.dumps) total.dumps.push_back(std::move(dump));
         enlarge(rendered, image);
         done = last;
@@ -338,14 +337,11 @@ FrameReport UnstructuredRenderer::renderAttempt(io::RgbaImage& image, bool dumpI
 FrameReport UnstructuredRenderer::renderBatches(io::RgbaImage& image, bool dumpImages, size_t bricksPerBatch,
                                                 const ProgressCallback* show) {
     FrameReport total;
-    bool again = false;
     do {
         FrameReport attempt = renderAttempt(image, dumpImages, bricksPerBatch, show);
-        total.frameMs += attempt.frameMs;
-        total.passes.insert(total.passes.end(), attempt.passes.begin(), attempt.passes.end());
-        total.dumps = std::move(attempt.dumps);
-        again = growTraversalDispatches();
-    } while (again);
+        addTimings(total, attempt);
+        total.dumps = std::move(attempt.dumps);  // those of the frame that counts
+    } while (growTraversalDispatches());
     volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
     return total;
 }
@@ -372,9 +368,7 @@ FrameReport UnstructuredRenderer::renderAccumulation(io::RgbaImage& accumulation
             volume::addClearAccumulation(graph, graph.importImage("accumulation", accumulation_));
         TraversalBuffers traversal = importTraversalBuffers(graph, true);
         addVolume(graph, image, traversal, 0, order_.size());
-        const FrameReport attempt = runFrameGraph(graph, context_, pool_, accumulation_, false, accumulation);
-        report.frameMs += attempt.frameMs;
-        report.passes.insert(report.passes.end(), attempt.passes.begin(), attempt.passes.end());
+        addTimings(report, runFrameGraph(graph, context_, pool_, accumulation_, false, accumulation));
     } while (growTraversalDispatches());
     volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
     return report;
