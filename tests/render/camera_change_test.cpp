@@ -6,6 +6,7 @@
 #include "job/renderer.h"
 #include "support/gpu_test.h"
 #include "support/image_compare.h"
+#include "support/project_scene.h"
 
 namespace facetray::job {
 namespace {
@@ -13,9 +14,7 @@ namespace {
 class CameraChangeTest : public testing::GpuTest {
 protected:
     scene::Scene load(const std::string& name, uint32_t width, uint32_t height) {
-        scene::Scene s = scene::loadScene(std::filesystem::path(FACETRAY_SOURCE_DIR) / "scenes" / name);
-        applyOverrides(s, {.data = data_, .width = width, .height = height});
-        return s;
+        return testing::projectScene(name, data_, width, height);
     }
 
     std::optional<std::string> data_;  // another data set for the scene (camera re-framed)

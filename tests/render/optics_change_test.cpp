@@ -10,6 +10,7 @@
 #include "job/unstructured_renderer.h"
 #include "support/gpu_test.h"
 #include "support/image_compare.h"
+#include "support/project_scene.h"
 
 namespace facetray::job {
 namespace {
@@ -28,9 +29,7 @@ void otherTransferFunction(scene::Scene& scene, bool keepRange = false) {
 class OpticsChangeTest : public testing::GpuTest {
 protected:
     scene::Scene load(const std::string& name, uint32_t width, uint32_t height) {
-        scene::Scene s = scene::loadScene(std::filesystem::path(FACETRAY_SOURCE_DIR) / "scenes" / name);
-        applyOverrides(s, {.data = data_, .width = width, .height = height});
-        return s;
+        return testing::projectScene(name, data_, width, height);
     }
 
     std::optional<std::string> data_;  // another data set for the scene

@@ -6,6 +6,7 @@
 #include "job/renderer.h"
 #include "support/gpu_test.h"
 #include "support/image_compare.h"
+#include "support/project_scene.h"
 
 namespace facetray::job {
 namespace {
@@ -13,8 +14,7 @@ namespace {
 class QualityChangeTest : public testing::GpuTest {
 protected:
     scene::Scene load(const std::string& name, scene::Quality quality) {
-        scene::Scene s = scene::loadScene(std::filesystem::path(FACETRAY_SOURCE_DIR) / "scenes" / name);
-        applyOverrides(s, {.data = data_, .width = 48u, .height = 40u});
+        scene::Scene s = testing::projectScene(name, data_, 48u, 40u);
         s.render.quality = quality;
         if (sampling_) s.render.sampling = *sampling_;
         return s;
