@@ -219,6 +219,13 @@ TEST(VtuErrors, EachProblemIsNamed) {
     p = {};
     p.cellData = R"(<DataArray type="Float64" Name="T" format="appended" offset="0"/>)";
     expectError(writeFile("no_appended.vtu", vtu(p)), "the file has no AppendedData element");
+    // Connectivity stored as Float32 0 1 2.5 3 (a UInt64 byte count of 16, then the floats).
+    std::string fractional = vtu({});
+    const std::string asciiConnectivity = R"(<DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 3</DataArray>)";
+    fractional.replace(fractional.find(asciiConnectivity), asciiConnectivity.size(),
+                       R"(<DataArray type="Float32" Name="connectivity" format="binary">EAAAAAAAAAAAAAAAAACAPwAAIEAAAEBA</DataArray>)");
+    expectError(writeFile("fractional_connectivity.vtu", fractional),
+                "DataArray 'connectivity': value 2 is not a whole number an index can hold");
 }
 
 TEST(VtuErrors, PolyhedronFaceStreams) {
@@ -309,6 +316,10 @@ TEST(LegacyVtkErrors, EachProblemIsNamed) {
     std::string binary = "# vtk DataFile Version 4.2\nt\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n";
     binary += std::string(20, '\0');
     expectError(writeFile("binary_short.vtk", binary), "POINTS needs 48 bytes of binary data but the file ends after 20");
+    // Offsets as big-endian doubles 0 and 1e27: past what an index holds (converting it was undefined).
+    std::string huge = "# vtk DataFile Version 4.2\nt\nBINARY\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n";
+    huge += std::string(48, '\0') + "\nCELLS 2 4\nOFFSETS double\n" + std::string(8, '\0') + "\x45\x89\xd9\x71\xe4\xfe\x84\x02\n";
+    expectError(writeFile("binary_huge_offset.vtk", huge), "binary value 1 of OFFSETS is not a whole number an index can hold");
 }
 
 }  // namespace

@@ -149,7 +149,9 @@ std::vector<T> LegacyFile::readValues(uint64_t count, ScalarType type, const std
                                  std::to_string(left));
         requireMemory(name_, saturatingProduct(count, sizeof(T)), what);
         const char* begin = content_.data() + at_.position;
-        vtk::decodeValues(reinterpret_cast<const uint8_t*>(begin), count, type, true, values);
+        if (const std::optional<size_t> bad =
+                vtk::decodeValues(reinterpret_cast<const uint8_t*>(begin), count, type, true, values))
+            failHeader("binary value " + std::to_string(*bad) + " of " + what + " is not a whole number an index can hold");
         at_.line += static_cast<size_t>(std::count(begin, begin + bytes, '\n'));
         at_.position += bytes;
         return values;

@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cstring>
+#include <limits>
+#include <type_traits>
 
 namespace facetray::mesh::vtk {
 
@@ -48,22 +50,38 @@ std::optional<ScalarType> legacyScalarType(std::string_view name) {
 
 namespace {
 
+// Whether `value` is a whole number an int64_t holds: a converted value outside that range
+// (or NaN) is undefined behaviour, and a fraction would be silently cut.
+template <class Stored>
+bool holdsWholeInt64(Stored value) {
+    if constexpr (std::is_floating_point_v<Stored>)
+        return value >= -0x1p63 && value < 0x1p63 && value == static_cast<Stored>(static_cast<int64_t>(value));
+    else if constexpr (std::is_same_v<Stored, uint64_t>)
+        return value <= static_cast<uint64_t>(std::numeric_limits<int64_t>::max());
+    else
+        return true;
+}
+
 template <class Stored, class T>
-void decodeAs(const uint8_t* bytes, size_t count, bool bigEndian, std::vector<T>& out) {
+std::optional<size_t> decodeAs(const uint8_t* bytes, size_t count, bool bigEndian, std::vector<T>& out) {
     out.reserve(out.size() + count);
     uint8_t buffer[sizeof(Stored)];
     for (size_t i = 0; i < count; ++i, bytes += sizeof(Stored)) {
         for (size_t k = 0; k < sizeof(Stored); ++k) buffer[k] = bytes[bigEndian ? sizeof(Stored) - 1 - k : k];
         Stored value;
         std::memcpy(&value, buffer, sizeof(Stored));
+        if constexpr (std::is_integral_v<T>)
+            if (!holdsWholeInt64(value)) return i;
         out.push_back(static_cast<T>(value));
     }
+    return std::nullopt;
 }
 
 }  // namespace
 
 template <class T>
-void decodeValues(const uint8_t* bytes, size_t count, ScalarType type, bool bigEndian, std::vector<T>& out) {
+std::optional<size_t> decodeValues(const uint8_t* bytes, size_t count, ScalarType type, bool bigEndian,
+                                   std::vector<T>& out) {
     switch (type) {
         case ScalarType::Int8: return decodeAs<int8_t>(bytes, count, bigEndian, out);
         case ScalarType::UInt8: return decodeAs<uint8_t>(bytes, count, bigEndian, out);
@@ -76,10 +94,11 @@ void decodeValues(const uint8_t* bytes, size_t count, ScalarType type, bool bigE
         case ScalarType::Float32: return decodeAs<float>(bytes, count, bigEndian, out);
         case ScalarType::Float64: return decodeAs<double>(bytes, count, bigEndian, out);
     }
+    return std::nullopt;
 }
 
-template void decodeValues<double>(const uint8_t*, size_t, ScalarType, bool, std::vector<double>&);
-template void decodeValues<int64_t>(const uint8_t*, size_t, ScalarType, bool, std::vector<int64_t>&);
+template std::optional<size_t> decodeValues<double>(const uint8_t*, size_t, ScalarType, bool, std::vector<double>&);
+template std::optional<size_t> decodeValues<int64_t>(const uint8_t*, size_t, ScalarType, bool, std::vector<int64_t>&);
 
 std::optional<int64_t> parseInteger(std::string_view token) {
     int64_t value = 0;

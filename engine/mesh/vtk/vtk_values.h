@@ -21,9 +21,12 @@ std::optional<ScalarType> xmlScalarType(std::string_view name);
 // Legacy type names: "int", "float", "vtktypeint64", "unsigned_char", ...
 std::optional<ScalarType> legacyScalarType(std::string_view name);
 
-// count values of `type` from `bytes` (which must hold count * scalarSize(type)).
+// count values of `type` from `bytes` (which must hold count * scalarSize(type)). For an
+// integer T, the index of the first value that is not a whole number within int64_t's range
+// (a fraction, NaN, 1e27, an unsigned value past 2^63): decoding stops there.
 template <class T>
-void decodeValues(const uint8_t* bytes, size_t count, ScalarType type, bool bigEndian, std::vector<T>& out);
+std::optional<size_t> decodeValues(const uint8_t* bytes, size_t count, ScalarType type, bool bigEndian,
+                                   std::vector<T>& out);
 
 // One number from text: an integer for int64_t, any floating-point notation for double
 // (also "nan", "inf"); nothing if the text is not one.

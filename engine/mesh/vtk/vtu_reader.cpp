@@ -166,7 +166,9 @@ std::vector<T> VtuFile::readArray(const XMLElement* array, std::optional<uint64_
         if (bytes.size() % size != 0)
             fail(array, arrayLabel(array) + " holds " + std::to_string(bytes.size()) + " bytes, not a whole number of " +
                             array->Attribute("type") + " values");
-        vtk::decodeValues(bytes.data(), bytes.size() / size, *type, layout_.bigEndian, values);
+        if (const std::optional<size_t> bad =
+                vtk::decodeValues(bytes.data(), bytes.size() / size, *type, layout_.bigEndian, values))
+            fail(array, arrayLabel(array) + ": value " + std::to_string(*bad) + " is not a whole number an index can hold");
     } else {
         fail(array, arrayLabel(array) + " has format '" + format + "', not ascii, binary or appended");
     }
