@@ -73,6 +73,13 @@ void ComputePipeline::create() {
     info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     info.stage.module = module;
     info.stage.pName = "main";
+    std::vector<VkSpecializationMapEntry> entries;
+    for (uint32_t i = 0; i < desc_.specialization.size(); ++i)
+        entries.push_back({i, uint32_t(i * sizeof(uint32_t)), sizeof(uint32_t)});
+    const VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(),
+                                              desc_.specialization.size() * sizeof(uint32_t),
+                                              desc_.specialization.data()};
+    if (!entries.empty()) info.stage.pSpecializationInfo = &specialization;
     info.layout = layout_;
     VkResult result = vkCreateComputePipelines(context_.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
     vkDestroyShaderModule(context_.device(), module, nullptr);

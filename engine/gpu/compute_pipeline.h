@@ -29,6 +29,10 @@ struct ComputePipelineDesc {
     // uniform buffers to their values at every dispatch: ~10 ms of shader compilation each for
     // the traversal, and memory that is not given back. Values from storage buffers it leaves.
     bool parametersInStorageBuffer = false;
+    // Specialization constants: constant_id i takes specialization[i] (a uint, or a bool as
+    // 0 / 1). Branches on them are settled when the pipeline is built: CPU drivers execute
+    // both sides of a branch on a runtime value under a lane mask, whatever the value.
+    std::vector<uint32_t> specialization;
 };
 
 // One resource bound to one binding of a dispatch: exactly one of the three is set.

@@ -247,7 +247,7 @@ UnstructuredRenderer::TraversalBuffers UnstructuredRenderer::importTraversalBuff
 
 graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
                                                       graph::ResourceHandle interval, TraversalBuffers& traversal,
-                                                      size_t first, size_t last) const {
+                                                      size_t first, size_t last) {
     for (size_t i = first; i < last; ++i) {
         const uint32_t b = order_[i];
         const volume::PixelRect rect = volume::projectedBoxRect(frame_.camera, width_, height_, bricked_.bricks[b].box);
@@ -285,7 +285,7 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
 }
 
 graph::ResourceHandle UnstructuredRenderer::addVolume(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
-                                                      TraversalBuffers& traversal, size_t first, size_t last) const {
+                                                      TraversalBuffers& traversal, size_t first, size_t last) {
     const uint32_t surfaceLayers = surfaceLayerCount();
     if (surfaceLayers == 0)
         return addBricks(graph, accumulation, volume::addClearRayInterval(graph, width_, height_), traversal, first, last);

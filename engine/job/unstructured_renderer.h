@@ -75,14 +75,15 @@ private:
     };
     // Both imported into `graph`, cleared when `clear` (a frame's first batch).
     TraversalBuffers importTraversalBuffers(graph::FrameGraph& graph, bool clear) const;
-    // Adds the layers of bricks order_[first, last) to the graph, each ray limited to `interval`.
+    // Adds the layers of bricks order_[first, last) to the graph, each ray limited to `interval`
+    // (building the traversal variants they need).
     graph::ResourceHandle addBricks(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
                                     graph::ResourceHandle interval, TraversalBuffers& traversal, size_t first,
-                                    size_t last) const;
+                                    size_t last);
     // Bricks order_[first, last) with the surfaces between them in visibility order (all the
     // bricks in one batch where there are surfaces).
     graph::ResourceHandle addVolume(graph::FrameGraph& graph, graph::ResourceHandle accumulation,
-                                    TraversalBuffers& traversal, size_t first, size_t last) const;
+                                    TraversalBuffers& traversal, size_t first, size_t last);
     // How many surface layers a frame peels: one suffices where every surface is opaque.
     uint32_t surfaceLayerCount() const;
     // Renders order_ in batches, `show` (when set) after each; fills image at the output size.

@@ -83,6 +83,7 @@ VolumeFrameResources::VolumeFrameResources(gpu::Context& context)
     : context_(context), frame_(context, sizeof(MarchFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT) {}
 
 void VolumeFrameResources::update(const MarchFrame& frame, const std::vector<glm::vec4>& table) {
+    hostFrame_ = frame;
     frame_.upload(&frame, sizeof(frame));
     const VkDeviceSize bytes = table.size() * sizeof(glm::vec4);
     if (table_.size() != bytes) table_ = gpu::Buffer(context_, bytes);

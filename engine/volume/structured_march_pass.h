@@ -38,11 +38,14 @@ class VolumeFrameResources {
 public:
     explicit VolumeFrameResources(gpu::Context& context);
     void update(const MarchFrame& frame, const std::vector<glm::vec4>& table);
+    // The frame as last updated: passes built per compositing mode or boundary style read them here.
+    const MarchFrame& frame() const { return hostFrame_; }
     const gpu::Buffer& frameBuffer() const { return frame_; }
     const gpu::Buffer& tableBuffer() const { return table_; }
 
 private:
     gpu::Context& context_;
+    MarchFrame hostFrame_{};
     gpu::Buffer frame_;
     gpu::Buffer table_;
 };

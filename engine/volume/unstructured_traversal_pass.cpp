@@ -122,17 +122,25 @@ VkDeviceSize UnstructuredVolume::residentBytes() const {
     return total;
 }
 
-UnstructuredPipelines::UnstructuredPipelines(gpu::Context& context)
-    : traverse_(context, {"unstructured_traverse.comp",
+const gpu::ComputePipeline& UnstructuredPipelines::traverse(const TraversalVariant& variant) {
+    std::unique_ptr<gpu::ComputePipeline>& pipeline = traverse_[variant];
+    if (!pipeline)
+        pipeline = std::make_unique<gpu::ComputePipeline>(
+            context_, gpu::ComputePipelineDesc{
+                          "unstructured_traverse.comp",
                           {gpu::BindingType::StorageBuffer, gpu::BindingType::UniformTexelBuffer,
                            gpu::BindingType::UniformTexelBuffer, gpu::BindingType::UniformTexelBuffer,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
-                          sizeof(TraversalPush), true}) {}
+                          sizeof(TraversalPush),
+                          true,
+                          {uint32_t(variant.sampling), uint32_t(variant.compositing), uint32_t(variant.boundary)}});
+    return *pipeline;
+}
 
-TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPipelines& pipelines,
+TraversalImages addUnstructuredTraversal(FrameGraph& graph, UnstructuredPipelines& pipelines,
                                          const VolumeFrameResources& frame, const UnstructuredVolume& volume,
                                          uint32_t brick, ResourceHandle entryFace, ResourceHandle entryDepth,
                                          ResourceHandle accumulation, ResourceHandle rayInterval,
@@ -152,6 +160,10 @@ TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPi
     TraversalPush push{volume.params(brick), glm::uvec4(check.slot, 0u, layout.recordsPerSlot, budget),
                        glm::uvec4(layout.listWord, layout.listCapacity, layout.stateWord, 0u)};
     push.brick.pixel_rect = glm::ivec4(rect.x0, rect.y0, rect.x1, rect.y1);
+    const MarchFrame& marchFrame = frame.frame();
+    const gpu::ComputePipeline& pipeline =
+        pipelines.traverse({SamplingMode(push.brick.mode_counts.x), MarchMode(marchFrame.mode_table_size.x),
+                            BoundaryStyle(uint32_t(marchFrame.boundary.w))});
     for (uint32_t dispatch = 0; dispatch < resume.dispatches; ++dispatch) {
         push.slotDispatch.y = dispatch;
         // The arguments the previous dispatch counted its waiting rays into.
@@ -169,7 +181,7 @@ TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPi
                 out.failures = b.modify(out.failures);
                 out.resume = b.modify(out.resume);
             },
-            [&pipelines, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth,
+            [traverse = &pipeline, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth,
              rayInterval, failures = out.failures, waiting = out.resume, push, rect, dispatch,
              argsOffset](PassContext& ctx) {
                 gpu::BoundResource resources[] = {frame.frameBuffer(),    volume.words(brick), volume.vertices(brick),
@@ -177,10 +189,10 @@ TraversalImages addUnstructuredTraversal(FrameGraph& graph, const UnstructuredPi
                                                   ctx.image(entryDepth),  ctx.image(acc),      ctx.image(exit),
                                                   ctx.image(rayInterval), ctx.buffer(failures), ctx.buffer(waiting)};
                 if (dispatch == 0)
-                    pipelines.traverse().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
+                    traverse->dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
                                                   gpu::groupCount(rect.height(), 8));
                 else
-                    pipelines.traverse().dispatchIndirect(ctx.commandBuffer(), resources, &push, ctx.buffer(waiting),
+                    traverse->dispatchIndirect(ctx.commandBuffer(), resources, &push, ctx.buffer(waiting),
                                                           argsOffset);
             });
     }

@@ -16,7 +16,10 @@
 // dispatches.growWhereRaysWaited(resumeBuffer.records(), ...), the same frame again.
 #pragma once
 
+#include <compare>
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <vector>
 
 #include "gpu/compute_pipeline.h"
@@ -81,13 +84,24 @@ private:
     std::vector<DeviceBrick> bricks_;
 };
 
+// What the traversal shader is specialised to (its specialization constants): the brick's
+// sampling mode, the frame's compositing mode and boundary style.
+struct TraversalVariant {
+    SamplingMode sampling = SamplingMode::Linear;
+    MarchMode compositing = MarchMode::EmissionAbsorption;
+    BoundaryStyle boundary = BoundaryStyle::None;
+    auto operator<=>(const TraversalVariant&) const = default;
+};
+
+// The traversal pipelines, one per variant, each built the first time a brick needs it.
 class UnstructuredPipelines {
 public:
-    explicit UnstructuredPipelines(gpu::Context& context);
-    const gpu::ComputePipeline& traverse() const { return traverse_; }
+    explicit UnstructuredPipelines(gpu::Context& context) : context_(context) {}
+    const gpu::ComputePipeline& traverse(const TraversalVariant& variant);
 
 private:
-    gpu::ComputePipeline traverse_;
+    gpu::Context& context_;
+    std::map<TraversalVariant, std::unique_ptr<gpu::ComputePipeline>> traverse_;
 };
 
 struct TraversalImages {
@@ -112,8 +126,9 @@ struct TraversalCheckSlot {
 // the pixels of `rect` only (the brick's projectedBoxRect, the one its ray setup used; pixels
 // outside it keep their accumulation and have no exit depth). exit_depth may hold
 // isTraversalFailure markers: addTraversalCheck counts them within the same rectangle; the
-// first failed ray of the slot writes its TraversalFailure there (traversal_failure.h).
-TraversalImages addUnstructuredTraversal(graph::FrameGraph& graph, const UnstructuredPipelines& pipelines,
+// first failed ray of the slot writes its TraversalFailure there (traversal_failure.h). The
+// pipeline is the variant of the brick's sampling and the frame's compositing and boundary.
+TraversalImages addUnstructuredTraversal(graph::FrameGraph& graph, UnstructuredPipelines& pipelines,
                                          const VolumeFrameResources& frame, const UnstructuredVolume& volume,
                                          uint32_t brick, graph::ResourceHandle entryFace,
                                          graph::ResourceHandle entryDepth, graph::ResourceHandle accumulation,

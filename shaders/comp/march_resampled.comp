@@ -172,7 +172,7 @@ void main() {
     const float tExit = exitFound ? tExitShell : tb1;
 
     const vec4 accumulation = imageLoad(accumulation_image, texel);
-    const bool mip = frame.mode_table_size.x == MARCH_MODE_MAXIMUM_INTENSITY;
+    const bool mip = COMPOSITING_MODE == MARCH_MODE_MAXIMUM_INTENSITY;
     const float termination = frame.background_and_termination.w;
     vec3 color = accumulation.rgb;
     float transmittance = 1.0 - accumulation.a;

@@ -121,7 +121,7 @@ void main() {
     const float s_min = frame.window_and_step.x, inverse_width = frame.window_and_step.y;
     const float exponent = frame.window_and_step.z, step = frame.window_and_step.w;
     const float termination = frame.background_and_termination.w;
-    const bool mip = frame.mode_table_size.x == MARCH_MODE_MAXIMUM_INTENSITY;
+    const bool mip = COMPOSITING_MODE == MARCH_MODE_MAXIMUM_INTENSITY;
 
     float transmittance = 1.0 - accumulation.a;
     if (!mip && transmittance < termination) return;

@@ -36,6 +36,16 @@
 // carries on the rays the one before it left waiting; rays the last one leaves waiting are
 // seen by the host in the records, which renders the frame again with more dispatches.
 
+// Settled when the pipeline is built (UnstructuredPipelines::traverse, TraversalVariant): the
+// brick's sampling mode (SAMPLING_*), the frame's compositing mode and boundary style. llvmpipe
+// executes both sides of a branch on a runtime value under a lane mask; with these constant
+// the mean-value, boundary and maximum-intensity code is gone from the modes that skip it.
+layout(constant_id = 0) const uint samplingMode = 1u;
+layout(constant_id = 1) const uint compositingMode = 0u;
+layout(constant_id = 2) const uint boundaryStyle = 0u;
+#define COMPOSITING_MODE compositingMode
+#define BOUNDARY_STYLE boundaryStyle
+
 #define MARCH_FRAME_BINDING 0
 #define MARCH_FRAME_IN_STORAGE_BUFFER
 #define TRANSFER_TABLE_BINDING 4
@@ -63,7 +73,7 @@ layout(std430, set = 0, binding = 11) buffer TraversalResume { uint resume[]; };
 layout(std430, set = 0, binding = 12) readonly buffer UnstructuredBrickParams {
     vec4 box_min;      // xyz: brick box; w: adaptive threshold
     vec4 box_max;      // xyz: brick box; w: relative t tolerance
-    uvec4 mode_counts; // sampling mode, pointCount, step limit, face limit
+    uvec4 mode_counts; // sampling mode (read as samplingMode), pointCount, step limit, face limit
     ivec4 pixel_rect;  // the pixels dispatched: x0, y0, x1, y1 inclusive
     uvec4 slot_dispatch; // x: the traversal-check slot of this brick and layer, y: dispatch (0 the
                          // first), z: records per slot, w: loop runs per ray (0: no budget)
@@ -273,7 +283,7 @@ bool compositeSegment(inout vec3 color, inout float transmittance, inout float l
     const float n = min(max(1.0, ceil(len / step)), MAX_SUB_STEPS);
     const float h = len / n;
     const float exponent = h * inverseUnitDistance;
-    const bool mip = frame.mode_table_size.x == MARCH_MODE_MAXIMUM_INTENSITY;
+    const bool mip = COMPOSITING_MODE == MARCH_MODE_MAXIMUM_INTENSITY;
     float j = 0.0;
     for (; j < n; j += 1.0) {
         const float t = a + (j + 0.5) * h;
@@ -376,14 +386,14 @@ void main() {
     if (tEntry >= tb1) return;
 
     const vec4 accumulation = imageLoad(accumulation_image, texel);
-    const bool mip = frame.mode_table_size.x == MARCH_MODE_MAXIMUM_INTENSITY;
+    const bool mip = COMPOSITING_MODE == MARCH_MODE_MAXIMUM_INTENSITY;
     vec3 color = accumulation.rgb;
     float transmittance = 1.0 - accumulation.a;
     float largest = accumulation.r;
     bool sampled = false;
     if (!mip && transmittance < frame.background_and_termination.w) return;
 
-    const uint mode = brick.mode_counts.x;
+    const uint mode = samplingMode;
     const float inverseUnitDistance = frame.window_and_step.z / frame.window_and_step.w;
     const float diagonal = length(brick.box_max.xyz - brick.box_min.xyz);
     const ShearedRay sheared = shearRay(ray.origin, ray.direction);

@@ -32,11 +32,22 @@ MARCH_FRAME_BLOCK MarchFrame {
     vec4 boundary;                    // boundary colour b_c, boundary style
 } frame;
 
+// The compositing mode (MARCH_MODE_*) and the boundary style (BOUNDARY_* of optical_model.glsl)
+// as the passes test them: the frame's values, or specialization constants where the
+// including shader defines COMPOSITING_MODE and BOUNDARY_STYLE first (branches on a runtime
+// value cost both sides on CPU drivers).
+#ifndef COMPOSITING_MODE
+#define COMPOSITING_MODE frame.mode_table_size.x
+#endif
+#ifndef BOUNDARY_STYLE
+#define BOUNDARY_STYLE uint(frame.boundary.w)
+#endif
+
 // Output colour over the background from an accumulation pixel (see
 // engine/volume/reference_marcher.h, finishPixel).
 vec4 finishPixel(vec4 accumulation) {
     const vec3 background = frame.background_and_termination.xyz;
-    if (frame.mode_table_size.x != MARCH_MODE_MAXIMUM_INTENSITY)
+    if (COMPOSITING_MODE != MARCH_MODE_MAXIMUM_INTENSITY)
         return vec4(accumulation.rgb + (1.0 - accumulation.a) * background, accumulation.a);
     if (accumulation.a == 0.0) return vec4(background, 0.0);
     const vec4 c = lookupTransferTable(accumulation.r, frame.mode_table_size.y);

@@ -17,19 +17,19 @@ float tent01(float x) { return max(0.0, 1.0 - abs(2.0 * x - 1.0)); }
 // Colour (rgb) and opacity per unit distance (a) of a volume sample (eq. 2.14-2.17).
 vec4 classifySample(float windowed, float doi) {
     const vec4 c = lookupTransferTable(windowed, frame.mode_table_size.y);
-    const float lambda = frame.mode_table_size.x == MARCH_MODE_ISO_SURFACE ? doi * tent01(windowed) : doi;
+    const float lambda = COMPOSITING_MODE == MARCH_MODE_ISO_SURFACE ? doi * tent01(windowed) : doi;
     const vec3 color = lambda * c.rgb + (1.0 - lambda) * vec3(frame.optics.y);
     return vec4(color, lambda * frame.optics.x * c.a);
 }
 
 bool drawsBoundary() {
-    return uint(frame.boundary.w) != BOUNDARY_NONE && frame.mode_table_size.x != MARCH_MODE_MAXIMUM_INTENSITY;
+    return BOUNDARY_STYLE != BOUNDARY_NONE && COMPOSITING_MODE != MARCH_MODE_MAXIMUM_INTENSITY;
 }
 
 // Colour and opacity of a boundary sample where the ray enters (frontFace) or leaves the mesh.
 vec4 boundarySample(vec3 normal, vec3 direction, bool frontFace) {
     if (!drawsBoundary()) return vec4(0.0);
-    const uint style = uint(frame.boundary.w);
+    const uint style = BOUNDARY_STYLE;
     const float lengths = length(normal) * length(direction);
     const float c = lengths > 0.0 ? min(abs(dot(normal, direction)) / lengths, 1.0) : 0.0;
     const vec3 color = frame.boundary.rgb;
