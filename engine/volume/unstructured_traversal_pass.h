@@ -61,6 +61,8 @@ public:
     void update(const std::vector<BrickValues>& brickValues, const std::vector<UnstructuredSampling>& sampling);
 
     const UnstructuredBrickParams& params(uint32_t brick) const { return bricks_[brick].params; }
+    // Whether the brick has faces of more than four vertices (centroid fans).
+    bool hasFanFaces(uint32_t brick) const { return bricks_[brick].fanFaces; }
     // The traversal reads words, vertices and values through texel buffers, the ray setup
     // the same words and vertices as storage buffers.
     const gpu::TexelBuffer& words(uint32_t brick) const { return bricks_[brick].words; }
@@ -75,6 +77,7 @@ private:
     struct DeviceBrick {
         UnstructuredBrickParams params{};
         uint32_t cellCount = 0, pointCount = 0, boundaryFaceCount = 0, maxFaceTriangles = 0;
+        bool fanFaces = false;
         gpu::TexelBuffer words, vertices;
         gpu::Buffer boundaryFaces;
         gpu::TexelBuffer values;
@@ -85,11 +88,12 @@ private:
 };
 
 // What the traversal shader is specialised to (its specialization constants): the brick's
-// sampling mode, the frame's compositing mode and boundary style.
+// sampling mode and whether it has fan faces, the frame's compositing mode and boundary style.
 struct TraversalVariant {
     SamplingMode sampling = SamplingMode::Linear;
     MarchMode compositing = MarchMode::EmissionAbsorption;
     BoundaryStyle boundary = BoundaryStyle::None;
+    bool fans = true;
     auto operator<=>(const TraversalVariant&) const = default;
 };
 

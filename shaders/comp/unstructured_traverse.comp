@@ -37,14 +37,17 @@
 // seen by the host in the records, which renders the frame again with more dispatches.
 
 // Settled when the pipeline is built (UnstructuredPipelines::traverse, TraversalVariant): the
-// brick's sampling mode (SAMPLING_*), the frame's compositing mode and boundary style. llvmpipe
-// executes both sides of a branch on a runtime value under a lane mask; with these constant
-// the mean-value, boundary and maximum-intensity code is gone from the modes that skip it.
+// brick's sampling mode (SAMPLING_*), the frame's compositing mode and boundary style, and
+// whether the brick has fan faces. llvmpipe executes both sides of a branch on a runtime value
+// under a lane mask; with these constant the mean-value, boundary, maximum-intensity and fan
+// code is gone where it is not needed.
 layout(constant_id = 0) const uint samplingMode = 1u;
 layout(constant_id = 1) const uint compositingMode = 0u;
 layout(constant_id = 2) const uint boundaryStyle = 0u;
+layout(constant_id = 3) const bool brickHasFans = true;
 #define COMPOSITING_MODE compositingMode
 #define BOUNDARY_STYLE boundaryStyle
+#define TSFSL_HAS_FANS brickHasFans
 
 #define MARCH_FRAME_BINDING 0
 #define MARCH_FRAME_IN_STORAGE_BUFFER
@@ -201,7 +204,7 @@ bool intersectBox(Ray ray, out float t_enter, out float t_exit) {
 vec2 storedValue(uint i) { return texelFetch(valueTexels, int(i)).xy; }
 
 vec2 vertexValue(uint address, uint header, uint v) {
-    if (v < brick.mode_counts.y) return storedValue(v);
+    if (!brickHasFans || v < brick.mode_counts.y) return storedValue(v);
     const uint ring = tsfslSize(header) - TSFSL_FAN_EXTRA_WORDS;
     vec2 sum = vec2(0.0);
     uint i = 0u;
@@ -229,11 +232,12 @@ vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
         const uint header = TSFSL_WORD(face.address);
         const float orientation = face.cellInFront ? 1.0 : -1.0;
         const uint triangles = faceTriangleCount(header);
-        const vec2 centroidValue = triangles > 2u ? vertexValue(face.address, header, brick.mode_counts.y) : vec2(0.0);
+        const bool fan = brickHasFans && triangles > 2u;
+        const vec2 centroidValue = fan ? vertexValue(face.address, header, brick.mode_counts.y) : vec2(0.0);
         uint i = 0u;
         for (; i < triangles; ++i) {
             const uvec3 tri = faceTriangle(face.address, header, i);
-            const vec2 f0 = triangles > 2u ? centroidValue : storedValue(tri.x);
+            const vec2 f0 = fan ? centroidValue : storedValue(tri.x);
             addMeanValueTriangle(sums, x, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z), f0,
                                  storedValue(tri.y), storedValue(tri.z), orientation, vertexEpsilon);
         }
@@ -442,7 +446,7 @@ void main() {
         do {
             const uint header = TSFSL_WORD(face.address);
             const uint size = tsfslSize(header);
-            const bool fan = size > TSFSL_MAX_PLAIN_VERTICES;
+            const bool fan = brickHasFans && size > TSFSL_MAX_PLAIN_VERTICES;
             const uint triangles = fan ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
             const uint data = face.address + 1u;
             const uint faceWord = face.address | (face.cellInFront ? TSFSL_FLAG_BIT : 0u);

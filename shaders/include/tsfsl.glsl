@@ -13,6 +13,12 @@
 #define TSFSL_VERTEX(v) vec3(vertices[3u * (v)], vertices[3u * (v) + 1u], vertices[3u * (v) + 2u])
 #endif
 
+// Whether the array may hold fans (faces of more than TSFSL_MAX_PLAIN_VERTICES vertices): a
+// shader that knows a brick has none defines it false (a specialization constant) first.
+#ifndef TSFSL_HAS_FANS
+#define TSFSL_HAS_FANS true
+#endif
+
 const uint TSFSL_LINK_MASK = 0x00FFFFFFu;
 const uint TSFSL_NO_LINK = 0x00FFFFFFu;
 const uint TSFSL_FLAG_BIT = 0x40000000u;
@@ -45,7 +51,7 @@ FaceRef nextFace(FaceRef face, uint header, inout uint cellIndex) {
 // 1 for a triangle, 2 for a quad, ring n for a fan.
 uint faceTriangleCount(uint header) {
     const uint size = tsfslSize(header);
-    return size > TSFSL_MAX_PLAIN_VERTICES ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
+    return TSFSL_HAS_FANS && size > TSFSL_MAX_PLAIN_VERTICES ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
 }
 
 // Triangle i in the stored orientation: (v0, v1, v2), (v0, v2, v3) for quads,
@@ -53,7 +59,7 @@ uint faceTriangleCount(uint header) {
 uvec3 faceTriangle(uint address, uint header, uint i) {
     const uint size = tsfslSize(header);
     const uint data = address + 1u;
-    if (size <= TSFSL_MAX_PLAIN_VERTICES) return uvec3(TSFSL_WORD(data), TSFSL_WORD(data + i + 1u), TSFSL_WORD(data + i + 2u));
+    if (!TSFSL_HAS_FANS || size <= TSFSL_MAX_PLAIN_VERTICES) return uvec3(TSFSL_WORD(data), TSFSL_WORD(data + i + 1u), TSFSL_WORD(data + i + 2u));
     const uint ring = size - TSFSL_FAN_EXTRA_WORDS;
     const uint next = i + 1u == ring ? 0u : i + 1u;
     return uvec3(TSFSL_WORD(data), TSFSL_WORD(data + 2u + i), TSFSL_WORD(data + 2u + next));
