@@ -107,7 +107,7 @@ void SplatRenderer::renderReference(io::RgbaImage& image, unsigned) const {
 }
 
 MemoryReport SplatRenderer::memory() const {
-    return {0, splats_.residentBytes() + frameResources_.tableBuffer().size(), {}};
+    return {0, splats_.residentBytes() + frameResources_.table().buffer().size(), {}};
 }
 
 }  // namespace facetray::job

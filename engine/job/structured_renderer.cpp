@@ -71,7 +71,7 @@ void StructuredRenderer::renderReference(io::RgbaImage& image, unsigned threads)
 }
 
 MemoryReport StructuredRenderer::memory() const {
-    return {0, volume_.residentBytes() + frameResources_.tableBuffer().size(), {0, uint32_t(volume_.bricks().size()), 0}};
+    return {0, volume_.residentBytes() + frameResources_.table().buffer().size(), {0, uint32_t(volume_.bricks().size()), 0}};
 }
 
 }  // namespace facetray::job

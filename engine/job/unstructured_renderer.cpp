@@ -427,7 +427,7 @@ void UnstructuredRenderer::renderReference(io::RgbaImage& image, unsigned thread
 
 MemoryReport UnstructuredRenderer::memory() const {
     return {bricks_.budgetBytes(),
-            bricks_.peakBytes() + deviceSurfaces_.residentBytes() + frameResources_.tableBuffer().size(),
+            bricks_.peakBytes() + deviceSurfaces_.residentBytes() + frameResources_.table().buffer().size(),
             bricks_.counts()};
 }
 

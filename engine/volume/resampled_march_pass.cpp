@@ -21,7 +21,7 @@ VkDeviceSize ShellBuffers::bytes() const {
 ResampledMarchPipeline::ResampledMarchPipeline(gpu::Context& context)
     : march_(context, {"march_resampled.comp",
                        {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
-                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
+                        gpu::BindingType::UniformTexelBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
@@ -56,7 +56,7 @@ ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelin
         [&pipeline, &frame, &shell, &voxels, &occupancy, entry, exit, rayInterval, acc = out.accumulation,
          next = out.nextStart, push, rect](PassContext& ctx) {
             gpu::BoundResource resources[] = {frame.frameBuffer(),         voxels,
-                                              frame.tableBuffer(),         shell.words,
+                                              frame.table(),         shell.words,
                                               shell.vertices,              ctx.image(entry.entryFace),
                                               ctx.image(entry.entryDepth), ctx.image(exit.entryFace),
                                               ctx.image(exit.entryDepth),  ctx.image(acc),

@@ -24,12 +24,14 @@ struct ClassifyParams {
 
 SplatPipelines::SplatPipelines(gpu::Context& context)
     : classify_(context, {"splat_classify.comp",
-                          {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
-                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
+                          {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
+                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
+                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
                           sizeof(ClassifyParams)}),
       blend_(context, {"splat_blend.comp",
-                       {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
-                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
+                       {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
+                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
+                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageImage},
                        sizeof(glm::uvec4)}) {}
 
@@ -65,7 +67,7 @@ ResourceHandle addSplatOverview(FrameGraph& graph, const SplatPipelines& pipelin
         "splat_classify", [&](PassBuilder& b) { colors = b.write(colors); },
         [&pipelines, &frame, &splats, style](PassContext& ctx) {
             const ClassifyParams params{{splats.splatCount(), 0u, 0u, 0u}, glm::vec4(style.contextColor, style.contextOpacity)};
-            gpu::BoundResource resources[] = {frame.frameBuffer(), frame.tableBuffer(), splats.screen(),
+            gpu::BoundResource resources[] = {frame.frameBuffer(), frame.table(), splats.screen(),
                                               splats.cell(),       splats.values(),     splats.colors()};
             pipelines.classify().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(splats.splatCount(), 64), 1);
         });
@@ -80,7 +82,7 @@ ResourceHandle addSplatOverview(FrameGraph& graph, const SplatPipelines& pipelin
             },
             [&pipelines, &frame, &splats, accumulation, width, height, chunk](PassContext& ctx) {
                 const glm::uvec4 params(splats.tilesX(), chunk * kLoopIterationBudget, kLoopIterationBudget, 0u);
-                gpu::BoundResource resources[] = {frame.frameBuffer(), frame.tableBuffer(), splats.screen(),
+                gpu::BoundResource resources[] = {frame.frameBuffer(), frame.table(), splats.screen(),
                                                   splats.colors(),     splats.tileStart(),  splats.tileSplats(),
                                                   ctx.image(accumulation)};
                 pipelines.blend().dispatch(ctx.commandBuffer(), resources, &params, gpu::groupCount(width, 16),

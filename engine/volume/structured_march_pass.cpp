@@ -86,8 +86,8 @@ void VolumeFrameResources::update(const MarchFrame& frame, const std::vector<glm
     hostFrame_ = frame;
     frame_.upload(&frame, sizeof(frame));
     const VkDeviceSize bytes = table.size() * sizeof(glm::vec4);
-    if (table_.size() != bytes) table_ = gpu::Buffer(context_, bytes);
-    table_.upload(table.data(), bytes);
+    if (table_.buffer().size() != bytes) table_ = gpu::TexelBuffer(context_, VK_FORMAT_R32G32B32A32_SFLOAT, table.size());
+    table_.buffer().upload(table.data(), bytes);
 }
 
 StructuredVolume::StructuredVolume(gpu::Context& context, const ScalarGrid& grid, size_t maxBrickVoxels)
@@ -119,11 +119,11 @@ VkDeviceSize StructuredVolume::residentBytes() const {
 VolumePipelines::VolumePipelines(gpu::Context& context)
     : march_(context, {"march_structured.comp",
                        {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer,
-                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
+                        gpu::BindingType::UniformTexelBuffer, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageBuffer},
                        sizeof(MarchBrick)}),
       finish_(context, {"finish_composite.comp",
-                        {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer,
+                        {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
                          gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
                         sizeof(MarchBrick)}) {}
 
@@ -144,7 +144,7 @@ ResourceHandle addStructuredMarch(FrameGraph& graph, const VolumePipelines& pipe
         graph.addPass(
             "march_structured", [&](PassBuilder& builder) { accumulation = builder.modify(accumulation); },
             [&pipelines, &frame, &volume, b, accumulation, width, height](PassContext& ctx) {
-                gpu::BoundResource resources[] = {frame.frameBuffer(), volume.voxels(b), frame.tableBuffer(),
+                gpu::BoundResource resources[] = {frame.frameBuffer(), volume.voxels(b), frame.table(),
                                                   ctx.image(accumulation), volume.occupancy(b)};
                 pipelines.march().dispatch(ctx.commandBuffer(), resources, &volume.bricks()[b].params,
                                            gpu::groupCount(width, 8), gpu::groupCount(height, 8));
@@ -162,7 +162,7 @@ ResourceHandle addFinishComposite(FrameGraph& graph, const VolumePipelines& pipe
             color = b.write(color);
         },
         [&pipelines, &frame, accumulation, color, width, height](PassContext& ctx) {
-            gpu::BoundResource resources[] = {frame.frameBuffer(), frame.tableBuffer(), ctx.image(accumulation),
+            gpu::BoundResource resources[] = {frame.frameBuffer(), frame.table(), ctx.image(accumulation),
                                               ctx.image(color)};
             const MarchBrick unused{};
             pipelines.finish().dispatch(ctx.commandBuffer(), resources, &unused, gpu::groupCount(width, 8),

@@ -9,6 +9,7 @@
 
 #include "gpu/compute_pipeline.h"
 #include "gpu/memory.h"
+#include "gpu/texel_buffer.h"
 #include "graph/frame_graph.h"
 #include "volume/empty_space.h"
 #include "volume/march_params.h"
@@ -41,13 +42,14 @@ public:
     // The frame as last updated: passes built per compositing mode or boundary style read them here.
     const MarchFrame& frame() const { return hostFrame_; }
     const gpu::Buffer& frameBuffer() const { return frame_; }
-    const gpu::Buffer& tableBuffer() const { return table_; }
+    // The transfer table, rgba32f texels (transfer_function.glsl).
+    const gpu::TexelBuffer& table() const { return table_; }
 
 private:
     gpu::Context& context_;
     MarchFrame hostFrame_{};
     gpu::Buffer frame_;
-    gpu::Buffer table_;
+    gpu::TexelBuffer table_;
 };
 
 class StructuredVolume {

@@ -61,9 +61,9 @@ SurfacePipelines::SurfacePipelines(gpu::Context& context)
                          gpu::BindingType::StorageImage},
                         sizeof(RasterParams)}),
       shade_(context, {"surface_shade.comp",
-                       {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
-                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
-                        gpu::BindingType::StorageImage},
+                       {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
+                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
+                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
                        0}),
       composite_(context, {"surface_composite.comp", {gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
                            sizeof(glm::uvec4)}),
@@ -114,7 +114,7 @@ SurfaceLayerImages addSurfaceLayer(FrameGraph& graph, const SurfacePipelines& pi
             out.color = b.write(out.color);
         },
         [&pipelines, &frame, &surfaces, triangle, color = out.color, width, height](PassContext& ctx) {
-            gpu::BoundResource resources[] = {frame.frameBuffer(),     frame.tableBuffer(),    surfaces.vertices(),
+            gpu::BoundResource resources[] = {frame.frameBuffer(),     frame.table(),    surfaces.vertices(),
                                               surfaces.materialOf(),   surfaces.materials(),   ctx.image(triangle),
                                               ctx.image(color)};
             pipelines.shade().dispatch(ctx.commandBuffer(), resources, nullptr, gpu::groupCount(width, 8),

@@ -131,7 +131,7 @@ const gpu::ComputePipeline& UnstructuredPipelines::traverse(const TraversalVaria
                           "unstructured_traverse.comp",
                           {gpu::BindingType::StorageBuffer, gpu::BindingType::UniformTexelBuffer,
                            gpu::BindingType::UniformTexelBuffer, gpu::BindingType::UniformTexelBuffer,
-                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
+                           gpu::BindingType::UniformTexelBuffer, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
@@ -187,7 +187,7 @@ TraversalImages addUnstructuredTraversal(FrameGraph& graph, UnstructuredPipeline
              rayInterval, failures = out.failures, waiting = out.resume, push, rect, dispatch,
              argsOffset](PassContext& ctx) {
                 gpu::BoundResource resources[] = {frame.frameBuffer(),    volume.words(brick), volume.vertices(brick),
-                                                  volume.values(brick),   frame.tableBuffer(), ctx.image(entryFace),
+                                                  volume.values(brick),   frame.table(), ctx.image(entryFace),
                                                   ctx.image(entryDepth),  ctx.image(acc),      ctx.image(exit),
                                                   ctx.image(rayInterval), ctx.buffer(failures), ctx.buffer(waiting)};
                 if (dispatch == 0)

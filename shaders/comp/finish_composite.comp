@@ -3,7 +3,7 @@
 // The last pass of a volume frame: the accumulation image over the background, as
 // finishPixel in engine/volume/reference_marcher.cpp.
 //   binding 0  uniform buffer  MarchFrame (std140)
-//   binding 1  storage buffer  vec4 transfer_table[] (maximum intensity needs it)
+//   binding 1  uniform texel buffer  rgba32f transfer_table (maximum intensity needs it)
 //   binding 2  storage image   rgba32f accumulation (read)
 //   binding 3  storage image   rgba32f output colour (written)
 #define MARCH_FRAME_BINDING 0

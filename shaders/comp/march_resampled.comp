@@ -16,7 +16,7 @@
 // Descriptor set 0 (mirrored in engine/volume/resampled_march_pass.h):
 //   binding 0   storage buffer  MarchFrame (160 bytes)
 //   binding 1   storage buffer  vec2 voxels[] (scalar, DOI), x fastest (unused for empty bricks)
-//   binding 2   storage buffer  vec4 transfer_table[]
+//   binding 2   uniform texel buffer  rgba32f transfer_table
 //   binding 3   storage buffer  uint words[]      the entry shell (exit faces share its addresses)
 //   binding 4   storage buffer  float vertices[]  the shell's vertices
 //   binding 5   storage image   r32ui entry_face  ray setup on the entry shell

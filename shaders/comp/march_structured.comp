@@ -8,7 +8,7 @@
 // Descriptor set 0 (mirrored in engine/volume/march_params.h):
 //   binding 0  uniform buffer  MarchFrame (std140, 160 bytes)
 //   binding 1  storage buffer  float voxels[], readonly, x fastest, bricks at resolution.w
-//   binding 2  storage buffer  vec4 transfer_table[], readonly
+//   binding 2  uniform texel buffer  rgba32f transfer_table
 //   binding 3  storage image   rgba32f accumulation, read and written
 //   binding 4  storage buffer  uint occupancy[]: macro-cell header and flags (engine/volume/empty_space.h)
 //   push constants             MarchBrick (std430, 64 bytes)

@@ -6,7 +6,7 @@
 // each tile's list, from entry params.tiles.y on, after what the dispatches before it left in
 // the image: the driver cuts longer loops short (engine/volume/splat_overview_pass.h).
 //   binding 0  uniform buffer  MarchFrame (std140): termination, image size
-//   binding 1  storage buffer  vec4 transfer_table[] (not read; march_frame.glsl declares it)
+//   binding 1  uniform texel buffer  rgba32f transfer_table (not read; march_frame.glsl declares it)
 //   binding 2  storage buffer  vec4 screen[]      per sorted splat
 //   binding 3  storage buffer  vec4 colors[]      per sorted splat (splat_classify)
 //   binding 4  storage buffer  uint tile_start[]  per tile, then the total

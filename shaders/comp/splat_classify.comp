@@ -3,7 +3,7 @@
 // The colour and peak opacity of every splat of the overview, a thread per sorted splat, as
 // splatColor in engine/volume/splat_overview.cpp. Only this pass reruns for a new time step.
 //   binding 0  uniform buffer  MarchFrame (std140)
-//   binding 1  storage buffer  vec4 transfer_table[]
+//   binding 1  uniform texel buffer  rgba32f transfer_table
 //   binding 2  storage buffer  vec4 screen[]  (pixel x, y, sigma, world diameter) per sorted splat
 //   binding 3  storage buffer  uint cell[]    per sorted splat
 //   binding 4  storage buffer  vec2 values[]  (scalar, DOI) per cell

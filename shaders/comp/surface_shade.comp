@@ -3,7 +3,7 @@
 // The colour of one peeled surface layer, a thread per pixel: the triangle surface_raster
 // kept, shaded as shadeSurface in engine/volume/surface_layers.cpp (premultiplied).
 //   binding 0  uniform buffer  MarchFrame (std140): camera, window
-//   binding 1  storage buffer  vec4 transfer_table[]
+//   binding 1  uniform texel buffer  rgba32f transfer_table
 //   binding 2  storage buffer  vec4 vertices[] (three per triangle: xyz, value)
 //   binding 3  storage buffer  uint material_of[] (per triangle)
 //   binding 4  storage buffer  SurfaceMaterial materials[] (vec4 colour, uvec4 flags)

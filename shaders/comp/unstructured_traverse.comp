@@ -12,7 +12,7 @@
 //   binding 1  uniform texel buffer  r32ui    the brick's TSFSL array
 //   binding 2  uniform texel buffer  rgb32f   x, y, z per vertex
 //   binding 3  uniform texel buffer  rg32f    (scalar, DOI) per local cell (constant) or point
-//   binding 4  storage buffer  vec4 transfer_table[]
+//   binding 4  uniform texel buffer  rgba32f transfer_table
 //   binding 5  storage image   r32ui entry_face     (readonly)
 //   binding 6  storage image   r32ui entry_depth    (readonly)
 //   binding 7  storage image   rgba32f accumulation (read and written)

@@ -8,10 +8,10 @@
 #error "define TRANSFER_TABLE_BINDING before including transfer_function.glsl"
 #endif
 
-// RGBA entries (colour not premultiplied), entry i at normalised x = i / (entries - 1).
-layout(std430, set = 0, binding = TRANSFER_TABLE_BINDING) readonly buffer TransferTable {
-    vec4 transfer_table[];
-};
+// RGBA entries (colour not premultiplied), entry i at normalised x = i / (entries - 1). A
+// uniform texel buffer (rgba32f), not a storage buffer: every lane looks up its own entry,
+// which llvmpipe fetches with one gather where a storage-buffer load is a loop over the lanes.
+layout(set = 0, binding = TRANSFER_TABLE_BINDING) uniform samplerBuffer transfer_table;
 
 // s_win = clamp01((s - s_min) / (s_max - s_min)), thesis Table 2.2.
 float windowScalar(float s, float s_min, float inverse_window_width) {
@@ -24,7 +24,8 @@ vec4 lookupTransferTable(float x, uint entries) {
     const float lower = min(floor(position), float(entries - 2u));
     const float f = position - lower;
     const uint i = uint(lower);
-    return transfer_table[i] + (transfer_table[i + 1u] - transfer_table[i]) * f;
+    const vec4 below = texelFetch(transfer_table, int(i));
+    return below + (texelFetch(transfer_table, int(i + 1u)) - below) * f;
 }
 
 // 1 - (1 - a)^(step / unit_distance); exponent = step / unit_distance.
