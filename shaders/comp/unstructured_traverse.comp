@@ -312,6 +312,73 @@ bool compositeSegment(inout vec3 color, inout float transmittance, inout float l
     return false;
 }
 
+// What crossCell of the reference finds in one cell: the exit (the nearest hit ahead, else the
+// nearest behind), with findEntry also the entry hit (the farthest hit entering the cell up to
+// tCur), the cell's local index and whether its face cycle closed. findEntry is a constant at
+// each call: llvmpipe runs both sides of a branch under a lane mask, so the cell-to-cell loop
+// compiles without the entering test that only the first cell of a layer needs.
+struct CellCrossing {
+    FaceHit exit;
+    FaceHit entry;
+    uint cell;
+    bool closed;
+};
+
+CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
+    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false);
+    FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
+    FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
+    uint faces = 0u;
+    FaceRef face = cell;
+    do {
+        const uint header = TSFSL_WORD(face.address);
+        const uint size = tsfslSize(header);
+        const bool fan = brickHasFans && size > TSFSL_MAX_PLAIN_VERTICES;
+        const uint triangles = fan ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
+        const uint data = face.address + 1u;
+        const uint faceWord = face.address | (face.cellInFront ? TSFSL_FLAG_BIT : 0u);
+        // Triangle i is (apex, ring[i], ring[i + 1]) (faceTriangle); each vertex is sheared
+        // once per face. A fan's apex is its centroid, the centre of its bounding sphere.
+        const vec3 apexPosition = vertexPosition(TSFSL_WORD(data));
+        if (!fan || raySphereMayHit(ray, apexPosition, uintBitsToFloat(TSFSL_WORD(data + 1u)))) {
+            const uint ring = fan ? data + 2u : data + 1u;
+            const vec3 apex = shearVertex(sheared, apexPosition);
+            vec3 b = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring)));
+            uint i = 0u;
+            for (; i < triangles; ++i) {
+                const uint next = fan && i + 1u == triangles ? 0u : i + 1u;
+                const vec3 c = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring + next)));
+                // (apex, q1, q2) winds with its normal out of the current cell.
+                const vec3 q1 = face.cellInFront ? c : b;
+                const vec3 q2 = face.cellInFront ? b : c;
+                b = c;
+                float t;
+                if (intersectSheared(apex, q1, q2, t)) {
+                    const FaceHit hit = FaceHit(t, faceWord, i);
+                    const bool recentFace = isRecent(face.address);
+                    const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
+                    if (ahead && t < crossing.exit.t) crossing.exit = hit;
+                    if (!ahead && !recentFace && t > behind.t) behind = hit;
+                    if (!ahead && t > behindAny.t) behindAny = hit;
+                } else if (findEntry && intersectSheared(apex, q2, q1, t)) {
+                    if (t <= tCur + tolerance && t > crossing.entry.t) crossing.entry = FaceHit(t, faceWord, i);
+                }
+            }
+            loopCut = loopCut || i < triangles;
+            work += i;
+        }
+        ++work;
+        face = nextFace(face, header, crossing.cell);
+    } while (face.address != cell.address && ++faces < brick.mode_counts.w);
+    crossing.closed = face.address == cell.address;
+    loopCut = loopCut || (!crossing.closed && faces < brick.mode_counts.w);
+    // Fans of non-planar faces can cut through each other or fold over themselves, so a ray
+    // can leave a cell's boundary before it last entered it: then the nearest exit behind it
+    // is the way on, on a face not crossed recently if there is one.
+    if (!hitFound(crossing.exit)) crossing.exit = hitFound(behind) ? behind : behindAny;
+    return crossing;
+}
+
 // The resume buffer (traversal_resume_pass.h): kResumeRecordWords and kResumeStateWords.
 const uint RESUME_RECORD_WORDS = 4u;
 const uint RESUME_STATE_WORDS = 17u;
@@ -424,6 +491,26 @@ void main() {
                                                   resume[state + 16u]));
         first = false;
     }
+    // The first cell of the layer (dispatch 0), before the loop so that the loop compiles
+    // without it: the entry hit, where the first segment starts and its value there, and the
+    // mesh boundary where the ray enters it inside this brick's box (after the checks the
+    // loop's first step makes of the same cell, as the reference orders them).
+    FaceHit entryHit = FaceHit(-FAR_AWAY, 0u, 0u);
+    float firstSegmentStart = tCur;
+    bool entryBoundaryTerminated = false;
+    if (first && (mode != SAMPLING_CONSTANT || boundary)) {
+        const CellCrossing crossing =
+            crossCell(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal), true);
+        entryHit = crossing.entry;
+        if (mode != SAMPLING_CONSTANT && hitFound(entryHit)) {
+            firstSegmentStart = min(entryHit.t, tCur);
+            s0 = hitValue(sheared, entryHit);
+        }
+        entryBoundaryTerminated = boundary && steps < brick.mode_counts.z && crossing.closed &&
+                                  hitFound(crossing.exit) && (entryFace & TSFSL_ON_MESH_BOUNDARY_BIT) != 0u &&
+                                  tEntry >= tb0 && hitFound(entryHit) &&
+                                  compositeBoundary(color, transmittance, sampled, ray, entryHit, true);
+    }
     const uint budget = brick.slot_dispatch.w;
     uint exitDepth = NO_FURTHER_LAYER;
     bool ended = false;      // by one of the breaks below, not by a cut
@@ -435,70 +522,23 @@ void main() {
             ended = true;
             break;
         }
-        // Inner loop: every face of the cell (crossCell in the reference).
-        const float tolerance = brick.box_max.w * (abs(tCur) + diagonal);
-        FaceHit exitHit = FaceHit(FAR_AWAY, 0u, 0u);
-        FaceHit entryHit = FaceHit(-FAR_AWAY, 0u, 0u);
-        FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
-        FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
-        uint cellIndex = 0u, faces = 0u;
-        FaceRef face = cell;
-        do {
-            const uint header = TSFSL_WORD(face.address);
-            const uint size = tsfslSize(header);
-            const bool fan = brickHasFans && size > TSFSL_MAX_PLAIN_VERTICES;
-            const uint triangles = fan ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
-            const uint data = face.address + 1u;
-            const uint faceWord = face.address | (face.cellInFront ? TSFSL_FLAG_BIT : 0u);
-            // Triangle i is (apex, ring[i], ring[i + 1]) (faceTriangle); each vertex is sheared
-            // once per face. A fan's apex is its centroid, the centre of its bounding sphere.
-            const vec3 apexPosition = vertexPosition(TSFSL_WORD(data));
-            if (!fan || raySphereMayHit(ray, apexPosition, uintBitsToFloat(TSFSL_WORD(data + 1u)))) {
-                const uint ring = fan ? data + 2u : data + 1u;
-                const vec3 apex = shearVertex(sheared, apexPosition);
-                vec3 b = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring)));
-                uint i = 0u;
-                for (; i < triangles; ++i) {
-                    const uint next = fan && i + 1u == triangles ? 0u : i + 1u;
-                    const vec3 c = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring + next)));
-                    // (apex, q1, q2) winds with its normal out of the current cell.
-                    const vec3 q1 = face.cellInFront ? c : b;
-                    const vec3 q2 = face.cellInFront ? b : c;
-                    b = c;
-                    float t;
-                    if (intersectSheared(apex, q1, q2, t)) {
-                        const FaceHit hit = FaceHit(t, faceWord, i);
-                        const bool recentFace = isRecent(face.address);
-                        const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
-                        if (ahead && t < exitHit.t) exitHit = hit;
-                        if (!ahead && !recentFace && t > behind.t) behind = hit;
-                        if (!ahead && t > behindAny.t) behindAny = hit;
-                    } else if (first && intersectSheared(apex, q2, q1, t)) {
-                        if (t <= tCur + tolerance && t > entryHit.t) entryHit = FaceHit(t, faceWord, i);
-                    }
-                }
-                loopCut = loopCut || i < triangles;
-                work += i;
-            }
-            ++work;
-            face = nextFace(face, header, cellIndex);
-        } while (face.address != cell.address && ++faces < brick.mode_counts.w);
-        if (face.address != cell.address) {
+        // Inner loop: every face of the cell.
+        const CellCrossing crossing =
+            crossCell(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal), false);
+        const uint cellIndex = crossing.cell;
+        const FaceHit exitHit = crossing.exit;
+        if (!crossing.closed) {
             // Open after the face bound (a corrupt array), or cut before it.
-            loopCut = loopCut || faces < brick.mode_counts.w;
             exitDepth = STEP_LIMIT_EXCEEDED;
             ended = true;
             break;
         }
-        if (!hitFound(exitHit)) exitHit = hitFound(behind) ? behind : behindAny;
         if (!hitFound(exitHit)) {
             exitDepth = EXIT_NOT_FOUND;
             ended = true;
             break;
         }
-        // The mesh boundary where the ray enters it inside this brick's box.
-        if (first && boundary && (entryFace & TSFSL_ON_MESH_BOUNDARY_BIT) != 0u && tEntry >= tb0 && hitFound(entryHit) &&
-            compositeBoundary(color, transmittance, sampled, ray, entryHit, true)) {
+        if (first && entryBoundaryTerminated) {
             ended = true;
             break;
         }
@@ -509,11 +549,8 @@ void main() {
             s.s1 = s.s0;
         } else {
             s.s1 = hitValue(sheared, exitHit);
-            if (first) {
-                s.t0 = hitFound(entryHit) ? min(entryHit.t, tCur) : tCur;
-                s0 = hitFound(entryHit) ? hitValue(sheared, entryHit) : s.s1;
-            }
-            s.s0 = s0;
+            if (first) s.t0 = firstSegmentStart;
+            s.s0 = first && !hitFound(entryHit) ? s.s1 : s0;
             s.meanValue = mode == SAMPLING_MEAN_VALUE || (mode == SAMPLING_ADAPTIVE && s.t1 - s.t0 > brick.box_min.w);
             if (s.meanValue) {
                 const float tMid = 0.5 * (s.t0 + s.t1);
