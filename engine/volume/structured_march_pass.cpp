@@ -91,11 +91,12 @@ void VolumeFrameResources::update(const MarchFrame& frame, const std::vector<glm
 }
 
 StructuredVolume::StructuredVolume(gpu::Context& context, const ScalarGrid& grid, size_t maxBrickVoxels)
-    : context_(context), bricks_(splitGrid(grid, maxBrickVoxels)) {
+    : context_(context),
+      bricks_(splitGrid(grid, std::min<size_t>(maxBrickVoxels, context.properties().limits.maxTexelBufferElements))) {
     for (const GridBrick& brick : bricks_) {
         std::vector<float> values = brickVoxels(grid, brick);
-        voxels_.emplace_back(context, values.size() * sizeof(float));
-        voxels_.back().upload<float>(values);
+        voxels_.emplace_back(context, VK_FORMAT_R32_SFLOAT, values.size());
+        voxels_.back().buffer().upload<float>(values);
         macroCells_.push_back(buildMacroCells(values, brick.dims));
     }
 }
@@ -111,14 +112,14 @@ void StructuredVolume::updateOccupancy(const MarchFrame& frame, std::span<const 
 
 VkDeviceSize StructuredVolume::residentBytes() const {
     VkDeviceSize total = 0;
-    for (const gpu::Buffer& b : voxels_) total += b.size();
+    for (const gpu::TexelBuffer& b : voxels_) total += b.buffer().size();
     for (const gpu::Buffer& b : occupancy_) total += b.size();
     return total;
 }
 
 VolumePipelines::VolumePipelines(gpu::Context& context)
     : march_(context, {"march_structured.comp",
-                       {gpu::BindingType::UniformBuffer, gpu::BindingType::StorageBuffer,
+                       {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
                         gpu::BindingType::UniformTexelBuffer, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageBuffer},
                        sizeof(MarchBrick)}),

@@ -54,10 +54,13 @@ private:
 
 class StructuredVolume {
 public:
+    // Bricks hold at most maxBrickVoxels voxels, and no more than the device reads from one texel buffer.
     StructuredVolume(gpu::Context& context, const ScalarGrid& grid, size_t maxBrickVoxels = size_t(1) << 24);
     const std::vector<GridBrick>& bricks() const { return bricks_; }
     // One buffer per brick: each stays below the device's storage-buffer range.
-    const gpu::Buffer& voxels(uint32_t brick) const { return voxels_[brick]; }
+    // r32f texels: the 8 voxels of a sample differ per lane, which llvmpipe fetches with
+    // gathers where storage-buffer loads are loops over the lanes.
+    const gpu::TexelBuffer& voxels(uint32_t brick) const { return voxels_[brick]; }
     const gpu::Buffer& occupancy(uint32_t brick) const { return occupancy_[brick]; }
     // Marks the macro cells whose samples all have zero opacity under this frame's
     // transfer function and window (empty_space.h).
@@ -67,7 +70,7 @@ public:
 private:
     gpu::Context& context_;
     std::vector<GridBrick> bricks_;
-    std::vector<gpu::Buffer> voxels_;
+    std::vector<gpu::TexelBuffer> voxels_;
     std::vector<MacroCellGrid> macroCells_;
     std::vector<gpu::Buffer> occupancy_;
 };

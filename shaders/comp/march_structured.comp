@@ -7,7 +7,7 @@
 //
 // Descriptor set 0 (mirrored in engine/volume/march_params.h):
 //   binding 0  uniform buffer  MarchFrame (std140, 160 bytes)
-//   binding 1  storage buffer  float voxels[], readonly, x fastest, bricks at resolution.w
+//   binding 1  uniform texel buffer  r32f voxels, x fastest, the brick's from resolution.w
 //   binding 2  uniform texel buffer  rgba32f transfer_table
 //   binding 3  storage image   rgba32f accumulation, read and written
 //   binding 4  storage buffer  uint occupancy[]: macro-cell header and flags (engine/volume/empty_space.h)
@@ -26,9 +26,10 @@
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
-layout(std430, set = 0, binding = VOXEL_BINDING) readonly buffer Voxels {
-    float voxels[];
-};
+// A texel buffer, not a storage buffer: each lane reads its own voxels, which llvmpipe fetches
+// with one gather where a storage-buffer load is a loop over the lanes.
+layout(set = 0, binding = VOXEL_BINDING) uniform samplerBuffer voxelTexels;
+float voxel(uint i) { return texelFetch(voxelTexels, int(i)).r; }
 
 layout(set = 0, binding = ACCUMULATION_BINDING, rgba32f) uniform image2D accumulation_image;
 
@@ -81,10 +82,10 @@ float sampleBrick(vec3 p) {
     const vec3 f = g - cell;
     const uint row = res.x, slice = res.x * res.y;
     const uint base = brick.resolution.w + uint(cell.x) + row * (uint(cell.y) + res.y * uint(cell.z));
-    const float x00 = lerpScalar(voxels[base], voxels[base + 1u], f.x);
-    const float x10 = lerpScalar(voxels[base + row], voxels[base + row + 1u], f.x);
-    const float x01 = lerpScalar(voxels[base + slice], voxels[base + slice + 1u], f.x);
-    const float x11 = lerpScalar(voxels[base + slice + row], voxels[base + slice + row + 1u], f.x);
+    const float x00 = lerpScalar(voxel(base), voxel(base + 1u), f.x);
+    const float x10 = lerpScalar(voxel(base + row), voxel(base + row + 1u), f.x);
+    const float x01 = lerpScalar(voxel(base + slice), voxel(base + slice + 1u), f.x);
+    const float x11 = lerpScalar(voxel(base + slice + row), voxel(base + slice + row + 1u), f.x);
     return lerpScalar(lerpScalar(x00, x10, f.y), lerpScalar(x01, x11, f.y), f.z);
 }
 
