@@ -33,7 +33,8 @@ volume::MarchFrame singleRayFrame(const volume::MarchFrame& frame, const scene::
 
 GpuRayResult gpuTraverseRay(gpu::Context& context, const mesh::bricks::Brick& brick, const volume::BrickValues& values,
                             const volume::UnstructuredSampling& sampling, const FrameSetup& setup, const scene::Ray& ray,
-                            uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation, glm::vec2 interval) {
+                            uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation, glm::vec2 interval,
+                            uint32_t loopRunsPerRay, uint32_t dispatches) {
     mesh::bricks::BrickedMesh one;
     one.bricks.push_back(brick);
     volume::UnstructuredVolume device(context, one, {values}, sampling);
@@ -46,7 +47,8 @@ GpuRayResult gpuTraverseRay(gpu::Context& context, const mesh::bricks::Brick& br
     gpu::Image accumulationImage = pixelImage(context, VK_FORMAT_R32G32B32A32_SFLOAT, accumulation);
     gpu::Image intervalImage = pixelImage(context, VK_FORMAT_R32G32_SFLOAT, interval);
     gpu::Buffer checkBuffer(context, volume::kTraversalCheckWords * sizeof(uint32_t));
-    const volume::TraversalResumeBuffer resume(context, 1, 1, 1, volume::deviceRayBudget(context));
+    const volume::TraversalResumeBuffer resume(context, 1, 1, 1,
+                                               loopRunsPerRay ? loopRunsPerRay : volume::deviceRayBudget(context));
     GpuRayResult result{};
     {
         graph::FrameGraph graph;
@@ -58,7 +60,7 @@ GpuRayResult gpuTraverseRay(gpu::Context& context, const mesh::bricks::Brick& br
         const volume::TraversalImages out = volume::addUnstructuredTraversal(
             graph, pipelines, frame, device, 0, graph.importImage("entry_face", faceImage),
             graph.importImage("entry_depth", depthImage), graph.importImage("accumulation", accumulationImage),
-            graph.importImage("ray_interval", intervalImage), {failures, 0}, {waiting, &resume, 1}, 1, 1, rect);
+            graph.importImage("ray_interval", intervalImage), {failures, 0}, {waiting, &resume, dispatches}, 1, 1, rect);
         graph.markOutput(volume::addTraversalCheck(graph, checkPipeline, out.exitDepth, out.failures, 0, rect));
         graph.markOutput(out.accumulation);
         graph.markOutput(out.exitDepth);

@@ -28,10 +28,12 @@ struct GpuRayResult {
 volume::MarchFrame singleRayFrame(const volume::MarchFrame& frame, const scene::Ray& ray);
 
 // `ray` as traverseRay takes it, traversed by unstructured_traverse.comp (and the traversal
-// check) in the frame singleRayFrame(setup.frame, ray), in one dispatch with the device's loop
-// budget.
+// check) in the frame singleRayFrame(setup.frame, ray): `dispatches` dispatches of the brick
+// (the later ones resume the ray where it waits) with a loop budget of loopRunsPerRay (0: the
+// device's).
 GpuRayResult gpuTraverseRay(gpu::Context& context, const mesh::bricks::Brick& brick, const volume::BrickValues& values,
                             const volume::UnstructuredSampling& sampling, const FrameSetup& setup, const scene::Ray& ray,
-                            uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation, glm::vec2 interval);
+                            uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation, glm::vec2 interval,
+                            uint32_t loopRunsPerRay = 0, uint32_t dispatches = 1);
 
 }  // namespace facetray::unstructured_test

@@ -14,6 +14,7 @@
 #include "graph/frame_graph.h"
 #include "mesh/bricks/bricked_mesh.h"
 #include "mesh/tsfsl/layout.h"
+#include "mesh/tsfsl/traversal.h"
 #include "ray_setup/ray_setup_support.h"
 #include "support/gpu_test.h"
 #include "tsfsl/test_meshes.h"
@@ -187,6 +188,62 @@ TEST_F(TraversalFailureRecord, TheGpuRecordReplaysExactlyOnTheHost) {
     } catch (const volume::TraversalError& e) {
         EXPECT_NE(std::string(e.what()).find(volume::describe(recorded)), std::string::npos) << e.what();
     }
+}
+
+// A ray up a column of 8 hexahedra whose sixth cell has only its bottom face left (the others
+// collapsed to one vertex): the ray finds no exit face there, at step 5. A loop budget of 8 runs
+// suspends it after every cell, so it fails in the sixth dispatch, five resumes on; the record
+// it leaves (steps, cell, recent faces, accumulation) must be the state the reference fails in,
+// bit for bit, as for a ray that never waited.
+TEST_F(TraversalFailureRecord, AFailureAfterResumedDispatchesReplaysExactly) {
+    const mesh::Mesh column = tsfsl_test::hexBlock(1, 1, 8);
+    mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(column, 64);
+    ASSERT_EQ(bricked.bricks.size(), 1u);
+    mesh::bricks::Brick& brick = bricked.bricks[0];
+    const auto local = [&](uint32_t cell) {
+        return uint32_t(std::find(brick.globalCells.begin(), brick.globalCells.end(), cell) - brick.globalCells.begin());
+    };
+    std::vector<uint32_t>& words = brick.tsfsl.words;
+    for (const mesh::tsfsl::FaceRef face : mesh::tsfsl::facesOfCell(words, {brick.tsfsl.cellAddress[local(5)], true})) {
+        const std::optional<mesh::tsfsl::FaceRef> across = mesh::tsfsl::stepAcross(words, face);
+        if (across && mesh::tsfsl::cellIndexOf(words, *across) == local(4)) continue;
+        const uint32_t size = mesh::tsfsl::sizeOf(words[face.address]);
+        ASSERT_EQ(size, 4u);
+        std::fill_n(words.begin() + face.address + 2, 3, words[face.address + 1]);
+    }
+
+    volume::BrickValues values;
+    for (uint32_t v = 0; v < brick.tsfsl.pointCount; ++v) values.push_back(volume::VertexValue(0.1f * float(v % 7), 1.0f));
+    const volume::UnstructuredSampling sampling{SamplingMode::Linear, 0.0f};
+    const FrameSetup setup = makeFrame(scene::Camera{}, rampTransfer(0.1f, 1.0f), 0.25f,
+                                       volume::MarchMode::EmissionAbsorption, 1);
+    const scene::Ray ray{{0.5f, 0.5f, -1.0f}, {0.0f, 0.0f, 1.0f}};
+    const Entry entry = bruteForceEntry(brick, ray);
+    ASSERT_NE(entry.face, volume::kNoFace);
+    const glm::vec4 accumulation(0.0625f, 0.125f, 0.25f, 0.125f);
+    const volume::UnstructuredBrickView view{brick.tsfsl.words, brick.tsfsl.vertices, values,
+                                             volume::makeUnstructuredBrickParams(brick, sampling)};
+    const volume::LayerRayResult reference = volume::traverseRay(singleRayFrame(setup.frame, ray), setup.table, view,
+                                                                 ray, entry.face, entry.depth, accumulation,
+                                                                 volume::kWholeRay);
+    ASSERT_EQ(reference.exitDepth, volume::kExitNotFound);
+    ASSERT_EQ(reference.failure.steps, 5u);
+
+    constexpr uint32_t kLoopRuns = 8;  // fewer than a hexahedron's faces and triangles take
+    // Four dispatches leave the ray waiting in the fifth cell: nothing has failed yet.
+    const GpuRayResult waiting = gpuTraverseRay(context(), brick, values, sampling, setup, ray, entry.face, entry.depth,
+                                                accumulation, volume::kWholeRay, kLoopRuns, 4);
+    EXPECT_EQ(waiting.exitDepth, volume::kNoFurtherLayer);
+    EXPECT_EQ(waiting.check[0], 0u);
+    const GpuRayResult gpu = gpuTraverseRay(context(), brick, values, sampling, setup, ray, entry.face, entry.depth,
+                                            accumulation, volume::kWholeRay, kLoopRuns, 16);
+    EXPECT_EQ(gpu.exitDepth, volume::kExitNotFound);
+    ASSERT_EQ(gpu.check[0], 1u);
+    ASSERT_EQ(gpu.check[3], 1u) << "the failed ray offers its record";
+    const volume::TraversalFailure recorded = volume::traversalFailureFromWords(
+        std::span(gpu.check).subspan(volume::kTraversalRecordWord, volume::kTraversalFailureWords));
+    EXPECT_EQ(volume::toWords(recorded), volume::toWords(reference.failure))
+        << volume::describe(recorded) << "\nreference: " << volume::describe(reference.failure);
 }
 
 // One cell crossed in 100,000 sub-steps: more loop iterations than llvmpipe lets one shader
