@@ -57,8 +57,9 @@ constexpr bool isTraversalFailure(uint32_t exitDepth) {
 struct UnstructuredBrickParams {
     glm::vec4 box_min;  // xyz: the brick box; w: adaptive threshold (segment length)
     glm::vec4 box_max;  // xyz: the brick box; w: t tolerance per unit of |t| + box diagonal
-    // x: SamplingMode, y: pointCount (vertices past it are fan centroids),
-    // z: cells stepped through at most (outer loop), w: faces per cell at most (inner loop)
+    // x: SamplingMode (the shader is built for it: TraversalVariant), y: pointCount (vertices
+    // past it are fan centroids), z: cells stepped through at most (outer loop), w: faces per
+    // cell at most (inner loop)
     glm::uvec4 mode_counts;
     // The pixels dispatched, x0, y0, x1, y1 inclusive: the brick box's screen rectangle, set per
     // dispatch (rays outside it miss the box, so the reference, which traverses every pixel,
