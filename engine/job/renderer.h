@@ -18,6 +18,9 @@
 namespace facetray::gpu {
 class Context;
 }
+namespace facetray::mesh {
+class FieldCatalog;
+}
 
 namespace facetray::job {
 
@@ -81,6 +84,9 @@ public:
     // own. The next frame equals a new renderer's with render.quality = quality; renderers
     // without a cheaper picture render alike at both qualities and ignore it.
     virtual void setQuality(scene::Quality quality) { (void)quality; }
+    // The fields and time steps of the mesh it draws (the viewer offers them), or nullptr
+    // where it keeps no mesh (volumes, tables, the splat overview).
+    virtual const mesh::FieldCatalog* meshFields() const { return nullptr; }
 };
 
 // What Renderer::setOptics takes from a scene: the transfer function and render.mode,

@@ -61,6 +61,7 @@ public:
     // range (the bricks' importance) or a change of whether the boundary is drawn (empty bricks'
     // shells) re-plans the bricks, keeping what stays resident. Cells, values and sampling stay.
     void setOptics(const scene::Scene& scene) override;
+    const mesh::FieldCatalog* meshFields() const override { return &mesh_->fields; }
     // New images at the rendered size and sampling re-chosen for it; bricks and TSFSL stay.
     void setQuality(scene::Quality quality) override;
 

@@ -89,6 +89,12 @@ void ViewLayoutRenderer::setOptics(const scene::Scene& scene) {
     }
 }
 
+const mesh::FieldCatalog* ViewLayoutRenderer::meshFields() const {
+    for (const std::unique_ptr<Renderer>& view : views_)
+        if (const mesh::FieldCatalog* fields = view->meshFields()) return fields;
+    return nullptr;
+}
+
 MemoryReport ViewLayoutRenderer::memory() const {
     MemoryReport total;
     for (const auto& view : views_) {

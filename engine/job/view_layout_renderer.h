@@ -23,6 +23,8 @@ public:
     void setCamera(const scene::Camera& camera) override;
     // Every view takes it.
     void setOptics(const scene::Scene& scene) override;
+    // The volume view's.
+    const mesh::FieldCatalog* meshFields() const override;
 
 private:
     std::vector<std::unique_ptr<scene::Scene>> scenes_;  // one per view; the renderers may keep references

@@ -60,10 +60,7 @@ public:
         glfwSetKeyCallback(window_.handle(),
                            [](GLFWwindow* w, int key, int, int action, int) { self(w).onKey(key, action); });
         glfwSetWindowRefreshCallback(window_.handle(), [](GLFWwindow* w) { self(w).presentDue_ = true; });
-        if (options_.widgets) {
-            ui_ = std::make_unique<UiOverlay>(context_, window_, swapchain_);
-            choices_ = panelChoices(scene_);
-        }
+        if (options_.widgets) ui_ = std::make_unique<UiOverlay>(context_, window_, swapchain_);
     }
 
     uint32_t run() {
@@ -128,7 +125,7 @@ public:
             Swapchain::Overlay overlay;
             if (ui_) {
                 ui_->beginFrame();
-                takeEdit(panel_.draw(scene_, choices_, lastFrame_));
+                takeEdit(panel_.draw(scene_, choices_ ? *choices_ : PanelChoices{}, lastFrame_));
                 overlay = ui_->endFrame();
                 lastOverlay_ = overlay;
             }
@@ -252,6 +249,7 @@ private:
         job::copyOptics(scene_, shownOptics_);
         cameraStale_ = false;
         renderDue_ = true;
+        if (ui_) choices();
         updateTitle();
         if (progressFrames_ > 0)
             std::cout << "built the renderer in " << secondsSince(loadStart_) << " s, " << progressFrames_
@@ -431,22 +429,27 @@ private:
     }
 
     // What a mesh offers to the widgets: its time steps and scalar fields (a volume or a
-    // table has neither).
-    static PanelChoices panelChoices(const scene::Scene& scene) {
+    // table has neither), from the renderer's mesh where it keeps one; the splat overview
+    // keeps none, and its mesh is read again for them.
+    PanelChoices panelChoices() const {
         PanelChoices choices;
-        if (job::isVolumeSource(scene.data.path) || lines::isTableSource(scene.data.path) || scene.lines) return choices;
-        const mesh::Mesh mesh = job::loadMesh(scene.data.path);
-        choices.timeSteps = mesh.fields.timeSteps;
-        for (const mesh::FieldInfo& field : mesh.fields.scalarFields()) choices.fields.push_back(field.name);
+        if (job::isVolumeSource(scene_.data.path) || lines::isTableSource(scene_.data.path) || scene_.lines)
+            return choices;
+        std::optional<mesh::Mesh> read;
+        const mesh::FieldCatalog* fields = renderer_ ? renderer_->meshFields() : nullptr;
+        if (!fields) fields = &read.emplace(job::loadMesh(scene_.data.path)).fields;
+        choices.timeSteps = fields->timeSteps;
+        for (const mesh::FieldInfo& field : fields->scalarFields()) choices.fields.push_back(field.name);
         return choices;
     }
 
-    // Without the widgets the data's time steps are read when first needed (a time step, a
-    // time-series brush), so a scene that is only looked at loads its mesh once.
-    const std::vector<std::string>& dataTimeSteps() {
-        if (choices_.timeSteps.empty()) choices_ = panelChoices(scene_);
-        return choices_.timeSteps;
+    // The data's time steps and fields, found once: with the widgets when the first renderer is
+    // built, otherwise when first needed (a time step, a time-series brush).
+    const PanelChoices& choices() {
+        if (!choices_) choices_ = panelChoices();
+        return *choices_;
     }
+    const std::vector<std::string>& dataTimeSteps() { return choices().timeSteps; }
 
     void stepTime(int direction) {
         if (job::isVolumeSource(scene_.data.path) || scene_.lines) return;  // no time steps
@@ -485,7 +488,7 @@ private:
     job::FrameReport lastFrame_;
     std::unique_ptr<UiOverlay> ui_;  // after the swapchain: gone before it
     ControlPanel panel_;
-    PanelChoices choices_;
+    std::optional<PanelChoices> choices_;
     std::vector<ScriptEvent> script_;
     bool fitRange_;               // the transfer range follows the data (time step, field)
     scene::Scene shownOptics_;    // the optics the renderers draw (copyOptics)
