@@ -119,10 +119,10 @@ VkDeviceSize StructuredVolume::residentBytes() const {
 
 VolumePipelines::VolumePipelines(gpu::Context& context)
     : march_(context, {"march_structured.comp",
-                       {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
+                       {gpu::BindingType::StorageBuffer, gpu::BindingType::UniformTexelBuffer,
                         gpu::BindingType::UniformTexelBuffer, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageBuffer},
-                       sizeof(MarchBrick)}),
+                       sizeof(MarchBrick), true}),
       finish_(context, {"finish_composite.comp",
                         {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
                          gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},

@@ -6,18 +6,22 @@
 // engine/volume/reference_marcher.{h,cpp}; this shader performs the same operations.
 //
 // Descriptor set 0 (mirrored in engine/volume/march_params.h):
-//   binding 0  uniform buffer  MarchFrame (std140, 160 bytes)
+//   binding 0  storage buffer  MarchFrame (160 bytes)
 //   binding 1  uniform texel buffer  r32f voxels, x fastest, the brick's from resolution.w
 //   binding 2  uniform texel buffer  rgba32f transfer_table
 //   binding 3  storage image   rgba32f accumulation, read and written
 //   binding 4  storage buffer  uint occupancy[]: macro-cell header and flags (engine/volume/empty_space.h)
-//   push constants             MarchBrick (std430, 64 bytes)
+//   binding 5  storage buffer  MarchBrick (std430, 64 bytes), written before each dispatch
+//              (parametersInStorageBuffer: lavapipe specialises to push constants and uniforms
+//              at every dispatch, gpu/compute_pipeline.h)
 // Local size 8x8x1; dispatch ceil(width / 8) x ceil(height / 8) x 1.
 //
 // Samples lie at t = k * step along the unit-direction ray, for t in [t_enter, t_exit)
 // of the brick box, so adjacent bricks continue one sample sequence.
 
 #define MARCH_FRAME_BINDING 0
+#define MARCH_FRAME_IN_STORAGE_BUFFER
+#define MARCH_BRICK_BINDING 5
 #define VOXEL_BINDING 1
 #define TRANSFER_TABLE_BINDING 2
 #define ACCUMULATION_BINDING 3
