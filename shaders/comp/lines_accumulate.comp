@@ -14,7 +14,9 @@ layout(local_size_x = 16) in;  // small groups balance lines of unequal length o
 layout(std430, binding = 0) readonly buffer Segments { WeightedSegment segments[]; };
 layout(std430, binding = 1) buffer Sums { int sums[]; };
 
-layout(push_constant) uniform Params {
+// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
+// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
+layout(std430, set = 0, binding = 2) readonly buffer Params {
     uint width;
     uint height;
     uint segmentCount;

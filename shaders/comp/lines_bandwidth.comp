@@ -11,7 +11,9 @@ layout(set = 0, binding = 0, rgba32f) uniform readonly image2D diffusion_image;
 layout(set = 0, binding = 1, r32f) uniform readonly image2D u_image;
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D out_image;
 
-layout(push_constant) uniform Params {
+// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
+// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
+layout(std430, set = 0, binding = 3) readonly buffer Params {
     ivec2 size;
     float keep;
     float unused;

@@ -18,7 +18,9 @@ layout(std430, binding = 1) readonly buffer Sums { int sums[]; };
 layout(std430, binding = 2) readonly buffer MaxCount { uint maxCount; };
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D output_image;
 
-layout(push_constant) uniform Params {
+// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
+// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
+layout(std430, set = 0, binding = 4) readonly buffer Params {
     ivec2 size;
     uint transfer;  // 0 linear, otherwise log
     uint stride;    // ints per pixel in sums

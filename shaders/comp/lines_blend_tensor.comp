@@ -10,7 +10,9 @@ layout(set = 0, binding = 0, rgba32f) uniform readonly image2D context_image;
 layout(set = 0, binding = 1, rgba32f) uniform readonly image2D focus_image;
 layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D blended_image;
 
-layout(push_constant) uniform Params {
+// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
+// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
+layout(std430, set = 0, binding = 3) readonly buffer Params {
     ivec2 size;
     float bContext;
     float bFocus;

@@ -26,7 +26,9 @@ layout(set = 0, binding = 15, r32f) uniform readonly image2D noise2;
 layout(set = 0, binding = 16, r32f) uniform readonly image2D noise3;
 layout(set = 0, binding = 17, r32f) uniform writeonly image2D s_image;
 
-layout(push_constant) uniform Params {
+// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
+// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
+layout(std430, set = 0, binding = 18) readonly buffer Params {
     ivec2 size;  // level 1
     int levels;  // m
     int n;

@@ -8,7 +8,9 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D fine_image;
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D coarse_image;
 
-layout(push_constant) uniform Params {
+// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
+// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
+layout(std430, set = 0, binding = 2) readonly buffer Params {
     uvec2 fineSize;
     uvec2 coarseSize;
 };

@@ -24,7 +24,9 @@ layout(std430, binding = 4) readonly buffer MaxCount { uint maxCount; };
 layout(std430, binding = 5) readonly buffer Table { vec4 table[]; };
 layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D output_image;
 
-layout(push_constant) uniform Params {
+// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
+// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
+layout(std430, set = 0, binding = 7) readonly buffer Params {
     ivec2 size;
     uint transfer;  // 0 linear, 1 log, 2 colour
     uint tableSize;

@@ -20,7 +20,9 @@ layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D doi_image;
 
 shared uint groupMax;
 
-layout(push_constant) uniform Params {
+// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
+// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
+layout(std430, set = 0, binding = 5) readonly buffer Params {
     uint width;
     uint height;
     uint stride;

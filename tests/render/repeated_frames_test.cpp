@@ -1,8 +1,8 @@
 // Frame after frame a renderer's memory stays put, as the viewer needs over an hour of
 // redraws. lavapipe compiles a shader again for every dispatch whose branches read push
 // constants or uniform buffers, and keeps what it compiled (gpu/compute_pipeline.h): the
-// structured marcher grew the resident set by 28.6 MB in these 100 frames before its
-// parameters moved to a storage buffer.
+// structured marcher grew the resident set by 28.6 MB in these 100 frames, parallel
+// coordinates by 3.2 MB, before their parameters moved to storage buffers.
 #include <fstream>
 #include <optional>
 #include <string>
@@ -44,6 +44,8 @@ TEST_F(RepeatedFramesTest, StructuredVolume) { expectSteadyMemory("marschner_lob
 TEST_F(RepeatedFramesTest, PolyhedralMesh) { expectSteadyMemory("gen_poly.json", "gen:poly?cells=3000"); }
 
 TEST_F(RepeatedFramesTest, SplatOverview) { expectSteadyMemory("hotroom_splat_overview.json"); }
+
+TEST_F(RepeatedFramesTest, ParallelCoordinates) { expectSteadyMemory("lines_parallel.json"); }
 
 }  // namespace
 }  // namespace facetray::job
