@@ -183,19 +183,18 @@ TraversalImages addUnstructuredTraversal(FrameGraph& graph, UnstructuredPipeline
                 out.failures = b.modify(out.failures);
                 out.resume = b.modify(out.resume);
             },
-            [traverse = &pipeline, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation, exit = out.exitDepth,
-             rayInterval, failures = out.failures, waiting = out.resume, push, rect, dispatch,
+            [traverse = &pipeline, &frame, &volume, brick, entryFace, entryDepth, acc = out.accumulation,
+             exit = out.exitDepth, rayInterval, failures = out.failures, waiting = out.resume, push, rect, dispatch,
              argsOffset](PassContext& ctx) {
-                gpu::BoundResource resources[] = {frame.frameBuffer(),    volume.words(brick), volume.vertices(brick),
-                                                  volume.values(brick),   frame.table(), ctx.image(entryFace),
-                                                  ctx.image(entryDepth),  ctx.image(acc),      ctx.image(exit),
+                gpu::BoundResource resources[] = {frame.frameBuffer(),    volume.words(brick),  volume.vertices(brick),
+                                                  volume.values(brick),   frame.table(),        ctx.image(entryFace),
+                                                  ctx.image(entryDepth),  ctx.image(acc),       ctx.image(exit),
                                                   ctx.image(rayInterval), ctx.buffer(failures), ctx.buffer(waiting)};
                 if (dispatch == 0)
                     traverse->dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
-                                                  gpu::groupCount(rect.height(), 8));
+                                       gpu::groupCount(rect.height(), 8));
                 else
-                    traverse->dispatchIndirect(ctx.commandBuffer(), resources, &push, ctx.buffer(waiting),
-                                                          argsOffset);
+                    traverse->dispatchIndirect(ctx.commandBuffer(), resources, &push, ctx.buffer(waiting), argsOffset);
             });
     }
     return out;
