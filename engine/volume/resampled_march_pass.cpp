@@ -56,7 +56,7 @@ ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelin
         [&pipeline, &frame, &shell, &voxels, &occupancy, entry, exit, rayInterval, acc = out.accumulation,
          next = out.nextStart, push, rect](PassContext& ctx) {
             gpu::BoundResource resources[] = {frame.frameBuffer(),         voxels,
-                                              frame.table(),         shell.words,
+                                              frame.table(),               shell.words,
                                               shell.vertices,              ctx.image(entry.entryFace),
                                               ctx.image(entry.entryDepth), ctx.image(exit.entryFace),
                                               ctx.image(exit.entryDepth),  ctx.image(acc),

@@ -114,8 +114,8 @@ SurfaceLayerImages addSurfaceLayer(FrameGraph& graph, const SurfacePipelines& pi
             out.color = b.write(out.color);
         },
         [&pipelines, &frame, &surfaces, triangle, color = out.color, width, height](PassContext& ctx) {
-            gpu::BoundResource resources[] = {frame.frameBuffer(),     frame.table(),    surfaces.vertices(),
-                                              surfaces.materialOf(),   surfaces.materials(),   ctx.image(triangle),
+            gpu::BoundResource resources[] = {frame.frameBuffer(),   frame.table(),          surfaces.vertices(),
+                                              surfaces.materialOf(), surfaces.materials(),   ctx.image(triangle),
                                               ctx.image(color)};
             pipelines.shade().dispatch(ctx.commandBuffer(), resources, nullptr, gpu::groupCount(width, 8),
                                        gpu::groupCount(height, 8));

@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#include "dispatch_parameters.glsl"
 // Line rasterization into the orientation tensor (thesis §3.4.3.1), one invocation per
 // weighted segment, as accumulateTensorsFixed in engine/lines/tensor_accumulation.cpp:
 // integer fixed-point atomics, so the sums do not depend on the order of the invocations.
@@ -14,9 +15,7 @@ layout(local_size_x = 16) in;  // small groups balance lines of unequal length o
 layout(std430, binding = 0) readonly buffer Segments { WeightedSegment segments[]; };
 layout(std430, binding = 1) buffer Sums { int sums[]; };
 
-// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
-// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
-layout(std430, set = 0, binding = 2) readonly buffer Params {
+DISPATCH_PARAMETERS(2) Params {
     uint width;
     uint height;
     uint segmentCount;

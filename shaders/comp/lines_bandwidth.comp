@@ -1,4 +1,6 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+#include "dispatch_parameters.glsl"
 // The memory-bandwidth bound of one diffusion step: the same images as lines_diffuse.comp
 // (D and u read once per pixel, u written once) without the stencil's neighbours and
 // arithmetic. `keep` is 0 at run time; the compiler cannot know it, so the reads stay.
@@ -11,9 +13,7 @@ layout(set = 0, binding = 0, rgba32f) uniform readonly image2D diffusion_image;
 layout(set = 0, binding = 1, r32f) uniform readonly image2D u_image;
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D out_image;
 
-// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
-// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
-layout(std430, set = 0, binding = 3) readonly buffer Params {
+DISPATCH_PARAMETERS(3) Params {
     ivec2 size;
     float keep;
     float unused;

@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#include "dispatch_parameters.glsl"
 // The binned time series of thesis §3.3.2.2, post-processing: shading, four-level colour and
 // LIC combined by eq. 3.3, per pixel as binnedSeriesImage in engine/lines/binned_time_series.cpp
 // (read the rules there).
@@ -18,9 +19,7 @@ layout(std430, binding = 1) readonly buffer Sums { int sums[]; };
 layout(std430, binding = 2) readonly buffer MaxCount { uint maxCount; };
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D output_image;
 
-// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
-// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
-layout(std430, set = 0, binding = 4) readonly buffer Params {
+DISPATCH_PARAMETERS(4) Params {
     ivec2 size;
     uint transfer;  // 0 linear, otherwise log
     uint stride;    // ints per pixel in sums

@@ -1,4 +1,6 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+#include "dispatch_parameters.glsl"
 // Focus and context tensors combined before diffusion (eq. 3.15), as blendTensors in
 // engine/lines/tensor_accumulation.cpp.
 //   binding 0  storage image  rgba32f context tensor (read)
@@ -10,9 +12,7 @@ layout(set = 0, binding = 0, rgba32f) uniform readonly image2D context_image;
 layout(set = 0, binding = 1, rgba32f) uniform readonly image2D focus_image;
 layout(set = 0, binding = 2, rgba32f) uniform writeonly image2D blended_image;
 
-// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
-// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
-layout(std430, set = 0, binding = 3) readonly buffer Params {
+DISPATCH_PARAMETERS(3) Params {
     ivec2 size;
     float bContext;
     float bFocus;

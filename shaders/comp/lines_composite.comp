@@ -1,4 +1,6 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+#include "dispatch_parameters.glsl"
 // Multi-scale compositing of the noise levels (eq. 3.12-3.14), as compositeNoise in
 // engine/lines/noise_compositing.cpp: per pixel the anisotropy of every pyramid level and
 // the diffused noise of the first n levels, read bilinearly at full resolution.
@@ -26,9 +28,7 @@ layout(set = 0, binding = 15, r32f) uniform readonly image2D noise2;
 layout(set = 0, binding = 16, r32f) uniform readonly image2D noise3;
 layout(set = 0, binding = 17, r32f) uniform writeonly image2D s_image;
 
-// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
-// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
-layout(std430, set = 0, binding = 18) readonly buffer Params {
+DISPATCH_PARAMETERS(18) Params {
     ivec2 size;  // level 1
     int levels;  // m
     int n;

@@ -1,4 +1,6 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+#include "dispatch_parameters.glsl"
 // One level of the tensor pyramid (tensorPyramid in engine/lines/tensor_pyramid.cpp): each
 // texel averages the up-to-four texels of the finer level it covers.
 //   binding 0  storage image  rgba32f finer level (read)
@@ -8,9 +10,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 0, rgba32f) uniform readonly image2D fine_image;
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D coarse_image;
 
-// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
-// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
-layout(std430, set = 0, binding = 2) readonly buffer Params {
+DISPATCH_PARAMETERS(2) Params {
     uvec2 fineSize;
     uvec2 coarseSize;
 };

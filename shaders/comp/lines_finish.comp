@@ -11,6 +11,7 @@
 //   binding 5  storage buffer  vec4 colour table[] (the colour transfer, over log density)
 //   binding 6  storage image   rgba32f output colour
 #extension GL_GOOGLE_include_directive : require
+#include "dispatch_parameters.glsl"
 #include "lines_raster.glsl"
 #include "four_level.glsl"
 
@@ -24,9 +25,7 @@ layout(std430, binding = 4) readonly buffer MaxCount { uint maxCount; };
 layout(std430, binding = 5) readonly buffer Table { vec4 table[]; };
 layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D output_image;
 
-// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
-// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
-layout(std430, set = 0, binding = 7) readonly buffer Params {
+DISPATCH_PARAMETERS(7) Params {
     ivec2 size;
     uint transfer;  // 0 linear, 1 log, 2 colour
     uint tableSize;

@@ -1,4 +1,6 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
+#include "dispatch_parameters.glsl"
 // Per pyramid level: the diffusion tensor D = O / L (diffusionTensor in
 // engine/lines/diffusion.cpp) and the fractional anisotropy (fractionalAnisotropy in
 // engine/lines/tensor_pyramid.cpp).
@@ -11,9 +13,7 @@ layout(set = 0, binding = 0, rgba32f) uniform readonly image2D tensor_image;
 layout(set = 0, binding = 1, rgba32f) uniform writeonly image2D diffusion_image;
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D anisotropy_image;
 
-// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
-// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
-layout(std430, set = 0, binding = 3) readonly buffer Params {
+DISPATCH_PARAMETERS(3) Params {
     uvec2 size;
 };
 

@@ -1,5 +1,6 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#include "dispatch_parameters.glsl"
 // Fixed-point tensor sums to float images (tensorImagesFromFixed), and the largest L for the
 // density transfer: reduced in the workgroup first, so that one invocation per group (not per
 // pixel, nor per line in the accumulation) touches the contended global maximum.
@@ -20,9 +21,7 @@ layout(set = 0, binding = 4, rgba32f) uniform writeonly image2D doi_image;
 
 shared uint groupMax;
 
-// The parameters in a storage buffer, not push constants: lavapipe would compile the shader
-// again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
-layout(std430, set = 0, binding = 5) readonly buffer Params {
+DISPATCH_PARAMETERS(5) Params {
     uint width;
     uint height;
     uint stride;

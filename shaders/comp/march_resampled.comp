@@ -35,6 +35,7 @@
 #define MARCH_FRAME_BINDING 0
 #define MARCH_FRAME_IN_STORAGE_BUFFER
 #define TRANSFER_TABLE_BINDING 2
+#include "dispatch_parameters.glsl"
 #include "march_frame.glsl"
 #include "optical_model.glsl"
 
@@ -58,7 +59,7 @@ layout(std430, set = 0, binding = 12) readonly buffer Occupancy {
     uint occupied[];
 };
 
-layout(std430, set = 0, binding = 13) readonly buffer ResampledBrickParams {
+DISPATCH_PARAMETERS(13) ResampledBrickParams {
     vec4 bounds_min;   // xyz: brick box; w: 1 with voxels, 0 for an empty brick (boundary only)
     vec4 bounds_max;   // xyz: brick box; w: 1 to tint the samples (the resampled-brick view)
     vec4 voxel_scale;  // xyz: (resolution - 1) / (bounds_max - bounds_min)

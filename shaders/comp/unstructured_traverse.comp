@@ -52,6 +52,7 @@ layout(constant_id = 3) const bool brickHasFans = true;
 #define MARCH_FRAME_BINDING 0
 #define MARCH_FRAME_IN_STORAGE_BUFFER
 #define TRANSFER_TABLE_BINDING 4
+#include "dispatch_parameters.glsl"
 #include "march_frame.glsl"
 #include "optical_model.glsl"
 #include "ray_face_intersection.glsl"
@@ -73,7 +74,7 @@ layout(set = 0, binding = 9, rg32f) uniform readonly image2D ray_interval_image;
 layout(std430, set = 0, binding = 10) buffer TraversalFailures { uint failures[]; };
 layout(std430, set = 0, binding = 11) buffer TraversalResume { uint resume[]; };
 
-layout(std430, set = 0, binding = 12) readonly buffer UnstructuredBrickParams {
+DISPATCH_PARAMETERS(12) UnstructuredBrickParams {
     vec4 box_min;      // xyz: brick box; w: adaptive threshold
     vec4 box_max;      // xyz: brick box; w: relative t tolerance
     uvec4 mode_counts; // sampling mode (read as samplingMode), pointCount, step limit, face limit

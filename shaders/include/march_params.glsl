@@ -5,12 +5,12 @@
 #ifndef FACETRAY_MARCH_PARAMS_GLSL
 #define FACETRAY_MARCH_PARAMS_GLSL
 
+#include "dispatch_parameters.glsl"
 #include "march_frame.glsl"
 
 // Once per brick (64 bytes): vertex-centred voxels, voxel 0 at bounds_min, voxel
-// resolution - 1 at bounds_max. A storage buffer, not push constants: lavapipe would compile
-// the shader again at every dispatch and keep what it compiled (gpu/compute_pipeline.h).
-layout(std430, set = 0, binding = MARCH_BRICK_BINDING) readonly buffer MarchBrick {
+// resolution - 1 at bounds_max.
+DISPATCH_PARAMETERS(MARCH_BRICK_BINDING) MarchBrick {
     vec4 bounds_min;   // xyz
     vec4 bounds_max;   // xyz
     vec4 voxel_scale;  // xyz: (resolution - 1) / (bounds_max - bounds_min)

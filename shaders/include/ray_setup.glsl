@@ -22,6 +22,7 @@
 #define FACETRAY_RAY_SETUP_GLSL
 
 #include "camera.glsl"
+#include "dispatch_parameters.glsl"
 #include "ray_face_intersection.glsl"
 
 layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
@@ -29,7 +30,7 @@ layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
 #ifndef RAY_SETUP_PARAMETERS_BINDING
 #error "define RAY_SETUP_PARAMETERS_BINDING before including ray_setup.glsl"
 #endif
-layout(std430, set = 0, binding = RAY_SETUP_PARAMETERS_BINDING) readonly buffer RaySetupPush {
+DISPATCH_PARAMETERS(RAY_SETUP_PARAMETERS_BINDING) RaySetupPush {
     PackedCamera camera;
     uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)

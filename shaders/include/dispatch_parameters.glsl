@@ -1,0 +1,11 @@
+// How a shader declares the parameters of its dispatches (gpu::ComputePipelineDesc with
+// parametersInStorageBuffer): a storage buffer at the binding after the pipeline's own, written
+// before each dispatch. Not push constants or a uniform buffer: lavapipe (Mesa 22.3) compiles a
+// shader whose branches or loops read those again at every dispatch and keeps what it compiled.
+//   DISPATCH_PARAMETERS(3) Params { ivec2 size; ... } params;
+#ifndef FACETRAY_DISPATCH_PARAMETERS_GLSL
+#define FACETRAY_DISPATCH_PARAMETERS_GLSL
+
+#define DISPATCH_PARAMETERS(index) layout(std430, set = 0, binding = index) readonly buffer
+
+#endif
