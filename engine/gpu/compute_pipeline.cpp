@@ -14,7 +14,6 @@ namespace {
 VkDescriptorType descriptorType(BindingType type) {
     switch (type) {
         case BindingType::StorageBuffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        case BindingType::UniformBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
         case BindingType::StorageImage: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
         case BindingType::UniformTexelBuffer: return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
     }
@@ -37,15 +36,14 @@ void ComputePipeline::create() {
     std::vector<VkDescriptorSetLayoutBinding> bindings;
     for (uint32_t i = 0; i < desc_.bindings.size(); ++i)
         bindings.push_back({i, descriptorType(desc_.bindings[i]), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    const uint32_t pushBytes = desc_.parametersInStorageBuffer ? 0 : desc_.pushConstantBytes;
-    if (desc_.parametersInStorageBuffer) {
+    if (desc_.parameterBytes) {
         // vkCmdUpdateBuffer writes at most 65536 bytes, in whole words.
-        if (desc_.pushConstantBytes == 0 || desc_.pushConstantBytes % 4 != 0 || desc_.pushConstantBytes > 65536)
-            throw std::invalid_argument(desc_.shader + ": " + std::to_string(desc_.pushConstantBytes) +
+        if (desc_.parameterBytes % 4 != 0 || desc_.parameterBytes > 65536)
+            throw std::invalid_argument(desc_.shader + ": " + std::to_string(desc_.parameterBytes) +
                                         " parameter bytes cannot be written into a storage buffer");
         bindings.push_back({uint32_t(desc_.bindings.size()), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
                             VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-        parameters_ = std::make_unique<Buffer>(context_, desc_.pushConstantBytes);
+        parameters_ = std::make_unique<Buffer>(context_, desc_.parameterBytes);
     }
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
@@ -53,12 +51,9 @@ void ComputePipeline::create() {
     setInfo.pBindings = bindings.data();
     check(vkCreateDescriptorSetLayout(context_.device(), &setInfo, nullptr, &setLayout_), "vkCreateDescriptorSetLayout");
 
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes};
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layoutInfo.setLayoutCount = 1;
     layoutInfo.pSetLayouts = &setLayout_;
-    layoutInfo.pushConstantRangeCount = pushBytes ? 1 : 0;
-    layoutInfo.pPushConstantRanges = &range;
     check(vkCreatePipelineLayout(context_.device(), &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
 
     std::span<const uint32_t> code = shaders::spirv(desc_.shader);
@@ -95,31 +90,27 @@ void ComputePipeline::release() {
     vkDestroyDescriptorSetLayout(context_.device(), setLayout_, nullptr);
 }
 
-void ComputePipeline::dispatch(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants,
+void ComputePipeline::dispatch(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* parameters,
                                uint32_t groupsX, uint32_t groupsY, uint32_t groupsZ) const {
-    bind(cmd, resources, pushConstants);
+    bind(cmd, resources, parameters);
     vkCmdDispatch(cmd, groupsX, groupsY, groupsZ);
 }
 
 void ComputePipeline::dispatchIndirect(VkCommandBuffer cmd, std::span<const BoundResource> resources,
-                                       const void* pushConstants, const Buffer& args, VkDeviceSize offset) const {
-    bind(cmd, resources, pushConstants);
+                                       const void* parameters, const Buffer& args, VkDeviceSize offset) const {
+    bind(cmd, resources, parameters);
     vkCmdDispatchIndirect(cmd, args.handle(), offset);
 }
 
 void ComputePipeline::setParameters(VkCommandBuffer cmd, const void* parameters) const {
-    if (!desc_.parametersInStorageBuffer) {
-        if (desc_.pushConstantBytes)
-            vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_COMPUTE_BIT, 0, desc_.pushConstantBytes, parameters);
-        return;
-    }
+    if (!parameters_) return;
     // After the dispatches that read the last parameters, before the one that reads these.
     VkMemoryBarrier read{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     read.srcAccessMask = VK_ACCESS_SHADER_READ_BIT;
     read.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &read, 0,
                          nullptr, 0, nullptr);
-    vkCmdUpdateBuffer(cmd, parameters_->handle(), 0, desc_.pushConstantBytes, parameters);
+    vkCmdUpdateBuffer(cmd, parameters_->handle(), 0, desc_.parameterBytes, parameters);
     VkMemoryBarrier written{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     written.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     written.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
@@ -127,7 +118,7 @@ void ComputePipeline::setParameters(VkCommandBuffer cmd, const void* parameters)
                          nullptr, 0, nullptr);
 }
 
-void ComputePipeline::bind(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* pushConstants) const {
+void ComputePipeline::bind(VkCommandBuffer cmd, std::span<const BoundResource> resources, const void* parameters) const {
     if (resources.size() != desc_.bindings.size())
         throw std::invalid_argument(desc_.shader + ": dispatch binds " + std::to_string(resources.size()) +
                                     " resources but the pipeline declares " + std::to_string(desc_.bindings.size()));
@@ -166,7 +157,7 @@ void ComputePipeline::bind(VkCommandBuffer cmd, std::span<const BoundResource> r
         write.pBufferInfo = &parametersInfo;
         writes.push_back(write);
     }
-    setParameters(cmd, pushConstants);
+    setParameters(cmd, parameters);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
     if (!writes.empty())
         context_.cmdPushDescriptorSet(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0,

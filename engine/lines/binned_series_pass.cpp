@@ -23,7 +23,7 @@ BinnedSeriesPipeline::BinnedSeriesPipeline(gpu::Context& context)
     : pipeline_(context, {"lines_binned_series.comp",
                           {gpu::BindingType::StorageImage, gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                            gpu::BindingType::StorageImage},
-                          sizeof(Push), true}) {}
+                          sizeof(Push)}) {}
 
 graph::ResourceHandle addBinnedSeries(graph::FrameGraph& graph, const BinnedSeriesPipeline& pipeline, const TensorHandles& tensors,
                                       graph::ResourceHandle colour, uint32_t width, uint32_t height, const DensityParams& density,

@@ -46,11 +46,11 @@ void pingPong(VkCommandBuffer cmd, const gpu::ComputePipeline& pipeline, const g
 }  // namespace
 
 DiffusionPipelines::DiffusionPipelines(gpu::Context& context)
-    : noise_(context, {"lines_noise.comp", {gpu::BindingType::StorageImage}, 4 * sizeof(uint32_t), true}),
+    : noise_(context, {"lines_noise.comp", {gpu::BindingType::StorageImage}, 4 * sizeof(uint32_t)}),
       step_(context,
-            {"lines_diffuse.comp", std::vector<gpu::BindingType>(3, gpu::BindingType::StorageImage), sizeof(StepParams), true}),
+            {"lines_diffuse.comp", std::vector<gpu::BindingType>(3, gpu::BindingType::StorageImage), sizeof(StepParams)}),
       bandwidth_(context, {"lines_bandwidth.comp", std::vector<gpu::BindingType>(3, gpu::BindingType::StorageImage),
-                           sizeof(StepParams), true}) {}
+                           sizeof(StepParams)}) {}
 
 ResourceHandle addDiffusion(FrameGraph& graph, const DiffusionPipelines& pipelines, ResourceHandle diffusionTensor,
                             uint32_t width, uint32_t height, uint32_t level, const DiffusionParams& params,

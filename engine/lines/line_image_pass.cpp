@@ -14,7 +14,7 @@ LineImagePipeline::LineImagePipeline(gpu::Context& context, const DensityParams&
                           {gpu::BindingType::StorageImage, gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                            gpu::BindingType::StorageImage},
-                          16 + 64 + 16, true}),
+                          16 + 64 + 16}),
       table_(context, scene::kDefaultTransferTableSize * sizeof(glm::vec4)),
       tableSize_(uint32_t(scene::kDefaultTransferTableSize)) {
     setColours(params);

@@ -12,7 +12,7 @@ using graph::ResourceHandle;
 NoiseCompositingPipeline::NoiseCompositingPipeline(gpu::Context& context)
     : pipeline_(context, {"lines_composite.comp",
                           std::vector<gpu::BindingType>(kMaxCompositeLevels + kMaxNoiseLevels + 1, gpu::BindingType::StorageImage),
-                          5 * sizeof(int32_t), true}) {}
+                          5 * sizeof(int32_t)}) {}
 
 ResourceHandle addNoiseCompositing(FrameGraph& graph, const NoiseCompositingPipeline& pipeline,
                                    const std::vector<ResourceHandle>& anisotropy, const std::vector<ResourceHandle>& noise,

@@ -16,13 +16,13 @@ using graph::ResourceHandle;
 
 TensorAccumulationPipelines::TensorAccumulationPipelines(gpu::Context& context)
     : accumulate_(context, {"lines_accumulate.comp", {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
-                            4 * sizeof(uint32_t), true}),
+                            4 * sizeof(uint32_t)}),
       resolve_(context, {"lines_resolve.comp",
                          {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage},
-                         3 * sizeof(uint32_t), true}),
+                         3 * sizeof(uint32_t)}),
       blend_(context, {"lines_blend_tensor.comp", std::vector<gpu::BindingType>(3, gpu::BindingType::StorageImage),
-                       5 * sizeof(float), true}) {}
+                       5 * sizeof(float)}) {}
 
 SegmentBuffer::SegmentBuffer(gpu::Context& context, const std::vector<WeightedSegment>& segments)
     // An empty plot still binds a buffer.

@@ -13,10 +13,10 @@ using graph::ResourceHandle;
 
 TensorPyramidPipelines::TensorPyramidPipelines(gpu::Context& context)
     : downsample_(context, {"lines_downsample.comp", {gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
-                            4 * sizeof(uint32_t), true}),
+                            4 * sizeof(uint32_t)}),
       level_(context, {"lines_level.comp",
                        {gpu::BindingType::StorageImage, gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
-                       2 * sizeof(uint32_t), true}) {}
+                       2 * sizeof(uint32_t)}) {}
 
 std::vector<PyramidLevel> addTensorPyramid(FrameGraph& graph, const TensorPyramidPipelines& pipelines, ResourceHandle tensor,
                                            uint32_t width, uint32_t height, uint32_t levels, const std::string& subset) {

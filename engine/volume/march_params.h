@@ -4,11 +4,12 @@
 // std430 and C++ agree without padding rules.
 //
 // Shader interface (descriptor set 0):
-//   binding 0  uniform buffer  MarchFrame (std140)        this struct, once per frame
-//   binding 1  storage buffer  float voxels[] (readonly)  all bricks' voxels, x fastest
-//   binding 2  storage buffer  vec4 transfer_table[]      the RGBA table, readonly
+//   binding 0  storage buffer  MarchFrame                  once per frame
+//   binding 1  uniform texel buffer  r32f voxels            the brick's, x fastest
+//   binding 2  uniform texel buffer  rgba32f transfer_table the RGBA table
 //   binding 3  storage image   rgba32f accumulation       read and written
-//   push constants             MarchBrick (std430, 64 bytes), once per brick dispatch
+//   binding 4  storage buffer  uint occupancy[]           macro cells (empty_space.h)
+//   binding 5  storage buffer  MarchBrick (std430, 64 bytes), the parameters of each brick dispatch
 // Local size 8x8; dispatch ceil(width / 8) x ceil(height / 8) x 1.
 #pragma once
 

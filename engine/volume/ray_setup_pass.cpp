@@ -26,12 +26,12 @@ RaySetupPipelines::RaySetupPipelines(gpu::Context& context)
                        {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage},
-                       sizeof(RaySetupPush), true}),
+                       sizeof(RaySetupPush)}),
       face_(context, {"ray_setup_face.comp",
                       {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                        gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
-                      sizeof(RaySetupPush), true}) {}
+                      sizeof(RaySetupPush)}) {}
 
 uint32_t largestFaceTriangleCount(std::span<const uint32_t> words, std::span<const uint32_t> faceReferences) {
     uint32_t largest = 0;

@@ -27,7 +27,7 @@ ResampledMarchPipeline::ResampledMarchPipeline(gpu::Context& context)
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageBuffer},
-                       sizeof(ResampledBrickParams), true}) {}
+                       sizeof(ResampledBrickParams)}) {}
 
 ResampledLayer addResampledLayer(graph::FrameGraph& graph, const RaySetupPipelines& setup,
                                  const ResampledMarchPipeline& pipeline, const VolumeFrameResources& frame,

@@ -24,12 +24,12 @@ struct ClassifyParams {
 
 SplatPipelines::SplatPipelines(gpu::Context& context)
     : classify_(context, {"splat_classify.comp",
-                          {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
+                          {gpu::BindingType::StorageBuffer, gpu::BindingType::UniformTexelBuffer,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
                           sizeof(ClassifyParams)}),
       blend_(context, {"splat_blend.comp",
-                       {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
+                       {gpu::BindingType::StorageBuffer, gpu::BindingType::UniformTexelBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageImage},

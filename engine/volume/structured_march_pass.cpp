@@ -80,7 +80,7 @@ std::vector<uint32_t> frontToBack(const std::vector<GridBrick>& bricks, const sc
 }
 
 VolumeFrameResources::VolumeFrameResources(gpu::Context& context)
-    : context_(context), frame_(context, sizeof(MarchFrame), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT) {}
+    : context_(context), frame_(context, sizeof(MarchFrame)) {}
 
 void VolumeFrameResources::update(const MarchFrame& frame, const std::vector<glm::vec4>& table) {
     hostFrame_ = frame;
@@ -122,11 +122,10 @@ VolumePipelines::VolumePipelines(gpu::Context& context)
                        {gpu::BindingType::StorageBuffer, gpu::BindingType::UniformTexelBuffer,
                         gpu::BindingType::UniformTexelBuffer, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageBuffer},
-                       sizeof(MarchBrick), true}),
+                       sizeof(MarchBrick)}),
       finish_(context, {"finish_composite.comp",
-                        {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
-                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
-                        sizeof(MarchBrick)}) {}
+                        {gpu::BindingType::StorageBuffer, gpu::BindingType::UniformTexelBuffer,
+                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage}}) {}
 
 ResourceHandle addClearAccumulation(FrameGraph& graph, ResourceHandle accumulation) {
     graph.addPass(
@@ -165,8 +164,7 @@ ResourceHandle addFinishComposite(FrameGraph& graph, const VolumePipelines& pipe
         [&pipelines, &frame, accumulation, color, width, height](PassContext& ctx) {
             gpu::BoundResource resources[] = {frame.frameBuffer(), frame.table(), ctx.image(accumulation),
                                               ctx.image(color)};
-            const MarchBrick unused{};
-            pipelines.finish().dispatch(ctx.commandBuffer(), resources, &unused, gpu::groupCount(width, 8),
+            pipelines.finish().dispatch(ctx.commandBuffer(), resources, nullptr, gpu::groupCount(width, 8),
                                         gpu::groupCount(height, 8));
         });
     return color;

@@ -61,7 +61,7 @@ SurfacePipelines::SurfacePipelines(gpu::Context& context)
                          gpu::BindingType::StorageImage},
                         sizeof(RasterParams)}),
       shade_(context, {"surface_shade.comp",
-                       {gpu::BindingType::UniformBuffer, gpu::BindingType::UniformTexelBuffer,
+                       {gpu::BindingType::StorageBuffer, gpu::BindingType::UniformTexelBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
                        0}),

@@ -14,8 +14,7 @@
 //   binding 8  storage image   r32ui exit_depth               written for every pixel
 //   (bindings 9 to 11 and the parameters' tail: unstructured_traverse.comp)
 //   binding 12 storage buffer  UnstructuredBrickParams (std430, 64 bytes), then the traversal-check
-//                              slot, dispatch and resume layout (parameters in a storage buffer:
-//                              gpu/compute_pipeline.h, parametersInStorageBuffer)
+//                              slot, dispatch and resume layout (the dispatch's parameters)
 // Local size 8x8; dispatch ceil(rect width / 8) x ceil(rect height / 8) over pixel_rect.
 #pragma once
 

@@ -136,7 +136,6 @@ const gpu::ComputePipeline& UnstructuredPipelines::traverse(const TraversalVaria
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
                           sizeof(TraversalPush),
-                          true,
                           {uint32_t(variant.sampling), uint32_t(variant.compositing), uint32_t(variant.boundary),
                            uint32_t(variant.fans)}});
     return *pipeline;

@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // The last pass of a volume frame: the accumulation image over the background, as
 // finishPixel in engine/volume/reference_marcher.cpp.
-//   binding 0  uniform buffer  MarchFrame (std140)
+//   binding 0  storage buffer  MarchFrame
 //   binding 1  uniform texel buffer  rgba32f transfer_table (maximum intensity needs it)
 //   binding 2  storage image   rgba32f accumulation (read)
 //   binding 3  storage image   rgba32f output colour (written)

@@ -33,7 +33,6 @@
 // Local size 8x8x1; dispatch over pixel_rect.
 
 #define MARCH_FRAME_BINDING 0
-#define MARCH_FRAME_IN_STORAGE_BUFFER
 #define TRANSFER_TABLE_BINDING 2
 #include "dispatch_parameters.glsl"
 #include "march_frame.glsl"

@@ -11,16 +11,13 @@
 //   binding 2  uniform texel buffer  rgba32f transfer_table
 //   binding 3  storage image   rgba32f accumulation, read and written
 //   binding 4  storage buffer  uint occupancy[]: macro-cell header and flags (engine/volume/empty_space.h)
-//   binding 5  storage buffer  MarchBrick (std430, 64 bytes), written before each dispatch
-//              (parametersInStorageBuffer: lavapipe specialises to push constants and uniforms
-//              at every dispatch, gpu/compute_pipeline.h)
+//   binding 5  storage buffer  MarchBrick (std430, 64 bytes): the dispatch's parameters
 // Local size 8x8x1; dispatch ceil(width / 8) x ceil(height / 8) x 1.
 //
 // Samples lie at t = k * step along the unit-direction ray, for t in [t_enter, t_exit)
 // of the brick box, so adjacent bricks continue one sample sequence.
 
 #define MARCH_FRAME_BINDING 0
-#define MARCH_FRAME_IN_STORAGE_BUFFER
 #define MARCH_BRICK_BINDING 5
 #define VOXEL_BINDING 1
 #define TRANSFER_TABLE_BINDING 2

@@ -1,4 +1,5 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
 // Resample splatting, first dispatch (thesis §2.3.1.5): one invocation per cell splat adds
 // its Gaussian weight, weight * scalar and weight * DOI to every voxel within its support, in
 // fixed point (integer additions are associative, so the sums do not depend on thread
@@ -7,8 +8,9 @@
 // Descriptor set 0:
 //   binding 0  storage buffer  Splat splats[] (readonly; resample_splat_reference.h)
 //   binding 1  storage buffer  uint sums[]: 3 per voxel, x fastest, cleared to 0
-//   push constants             ResamplePush (engine/volume/resample_splat_pass.h)
+//   binding 2  storage buffer  ResamplePush (engine/volume/resample_splat_pass.h)
 // Local size 64; dispatch ceil(splats / 64) groups.
+#include "dispatch_parameters.glsl"
 
 layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
 
@@ -20,7 +22,7 @@ struct Splat {
 layout(std430, set = 0, binding = 0) readonly buffer Splats { Splat splats[]; };
 layout(std430, set = 0, binding = 1) buffer Sums { uint sums[]; };
 
-layout(push_constant, std430) uniform ResamplePush {
+DISPATCH_PARAMETERS(2) ResamplePush {
     vec4 bounds_min;   // xyz
     vec4 spacing;      // xyz: world distance between voxels; w: fixed-point scale
     uvec4 resolution;  // xyz: voxels per axis; w: splat count

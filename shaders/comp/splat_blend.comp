@@ -5,7 +5,7 @@
 // in engine/volume/splat_overview.cpp. One dispatch blends at most params.tiles.z entries of
 // each tile's list, from entry params.tiles.y on, after what the dispatches before it left in
 // the image: the driver cuts longer loops short (engine/volume/splat_overview_pass.h).
-//   binding 0  uniform buffer  MarchFrame (std140): termination, image size
+//   binding 0  storage buffer  MarchFrame: termination, image size
 //   binding 1  uniform texel buffer  rgba32f transfer_table (not read; march_frame.glsl declares it)
 //   binding 2  storage buffer  vec4 screen[]      per sorted splat
 //   binding 3  storage buffer  vec4 colors[]      per sorted splat (splat_classify)
@@ -15,13 +15,14 @@
 #define MARCH_FRAME_BINDING 0
 #define TRANSFER_TABLE_BINDING 1
 #include "march_frame.glsl"
+#include "dispatch_parameters.glsl"
 
 const uint SPLAT_TILE_SIZE = 16u;
 const float SPLAT_CUTOFF_SIGMAS = 2.5;
 
 layout(local_size_x = 16, local_size_y = 16, local_size_z = 1) in;
 
-layout(push_constant) uniform Params { uvec4 tiles; } params;  // x: tiles per row, y: first entry, z: entries
+DISPATCH_PARAMETERS(7) Params { uvec4 tiles; } params;  // x: tiles per row, y: first entry, z: entries
 
 layout(std430, set = 0, binding = 2) readonly buffer Screen { vec4 screen[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Colors { vec4 colors[]; };

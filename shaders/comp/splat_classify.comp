@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // The colour and peak opacity of every splat of the overview, a thread per sorted splat, as
 // splatColor in engine/volume/splat_overview.cpp. Only this pass reruns for a new time step.
-//   binding 0  uniform buffer  MarchFrame (std140)
+//   binding 0  storage buffer  MarchFrame
 //   binding 1  uniform texel buffer  rgba32f transfer_table
 //   binding 2  storage buffer  vec4 screen[]  (pixel x, y, sigma, world diameter) per sorted splat
 //   binding 3  storage buffer  uint cell[]    per sorted splat
@@ -11,10 +11,11 @@
 #define MARCH_FRAME_BINDING 0
 #define TRANSFER_TABLE_BINDING 1
 #include "march_frame.glsl"
+#include "dispatch_parameters.glsl"
 
 layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
 
-layout(push_constant) uniform Params {
+DISPATCH_PARAMETERS(6) Params {
     uvec4 counts;  // x: splats
     vec4 context;  // rgb: context colour, a: context opacity
 } params;

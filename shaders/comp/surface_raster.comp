@@ -7,14 +7,15 @@
 // as their bits); mode 1, run after it, keeps the lowest triangle at exactly that depth, so
 // ties resolve as in renderSurfaceLayersReference whatever order the threads run in.
 //   binding 0  storage buffer  vec4 vertices[] (three per triangle: xyz, value)
-//   binding 1  storage image   r32ui previous layer depth (read; push flag: none for layer 0)
+//   binding 1  storage image   r32ui previous layer depth (read; parameter flag: none for layer 0)
 //   binding 2  storage image   r32ui depth bits (atomic)
 //   binding 3  storage image   r32ui triangle index (atomic, mode 1)
 #include "surface.glsl"
+#include "dispatch_parameters.glsl"
 
 layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
 
-layout(push_constant) uniform Params {
+DISPATCH_PARAMETERS(4) Params {
     PackedCamera camera;
     uvec4 sizes;  // image width, height, triangle count, mode | (has previous layer << 1)
     uvec4 rows;   // x: row slices; dispatched (triangle groups, row slices)

@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // The colour of one peeled surface layer, a thread per pixel: the triangle surface_raster
 // kept, shaded as shadeSurface in engine/volume/surface_layers.cpp (premultiplied).
-//   binding 0  uniform buffer  MarchFrame (std140): camera, window
+//   binding 0  storage buffer  MarchFrame: camera, window
 //   binding 1  uniform texel buffer  rgba32f transfer_table
 //   binding 2  storage buffer  vec4 vertices[] (three per triangle: xyz, value)
 //   binding 3  storage buffer  uint material_of[] (per triangle)

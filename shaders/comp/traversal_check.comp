@@ -1,4 +1,5 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
 // Counts the rays of one brick and depth layer whose traversal failed (exit_depth holds
 // kStepLimitExceeded 0xFFFFFFFE, kExitNotFound 0xFFFFFFFD or kLoopCut 0xFFFFFFFC,
 // engine/volume/unstructured_params.h),
@@ -8,6 +9,7 @@
 //                                                 failed rays, of them step limits, a failed pixel x | y << 16;
 //                                                 the traversal writes the words after those; the last
 //                                                 word counts the loop cuts)
+#include "dispatch_parameters.glsl"
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
 layout(set = 0, binding = 0, r32ui) uniform readonly uimage2D exit_depth;
@@ -15,7 +17,7 @@ layout(std430, set = 0, binding = 1) buffer Failures { uint failures[]; };
 
 const uint TRAVERSAL_CHECK_WORDS = 32u;  // kTraversalCheckWords of traversal_check_pass.h
 
-layout(push_constant) uniform Params {
+DISPATCH_PARAMETERS(2) Params {
     ivec4 rect;  // the pixels the traversal dispatched: x0, y0, x1, y1 inclusive
     uint slot;
 } params;

@@ -25,10 +25,7 @@
 //                                                   (traversal_resume_pass.h)
 //   binding 12 storage buffer  the dispatch's parameters: UnstructuredBrickParams (std430, 64
 //                              bytes), then uvec4 slot_dispatch, uvec4 resume_layout (TraversalPush
-//                              of unstructured_traversal_pass.cpp). Frame and parameters come in
-//                              storage buffers, not as uniforms or push constants, so that
-//                              lavapipe does not recompile the shader for every dispatch
-//                              (gpu/compute_pipeline.h, parametersInStorageBuffer).
+//                              of unstructured_traversal_pass.cpp).
 // Local size 8x8x1. The first dispatch of a brick and layer: ceil(rect width / 8) x
 // ceil(rect height / 8) x 1 over pixel_rect (exit_depth outside it is left unwritten: the
 // next layer and the check read only the rect). A ray that has run its loop budget stops at
@@ -50,7 +47,6 @@ layout(constant_id = 3) const bool brickHasFans = true;
 #define TSFSL_HAS_FANS brickHasFans
 
 #define MARCH_FRAME_BINDING 0
-#define MARCH_FRAME_IN_STORAGE_BUFFER
 #define TRANSFER_TABLE_BINDING 4
 #include "dispatch_parameters.glsl"
 #include "march_frame.glsl"

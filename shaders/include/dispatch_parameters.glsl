@@ -1,6 +1,6 @@
-// How a shader declares the parameters of its dispatches (gpu::ComputePipelineDesc with
-// parametersInStorageBuffer): a storage buffer at the binding after the pipeline's own, written
-// before each dispatch. Not push constants or a uniform buffer: lavapipe (Mesa 22.3) compiles a
+// How a shader declares the parameters of its dispatches (gpu::ComputePipelineDesc,
+// parameterBytes): a storage buffer at the binding after the pipeline's own, written before
+// each dispatch. Not push constants or a uniform buffer: lavapipe (Mesa 22.3) compiles a
 // shader whose branches or loops read those again at every dispatch and keeps what it compiled.
 //   DISPATCH_PARAMETERS(3) Params { ivec2 size; ... } params;
 #ifndef FACETRAY_DISPATCH_PARAMETERS_GLSL

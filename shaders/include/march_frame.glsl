@@ -1,5 +1,5 @@
 // The per-frame parameters every volume pass reads (engine/volume/march_params.h, MarchFrame)
-// and finishPixel. Every member is a vec4, so std140, std430 and C++ layouts agree. The
+// and finishPixel. Every member is a vec4, so std430 and C++ layouts agree. The
 // including shader defines MARCH_FRAME_BINDING and TRANSFER_TABLE_BINDING (descriptor set 0).
 #ifndef FACETRAY_MARCH_FRAME_GLSL
 #define FACETRAY_MARCH_FRAME_GLSL
@@ -15,15 +15,8 @@ const uint MARCH_MODE_EMISSION_ABSORPTION = 0u;
 const uint MARCH_MODE_MAXIMUM_INTENSITY = 1u;
 const uint MARCH_MODE_ISO_SURFACE = 2u;
 
-// Once per frame (160 bytes): a uniform buffer, or a storage buffer where the including shader
-// defines MARCH_FRAME_IN_STORAGE_BUFFER (values lavapipe will not specialise the shader to:
-// gpu/compute_pipeline.h, parametersInStorageBuffer).
-#ifdef MARCH_FRAME_IN_STORAGE_BUFFER
-#define MARCH_FRAME_BLOCK layout(std430, set = 0, binding = MARCH_FRAME_BINDING) readonly buffer
-#else
-#define MARCH_FRAME_BLOCK layout(std140, set = 0, binding = MARCH_FRAME_BINDING) uniform
-#endif
-MARCH_FRAME_BLOCK MarchFrame {
+// Once per frame (160 bytes), in a storage buffer for the reason dispatch_parameters.glsl gives.
+layout(std430, set = 0, binding = MARCH_FRAME_BINDING) readonly buffer MarchFrame {
     PackedCamera camera;
     vec4 window_and_step;             // s_min, 1 / (s_max - s_min), step / unit_distance, step
     vec4 background_and_termination;  // background rgb, termination transmittance

@@ -14,9 +14,8 @@
 //                                                    turned around are rasterised reversed)
 //   binding 3  storage image   r32ui start depth     floatBitsToUint(tMin); not finite (0xFFFFFFFF): skip
 //   binding RAY_SETUP_PARAMETERS_BINDING (defined by the including shader, after its own)
-//              storage buffer  RaySetupPush (engine/volume/ray_setup_pass.h, 128 bytes), not
-//                              push constants: lavapipe would recompile the shader for every
-//                              dispatch (gpu/compute_pipeline.h, parametersInStorageBuffer)
+//              storage buffer  RaySetupPush (engine/volume/ray_setup_pass.h, 128 bytes): the
+//                              dispatch's parameters
 // Local size 64; dispatch ceil(boundary faces / 64) groups.
 #ifndef FACETRAY_RAY_SETUP_GLSL
 #define FACETRAY_RAY_SETUP_GLSL
