@@ -5,22 +5,27 @@
 
 namespace facetray::volume {
 
-void addMeanValueTriangle(MeanValueSums& sums, const glm::vec3& x, const glm::vec3& p0, const glm::vec3& p1,
-                          const glm::vec3& p2, VertexValue f0, VertexValue f1, VertexValue f2, float orientation,
-                          float vertexEpsilon) {
+MeanValueVertex meanValueVertex(const glm::vec3& x, const glm::vec3& p, VertexValue f) {
+    const float d = glm::length(p - x);
+    return {(p - x) / d, d, f};
+}
+
+void addMeanValueTriangle(MeanValueSums& sums, const MeanValueVertex& v0, const MeanValueVertex& v1,
+                          const MeanValueVertex& v2, float orientation, float vertexEpsilon) {
     if (sums.exact) return;
-    const glm::vec3 p[3] = {p0, p1, p2};
-    const VertexValue f[3] = {f0, f1, f2};
+    const MeanValueVertex* v[3] = {&v0, &v1, &v2};
     float d[3];
     glm::vec3 u[3];
+    VertexValue f[3];
     for (int i = 0; i < 3; ++i) {
-        d[i] = glm::length(p[i] - x);
+        d[i] = v[i]->d;
+        f[i] = v[i]->f;
         if (d[i] < vertexEpsilon) {
             sums.exact = true;
             sums.exactValue = f[i];
             return;
         }
-        u[i] = (p[i] - x) / d[i];
+        u[i] = v[i]->u;
     }
     float theta[3];
     for (int i = 0; i < 3; ++i) {

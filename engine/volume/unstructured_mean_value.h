@@ -24,12 +24,20 @@ struct MeanValueSums {
 // Angle tolerance of the on-triangle and in-plane tests (radians).
 inline constexpr float kMeanValueAngleEpsilon = 1.0e-3f;
 
-// Adds triangle (p0, p1, p2) with vertex values (f0, f1, f2). `orientation` (+1 or -1)
-// turns the triangle so that all triangles of the cell wind the same way. A point closer
-// than vertexEpsilon to a vertex takes that vertex's value.
-void addMeanValueTriangle(MeanValueSums& sums, const glm::vec3& x, const glm::vec3& p0, const glm::vec3& p1,
-                          const glm::vec3& p2, VertexValue f0, VertexValue f1, VertexValue f2, float orientation,
-                          float vertexEpsilon);
+// A vertex as seen from the point x: its distance d, the unit direction u towards it (when
+// d is not 0) and its values f. The triangles of a face that share a vertex share this.
+struct MeanValueVertex {
+    glm::vec3 u;
+    float d;
+    VertexValue f;
+};
+MeanValueVertex meanValueVertex(const glm::vec3& x, const glm::vec3& p, VertexValue f);
+
+// Adds the triangle (v0, v1, v2) (seen from the same x). `orientation` (+1 or -1) turns the
+// triangle so that all triangles of the cell wind the same way. A point closer than
+// vertexEpsilon to a vertex takes that vertex's value.
+void addMeanValueTriangle(MeanValueSums& sums, const MeanValueVertex& v0, const MeanValueVertex& v1,
+                          const MeanValueVertex& v2, float orientation, float vertexEpsilon);
 
 // The interpolated value, or `fallback` where the weights cancel (a degenerate cell).
 VertexValue meanValueResult(const MeanValueSums& sums, VertexValue fallback);

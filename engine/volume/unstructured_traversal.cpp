@@ -82,14 +82,25 @@ VertexValue meanValueAt(const UnstructuredBrickView& brick, tsfsl::FaceRef start
         const uint32_t header = brick.words[face.address];
         const float orientation = face.cellInFront ? 1.0f : -1.0f;
         const uint32_t triangles = faceTriangleCount(header);
-        const VertexValue centroidValue =
-            triangles > 2u ? vertexValue(brick, face.address, header, brick.params.mode_counts.y) : VertexValue(0.0f);
+        const bool fan = triangles > 2u;
+        // Triangle i is (apex, ring[i], ring[i + 1]) (faceTriangle): each vertex is seen from x
+        // once per face.
+        const uint32_t data = face.address + 1u;
+        const uint32_t apexIndex = brick.words[data];
+        const MeanValueVertex apex =
+            meanValueVertex(x, vertexPosition(brick.vertices, apexIndex),
+                            fan ? vertexValue(brick, face.address, header, brick.params.mode_counts.y)
+                                : brick.values[apexIndex]);
+        const uint32_t ring = fan ? data + 2u : data + 1u;
+        const auto ringVertex = [&](uint32_t k) {
+            const uint32_t v = brick.words[ring + k];
+            return meanValueVertex(x, vertexPosition(brick.vertices, v), brick.values[v]);
+        };
+        MeanValueVertex b = ringVertex(0);
         for (uint32_t i = 0; i < triangles; ++i) {
-            const glm::uvec3 tri = faceTriangle(brick.words, face.address, header, i);
-            const VertexValue f0 = triangles > 2u ? centroidValue : brick.values[tri.x];
-            addMeanValueTriangle(sums, x, vertexPosition(brick.vertices, tri.x), vertexPosition(brick.vertices, tri.y),
-                                 vertexPosition(brick.vertices, tri.z), f0, brick.values[tri.y], brick.values[tri.z],
-                                 orientation, vertexEpsilon);
+            const MeanValueVertex c = ringVertex(fan && i + 1u == triangles ? 0u : i + 1u);
+            addMeanValueTriangle(sums, apex, b, c, orientation, vertexEpsilon);
+            b = c;
         }
         face = nextFace(brick.words, face, unusedCell);
     } while (face.address != start.address && !sums.exact && ++faces < brick.params.mode_counts.w);

@@ -230,13 +230,21 @@ vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
         const float orientation = face.cellInFront ? 1.0 : -1.0;
         const uint triangles = faceTriangleCount(header);
         const bool fan = brickHasFans && triangles > 2u;
-        const vec2 centroidValue = fan ? vertexValue(face.address, header, brick.mode_counts.y) : vec2(0.0);
+        // Triangle i is (apex, ring[i], ring[i + 1]) (faceTriangle): each vertex is seen from x
+        // once per face.
+        const uint data = face.address + 1u;
+        const uint apexIndex = TSFSL_WORD(data);
+        const MeanValueVertex apex = meanValueVertex(
+            x, vertexPosition(apexIndex), fan ? vertexValue(face.address, header, brick.mode_counts.y) : storedValue(apexIndex));
+        const uint ring = fan ? data + 2u : data + 1u;
+        uint v = TSFSL_WORD(ring);
+        MeanValueVertex b = meanValueVertex(x, vertexPosition(v), storedValue(v));
         uint i = 0u;
         for (; i < triangles; ++i) {
-            const uvec3 tri = faceTriangle(face.address, header, i);
-            const vec2 f0 = fan ? centroidValue : storedValue(tri.x);
-            addMeanValueTriangle(sums, x, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z), f0,
-                                 storedValue(tri.y), storedValue(tri.z), orientation, vertexEpsilon);
+            v = TSFSL_WORD(ring + (fan && i + 1u == triangles ? 0u : i + 1u));
+            const MeanValueVertex c = meanValueVertex(x, vertexPosition(v), storedValue(v));
+            addMeanValueTriangle(sums, apex, b, c, orientation, vertexEpsilon);
+            b = c;
         }
         loopCut = loopCut || i < triangles;
         work += i + 1u;

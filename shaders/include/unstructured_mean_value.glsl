@@ -14,21 +14,35 @@ struct MeanValueSums {
     vec2 exactValue;
 };
 
-void addMeanValueTriangle(inout MeanValueSums sums, vec3 x, vec3 p0, vec3 p1, vec3 p2, vec2 f0, vec2 f1, vec2 f2,
+// A vertex as seen from the point x: the distance d, the unit direction u towards it (when d
+// is not 0) and its values f. Triangles that share a vertex share this.
+struct MeanValueVertex {
+    vec3 u;
+    float d;
+    vec2 f;
+};
+
+MeanValueVertex meanValueVertex(vec3 x, vec3 p, vec2 f) {
+    const float d = length(p - x);
+    return MeanValueVertex((p - x) / d, d, f);
+}
+
+void addMeanValueTriangle(inout MeanValueSums sums, MeanValueVertex v0, MeanValueVertex v1, MeanValueVertex v2,
                           float orientation, float vertexEpsilon) {
     if (sums.exact) return;
-    const vec3 p[3] = vec3[3](p0, p1, p2);
-    const vec2 f[3] = vec2[3](f0, f1, f2);
+    const MeanValueVertex v[3] = MeanValueVertex[3](v0, v1, v2);
     float d[3];
     vec3 u[3];
+    vec2 f[3];
     for (int i = 0; i < 3; ++i) {
-        d[i] = length(p[i] - x);
+        d[i] = v[i].d;
+        f[i] = v[i].f;
         if (d[i] < vertexEpsilon) {
             sums.exact = true;
             sums.exactValue = f[i];
             return;
         }
-        u[i] = (p[i] - x) / d[i];
+        u[i] = v[i].u;
     }
     float theta[3];
     for (int i = 0; i < 3; ++i) {

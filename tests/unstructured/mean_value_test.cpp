@@ -25,8 +25,8 @@ float field(const glm::vec3& p) { return 0.3f + 0.5f * p.x - 0.25f * p.y + 0.8f 
 VertexValue interpolatePair(const glm::vec3& x, float orientation, float (*f)(const glm::vec3&)) {
     MeanValueSums sums;
     auto pair = [f](const glm::vec3& p) { return VertexValue(f(p), 1.0f - f(p)); };
-    for (const auto& t : cubeTriangles())
-        addMeanValueTriangle(sums, x, t[0], t[1], t[2], pair(t[0]), pair(t[1]), pair(t[2]), orientation, 1e-5f);
+    auto seen = [&](const glm::vec3& p) { return meanValueVertex(x, p, pair(p)); };
+    for (const auto& t : cubeTriangles()) addMeanValueTriangle(sums, seen(t[0]), seen(t[1]), seen(t[2]), orientation, 1e-5f);
     return meanValueResult(sums, VertexValue(-100.0f));
 }
 
