@@ -85,7 +85,7 @@ public:
     // without a cheaper picture render alike at both qualities and ignore it.
     virtual void setQuality(scene::Quality quality) { (void)quality; }
     // The fields and time steps of the mesh it draws (the viewer offers them), or nullptr
-    // where it keeps no mesh (volumes, tables, the splat overview).
+    // where it draws no mesh (volumes, tables).
     virtual const mesh::FieldCatalog* meshFields() const { return nullptr; }
 };
 

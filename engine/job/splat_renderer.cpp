@@ -56,6 +56,7 @@ void checkSplatScene(const scene::Scene& scene) {
 SplatRenderer::SplatRenderer(gpu::Context& context, const scene::Scene& scene, const mesh::Mesh& mesh,
                              const SceneField& field)
     : context_(context),
+      fields_(mesh.fields),
       width_(scene.render.width),
       height_(scene.render.height),
       table_(scene.transfer.sampleTable()),

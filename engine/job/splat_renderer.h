@@ -20,9 +20,12 @@ public:
     void setCamera(const scene::Camera& camera) override;
     // The table and frame again; bins and cell values stay.
     void setOptics(const scene::Scene& scene) override;
+    // The mesh's catalog, kept without the mesh (names, time steps, the loader).
+    const mesh::FieldCatalog* meshFields() const override { return &fields_; }
 
 private:
     gpu::Context& context_;
+    mesh::FieldCatalog fields_;
     uint32_t width_, height_;
     std::vector<glm::vec4> table_;
     volume::MarchFrame frame_;

@@ -429,8 +429,8 @@ private:
     }
 
     // What a mesh offers to the widgets: its time steps and scalar fields (a volume or a
-    // table has neither), from the renderer's mesh where it keeps one; the splat overview
-    // keeps none, and its mesh is read again for them.
+    // table has neither), from the renderer's catalog where there is one (the mesh is read
+    // again only before the first renderer exists).
     PanelChoices panelChoices() const {
         PanelChoices choices;
         if (job::isVolumeSource(scene_.data.path) || lines::isTableSource(scene_.data.path) || scene_.lines)

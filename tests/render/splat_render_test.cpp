@@ -10,6 +10,7 @@
 
 #include "graph/frame_graph.h"
 #include "job/renderer.h"
+#include "mesh/fields.h"
 #include "support/gpu_test.h"
 #include "support/image_compare.h"
 #include "volume/splat_overview.h"
@@ -47,6 +48,18 @@ TEST_F(SplatRenderTest, GpuMatchesTheReference) {
     compare(splatScene(R"({"path": "gen:poly?cells=3000", "field": "temperature"})",
                        R"(, "camera": {"position": [2, 1.5, 2.5], "focal_point": [0.5, 0.5, 0.5], "projection": "orthographic", "parallel_scale": 0.9})"),
             "splats_poly_point_data_orthographic");
+}
+
+TEST_F(SplatRenderTest, OffersTheMeshsTimeStepsAndFieldsWithoutTheMesh) {
+    scene::Scene s = scene::parseScene(splatScene(R"({"path": "hotRoomDual", "field": "T", "time": 500})"),
+                                       std::filesystem::path(FACETRAY_SHARED_DATA_DIR) / "scene.json");
+    applyOverrides(s, {.width = kSize, .height = kSize});
+    auto renderer = makeRenderer(context(), s);
+    const mesh::FieldCatalog* fields = renderer->meshFields();
+    ASSERT_NE(fields, nullptr) << "the viewer would read the mesh again for its widgets";
+    EXPECT_GT(fields->timeSteps.size(), 1u);
+    EXPECT_NE(fields->findTime("500"), nullptr);
+    EXPECT_NE(fields->find("T"), nullptr);
 }
 
 // Blue at 0 to red at 1 over [0, 1].
