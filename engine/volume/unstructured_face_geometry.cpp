@@ -12,12 +12,9 @@ uint32_t faceTriangleCount(uint32_t header) {
 }
 
 glm::uvec3 faceTriangle(std::span<const uint32_t> words, uint32_t address, uint32_t header, uint32_t i) {
-    const uint32_t size = tsfsl::sizeOf(header);
-    const uint32_t data = address + 1u;
-    if (size <= tsfsl::kMaxPlainVertices) return {words[data], words[data + i + 1u], words[data + i + 2u]};
-    const uint32_t ring = size - tsfsl::kFanExtraWords;
-    const uint32_t next = i + 1u == ring ? 0u : i + 1u;
-    return {words[data], words[data + 2u + i], words[data + 2u + next]};
+    const bool fan = tsfsl::sizeOf(header) > tsfsl::kMaxPlainVertices;
+    const uint32_t ring = faceRingWord(address, fan);
+    return {words[address + 1u], words[ring + i], words[ring + ringVertexAfter(i, faceTriangleCount(header), fan)]};
 }
 
 bool raySphereMayHit(const scene::Ray& ray, const glm::vec3& centroid, float radiusSquared) {

@@ -20,6 +20,15 @@ namespace facetray::volume {
 uint32_t faceTriangleCount(uint32_t header);
 glm::uvec3 faceTriangle(std::span<const uint32_t> words, uint32_t address, uint32_t header, uint32_t i);
 
+// The triangles share the face's first vertex word, the apex (v0, or a fan's centroid):
+// triangle i is (apex, ring[i], ring[ringVertexAfter(i)]), so walking them meets each vertex
+// once. faceRingWord is the word of ring[0]: after the apex, and in a fan after the radius too.
+inline uint32_t faceRingWord(uint32_t address, bool fan) { return address + (fan ? 3u : 2u); }
+// i + 1, except that the last triangle of a fan closes the ring at ring[0].
+inline uint32_t ringVertexAfter(uint32_t i, uint32_t triangles, bool fan) {
+    return fan && i + 1u == triangles ? 0u : i + 1u;
+}
+
 inline glm::vec3 vertexPosition(std::span<const float> vertices, uint32_t v) {
     return {vertices[3 * size_t(v)], vertices[3 * size_t(v) + 1], vertices[3 * size_t(v) + 2]};
 }

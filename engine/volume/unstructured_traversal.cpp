@@ -55,7 +55,7 @@ VertexValue vertexValue(const UnstructuredBrickView& brick, uint32_t address, ui
     if (v < brick.params.mode_counts.y) return brick.values[v];
     const uint32_t ring = tsfsl::sizeOf(header) - tsfsl::kFanExtraWords;
     VertexValue sum(0.0f);
-    for (uint32_t i = 0; i < ring; ++i) sum += brick.values[brick.words[address + 3u + i]];
+    for (uint32_t i = 0; i < ring; ++i) sum += brick.values[brick.words[faceRingWord(address, true) + i]];
     return sum / float(ring);
 }
 
@@ -83,22 +83,20 @@ VertexValue meanValueAt(const UnstructuredBrickView& brick, tsfsl::FaceRef start
         const float orientation = face.cellInFront ? 1.0f : -1.0f;
         const uint32_t triangles = faceTriangleCount(header);
         const bool fan = triangles > 2u;
-        // Triangle i is (apex, ring[i], ring[i + 1]) (faceTriangle): each vertex is seen from x
-        // once per face.
-        const uint32_t data = face.address + 1u;
-        const uint32_t apexIndex = brick.words[data];
+        // Each vertex is seen from x once per face (faceRingWord).
+        const uint32_t apexIndex = brick.words[face.address + 1u];
         const MeanValueVertex apex =
             meanValueVertex(x, vertexPosition(brick.vertices, apexIndex),
                             fan ? vertexValue(brick, face.address, header, brick.params.mode_counts.y)
                                 : brick.values[apexIndex]);
-        const uint32_t ring = fan ? data + 2u : data + 1u;
+        const uint32_t ring = faceRingWord(face.address, fan);
         const auto ringVertex = [&](uint32_t k) {
             const uint32_t v = brick.words[ring + k];
             return meanValueVertex(x, vertexPosition(brick.vertices, v), brick.values[v]);
         };
         MeanValueVertex b = ringVertex(0);
         for (uint32_t i = 0; i < triangles; ++i) {
-            const MeanValueVertex c = ringVertex(fan && i + 1u == triangles ? 0u : i + 1u);
+            const MeanValueVertex c = ringVertex(ringVertexAfter(i, triangles, fan));
             addMeanValueTriangle(sums, apex, b, c, orientation, vertexEpsilon);
             b = c;
         }

@@ -205,7 +205,7 @@ vec2 vertexValue(uint address, uint header, uint v) {
     const uint ring = tsfslSize(header) - TSFSL_FAN_EXTRA_WORDS;
     vec2 sum = vec2(0.0);
     uint i = 0u;
-    for (; i < ring; ++i) sum += storedValue(TSFSL_WORD(address + 3u + i));
+    for (; i < ring; ++i) sum += storedValue(TSFSL_WORD(faceRingWord(address, true) + i));
     loopCut = loopCut || i < ring;
     work += i;
     return sum / float(ring);
@@ -230,18 +230,16 @@ vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
         const float orientation = face.cellInFront ? 1.0 : -1.0;
         const uint triangles = faceTriangleCount(header);
         const bool fan = brickHasFans && triangles > 2u;
-        // Triangle i is (apex, ring[i], ring[i + 1]) (faceTriangle): each vertex is seen from x
-        // once per face.
-        const uint data = face.address + 1u;
-        const uint apexIndex = TSFSL_WORD(data);
+        // Each vertex is seen from x once per face (faceRingWord).
+        const uint apexIndex = TSFSL_WORD(face.address + 1u);
         const MeanValueVertex apex = meanValueVertex(
             x, vertexPosition(apexIndex), fan ? vertexValue(face.address, header, brick.mode_counts.y) : storedValue(apexIndex));
-        const uint ring = fan ? data + 2u : data + 1u;
+        const uint ring = faceRingWord(face.address, fan);
         uint v = TSFSL_WORD(ring);
         MeanValueVertex b = meanValueVertex(x, vertexPosition(v), storedValue(v));
         uint i = 0u;
         for (; i < triangles; ++i) {
-            v = TSFSL_WORD(ring + (fan && i + 1u == triangles ? 0u : i + 1u));
+            v = TSFSL_WORD(ring + ringVertexAfter(i, triangles, fan));
             const MeanValueVertex c = meanValueVertex(x, vertexPosition(v), storedValue(v));
             addMeanValueTriangle(sums, apex, b, c, orientation, vertexEpsilon);
             b = c;
@@ -342,17 +340,16 @@ CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, fl
         const uint triangles = fan ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
         const uint data = face.address + 1u;
         const uint faceWord = face.address | (face.cellInFront ? TSFSL_FLAG_BIT : 0u);
-        // Triangle i is (apex, ring[i], ring[i + 1]) (faceTriangle); each vertex is sheared
-        // once per face. A fan's apex is its centroid, the centre of its bounding sphere.
+        // Each vertex is sheared once per face (faceRingWord). A fan's apex is its centroid, the
+        // centre of its bounding sphere.
         const vec3 apexPosition = vertexPosition(TSFSL_WORD(data));
         if (!fan || raySphereMayHit(ray, apexPosition, uintBitsToFloat(TSFSL_WORD(data + 1u)))) {
-            const uint ring = fan ? data + 2u : data + 1u;
+            const uint ring = faceRingWord(face.address, fan);
             const vec3 apex = shearVertex(sheared, apexPosition);
             vec3 b = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring)));
             uint i = 0u;
             for (; i < triangles; ++i) {
-                const uint next = fan && i + 1u == triangles ? 0u : i + 1u;
-                const vec3 c = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring + next)));
+                const vec3 c = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring + ringVertexAfter(i, triangles, fan))));
                 // (apex, q1, q2) winds with its normal out of the current cell.
                 const vec3 q1 = face.cellInFront ? c : b;
                 const vec3 q2 = face.cellInFront ? b : c;

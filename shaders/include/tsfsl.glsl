@@ -54,15 +54,20 @@ uint faceTriangleCount(uint header) {
     return TSFSL_HAS_FANS && size > TSFSL_MAX_PLAIN_VERTICES ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
 }
 
+// A face's triangles share its first word's vertex, the apex (v0, or a fan's centroid):
+// triangle i is (apex, ring[i], ring[ringVertexAfter(i)]), so walking them meets each vertex
+// once. faceRingWord is the word of ring[0]: after the apex, and in a fan after the radius too.
+uint faceRingWord(uint address, bool fan) { return address + (fan ? 3u : 2u); }
+// i + 1, except that the last triangle of a fan closes the ring at ring[0].
+uint ringVertexAfter(uint i, uint triangles, bool fan) { return fan && i + 1u == triangles ? 0u : i + 1u; }
+
 // Triangle i in the stored orientation: (v0, v1, v2), (v0, v2, v3) for quads,
 // (centroid, ring[i], ring[i + 1 mod n]) for fans.
 uvec3 faceTriangle(uint address, uint header, uint i) {
-    const uint size = tsfslSize(header);
-    const uint data = address + 1u;
-    if (!TSFSL_HAS_FANS || size <= TSFSL_MAX_PLAIN_VERTICES) return uvec3(TSFSL_WORD(data), TSFSL_WORD(data + i + 1u), TSFSL_WORD(data + i + 2u));
-    const uint ring = size - TSFSL_FAN_EXTRA_WORDS;
-    const uint next = i + 1u == ring ? 0u : i + 1u;
-    return uvec3(TSFSL_WORD(data), TSFSL_WORD(data + 2u + i), TSFSL_WORD(data + 2u + next));
+    const bool fan = TSFSL_HAS_FANS && tsfslSize(header) > TSFSL_MAX_PLAIN_VERTICES;
+    const uint ring = faceRingWord(address, fan);
+    return uvec3(TSFSL_WORD(address + 1u), TSFSL_WORD(ring + i),
+                 TSFSL_WORD(ring + ringVertexAfter(i, faceTriangleCount(header), fan)));
 }
 
 vec3 vertexPosition(uint v) { return TSFSL_VERTEX(v); }
