@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "mesh/tsfsl/traversal.h"
+
 namespace facetray::volume {
 
 using graph::FrameGraph;
@@ -63,6 +65,7 @@ UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context
             uint32_t(brick.boundaryFaces.size()),
             largestFaceTriangleCount(brick.tsfsl.words, brick.boundaryFaces),
             brick.tsfsl.centroidCount > 0,
+            mesh::tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress),
             texelArray(context, VK_FORMAT_R32_UINT, 1, std::span<const uint32_t>(brick.tsfsl.words)),
             texelArray(context, VK_FORMAT_R32G32B32_SFLOAT, 3, std::span<const float>(brick.tsfsl.vertices)),
             gpu::deviceArray(context, brick.boundaryFaces),
@@ -137,7 +140,7 @@ const gpu::ComputePipeline& UnstructuredPipelines::traverse(const TraversalVaria
                            gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
                           sizeof(TraversalPush),
                           {uint32_t(variant.sampling), uint32_t(variant.compositing), uint32_t(variant.boundary),
-                           uint32_t(variant.fans)}});
+                           uint32_t(variant.fans), uint32_t(variant.tetrahedra)}});
     return *pipeline;
 }
 
@@ -164,7 +167,8 @@ TraversalImages addUnstructuredTraversal(FrameGraph& graph, UnstructuredPipeline
     const MarchFrame& marchFrame = frame.frame();
     const gpu::ComputePipeline& pipeline =
         pipelines.traverse({SamplingMode(push.brick.mode_counts.x), MarchMode(marchFrame.mode_table_size.x),
-                            BoundaryStyle(uint32_t(marchFrame.boundary.w)), volume.hasFanFaces(brick)});
+                            BoundaryStyle(uint32_t(marchFrame.boundary.w)), volume.hasFanFaces(brick),
+                            volume.hasOnlyTetrahedra(brick)});
     for (uint32_t dispatch = 0; dispatch < resume.dispatches; ++dispatch) {
         push.slotDispatch.y = dispatch;
         // The arguments the previous dispatch counted its waiting rays into.

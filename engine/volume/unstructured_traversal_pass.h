@@ -63,6 +63,8 @@ public:
     const UnstructuredBrickParams& params(uint32_t brick) const { return bricks_[brick].params; }
     // Whether the brick has faces of more than four vertices (centroid fans).
     bool hasFanFaces(uint32_t brick) const { return bricks_[brick].fanFaces; }
+    // Whether every cell of the brick is a tetrahedron (mesh::tsfsl::everyCellIsTetrahedron).
+    bool hasOnlyTetrahedra(uint32_t brick) const { return bricks_[brick].tetrahedra; }
     // The traversal reads words, vertices and values through texel buffers, the ray setup
     // the same words and vertices as storage buffers.
     const gpu::TexelBuffer& words(uint32_t brick) const { return bricks_[brick].words; }
@@ -78,6 +80,7 @@ private:
         UnstructuredBrickParams params{};
         uint32_t cellCount = 0, pointCount = 0, boundaryFaceCount = 0, maxFaceTriangles = 0;
         bool fanFaces = false;
+        bool tetrahedra = false;
         gpu::TexelBuffer words, vertices;
         gpu::Buffer boundaryFaces;
         gpu::TexelBuffer values;
@@ -88,12 +91,14 @@ private:
 };
 
 // What the traversal shader is specialised to (its specialization constants): the brick's
-// sampling mode and whether it has fan faces, the frame's compositing mode and boundary style.
+// sampling mode, whether it has fan faces and whether its cells are all tetrahedra, the frame's
+// compositing mode and boundary style.
 struct TraversalVariant {
     SamplingMode sampling = SamplingMode::Linear;
     MarchMode compositing = MarchMode::EmissionAbsorption;
     BoundaryStyle boundary = BoundaryStyle::None;
     bool fans = true;
+    bool tetrahedra = false;
     auto operator<=>(const TraversalVariant&) const = default;
 };
 

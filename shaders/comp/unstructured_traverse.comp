@@ -42,6 +42,7 @@ layout(constant_id = 0) const uint samplingMode = 1u;
 layout(constant_id = 1) const uint compositingMode = 0u;
 layout(constant_id = 2) const uint boundaryStyle = 0u;
 layout(constant_id = 3) const bool brickHasFans = true;
+layout(constant_id = 4) const bool brickTetrahedra = false;
 #define COMPOSITING_MODE compositingMode
 #define BOUNDARY_STYLE boundaryStyle
 #define TSFSL_HAS_FANS brickHasFans
@@ -200,6 +201,35 @@ bool intersectBox(Ray ray, out float t_enter, out float t_exit) {
 
 vec2 storedValue(uint i) { return texelFetch(valueTexels, int(i)).xy; }
 
+// A vertex of the tetrahedron a ray is in: its position in the ray's sheared frame and, where
+// the brick holds point values, its value.
+struct TetrahedronCorner {
+    vec3 position;
+    vec2 value;
+};
+
+TetrahedronCorner loadTetrahedronCorner(ShearedRay sheared, uint v) {
+    return TetrahedronCorner(shearVertex(sheared, vertexPosition(v)),
+                             samplingMode == SAMPLING_CONSTANT ? vec2(0.0) : storedValue(v));
+}
+
+// The four corners of the tetrahedron crossTetrahedron crossed last: known holds the indices
+// of c0, c1 and c2, fourth the index of c3. hitValue and meanValueInTetrahedron read a cell's
+// corners from here instead of fetching them again.
+struct ShearedTetrahedron {
+    uvec3 known;
+    uint fourth;
+    TetrahedronCorner c0, c1, c2, c3;
+};
+ShearedTetrahedron tetrahedron;
+
+TetrahedronCorner tetrahedronCorner(uint i) {
+    return i == tetrahedron.known.x ? tetrahedron.c0
+         : i == tetrahedron.known.y ? tetrahedron.c1
+         : i == tetrahedron.known.z ? tetrahedron.c2
+                                    : tetrahedron.c3;
+}
+
 vec2 vertexValue(uint address, uint header, uint v) {
     if (!brickHasFans || v < brick.mode_counts.y) return storedValue(v);
     const uint ring = tsfslSize(header) - TSFSL_FAN_EXTRA_WORDS;
@@ -213,6 +243,13 @@ vec2 vertexValue(uint address, uint header, uint v) {
 
 vec2 hitValue(ShearedRay sheared, FaceHit hit) {
     const uint address = hitAddress(hit);
+    if (brickTetrahedra) {
+        // The hit is on the tetrahedron crossed last: its vertices are sheared already.
+        const uvec3 tri = uvec3(TSFSL_WORD(address + 1u), TSFSL_WORD(address + 2u), TSFSL_WORD(address + 3u));
+        const TetrahedronCorner a = tetrahedronCorner(tri.x), b = tetrahedronCorner(tri.y), c = tetrahedronCorner(tri.z);
+        const vec3 w = shearedTriangleWeights(a.position, b.position, c.position);
+        return w.x * a.value + w.y * b.value + w.z * c.value;
+    }
     const uint header = TSFSL_WORD(address);
     const uvec3 tri = faceTriangle(address, header, hit.triangle);
     const vec3 w = triangleWeights(sheared, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z));
@@ -220,7 +257,34 @@ vec2 hitValue(ShearedRay sheared, FaceHit hit) {
            w.z * vertexValue(address, header, tri.z);
 }
 
+// meanValueAt in the tetrahedron crossTetrahedron crossed last: the same triangles in the same
+// order, each of the four corners seen from x once. All four faces are added: once the sums
+// are exact, addMeanValueTriangle leaves them so.
+vec2 meanValueInTetrahedron(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
+    MeanValueSums sums = MeanValueSums(vec2(0.0), 0.0, false, vec2(0.0));
+    const uvec3 known = tetrahedron.known;
+    const MeanValueVertex m0 = meanValueVertex(x, vertexPosition(known.x), tetrahedron.c0.value);
+    const MeanValueVertex m1 = meanValueVertex(x, vertexPosition(known.y), tetrahedron.c1.value);
+    const MeanValueVertex m2 = meanValueVertex(x, vertexPosition(known.z), tetrahedron.c2.value);
+    const MeanValueVertex m3 = meanValueVertex(x, vertexPosition(tetrahedron.fourth), tetrahedron.c3.value);
+    uint unusedCell = 0u;
+    FaceRef face = start;
+    for (uint k = 0u; k < 4u; ++k) {
+        const uint header = TSFSL_WORD(face.address);
+        MeanValueVertex corner[3];
+        for (uint j = 0u; j < 3u; ++j) {
+            const uint v = TSFSL_WORD(face.address + 1u + j);
+            corner[j] = v == known.x ? m0 : v == known.y ? m1 : v == known.z ? m2 : m3;
+        }
+        addMeanValueTriangle(sums, corner[0], corner[1], corner[2], face.cellInFront ? 1.0 : -1.0, vertexEpsilon);
+        face = nextFace(face, header, unusedCell);
+    }
+    work += 8u;  // what meanValueAt counts: one triangle and one face, four times
+    return meanValueResult(sums, fallback);
+}
+
 vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
+    if (brickTetrahedra) return meanValueInTetrahedron(start, x, vertexEpsilon, fallback);
     MeanValueSums sums = MeanValueSums(vec2(0.0), 0.0, false, vec2(0.0));
     uint unusedCell = 0u;
     FaceRef face = start;
@@ -327,7 +391,75 @@ struct CellCrossing {
     bool closed;
 };
 
+// One triangle of a face, its sheared vertices (apex, q1, q2) wound with the normal out of the
+// current cell: a hit ahead of tCur is a candidate exit, one behind a fallback; with findEntry
+// the same triangle the other way round is a candidate entry.
+void testTriangle(inout CellCrossing crossing, inout FaceHit behind, inout FaceHit behindAny, uint address,
+                  uint faceWord, uint i, vec3 apex, vec3 q1, vec3 q2, float tCur, float tolerance, bool findEntry) {
+    float t;
+    if (intersectSheared(apex, q1, q2, t)) {
+        const FaceHit hit = FaceHit(t, faceWord, i);
+        const bool recentFace = isRecent(address);
+        const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
+        if (ahead && t < crossing.exit.t) crossing.exit = hit;
+        if (!ahead && !recentFace && t > behind.t) behind = hit;
+        if (!ahead && t > behindAny.t) behindAny = hit;
+    } else if (findEntry && intersectSheared(apex, q2, q1, t)) {
+        if (t <= tCur + tolerance && t > crossing.entry.t) crossing.entry = FaceHit(t, faceWord, i);
+    }
+}
+
+// Where a ray's walk through a brick of tetrahedra starts (or resumes): the vertices of the
+// cell's first face, the face it enters through, fetched and sheared.
+void loadTetrahedronEntryFace(FaceRef cell, ShearedRay sheared) {
+    const uvec3 v = uvec3(TSFSL_WORD(cell.address + 1u), TSFSL_WORD(cell.address + 2u), TSFSL_WORD(cell.address + 3u));
+    const TetrahedronCorner none = TetrahedronCorner(vec3(0.0), vec2(0.0));
+    tetrahedron = ShearedTetrahedron(v, 0u, loadTetrahedronCorner(sheared, v.x), loadTetrahedronCorner(sheared, v.y),
+                                     loadTetrahedronCorner(sheared, v.z), none);
+}
+
+// crossCell in a brick of tetrahedra only (brickTetrahedra): the same tests in the same order
+// on the same sheared vertices, but a tetrahedron has four vertices where its faces name
+// twelve, and the face a ray enters through is one of the tetrahedron before: each step
+// fetches and shears one vertex, the one of the second face not on the first (the host sets
+// brickTetrahedra only where every cell has four triangles on four distinct vertices).
+CellCrossing crossTetrahedron(FaceRef cell, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
+    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false);
+    FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
+    FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
+    FaceRef face = cell;
+    // A constant trip count: the loop is unrolled, so what the first two faces fetch is not
+    // under a branch.
+    for (uint k = 0u; k < 4u; ++k) {
+        const uint header = TSFSL_WORD(face.address);
+        const uvec3 v = uvec3(TSFSL_WORD(face.address + 1u), TSFSL_WORD(face.address + 2u),
+                              TSFSL_WORD(face.address + 3u));
+        if (k == 0u) {
+            // The face the ray came in through: a face of the tetrahedron crossed before, or
+            // the one loadTetrahedronEntryFace fetched.
+            tetrahedron = ShearedTetrahedron(v, tetrahedron.fourth, tetrahedronCorner(v.x), tetrahedronCorner(v.y),
+                                             tetrahedronCorner(v.z), tetrahedron.c3);
+        } else if (k == 1u) {
+            const uvec3 known = tetrahedron.known;
+            const uint fourth = all(notEqual(uvec3(v.x), known)) ? v.x : all(notEqual(uvec3(v.y), known)) ? v.y : v.z;
+            tetrahedron.fourth = fourth;
+            tetrahedron.c3 = loadTetrahedronCorner(sheared, fourth);
+        }
+        const vec3 apex = tetrahedronCorner(v.x).position;
+        const vec3 b = tetrahedronCorner(v.y).position;
+        const vec3 c = tetrahedronCorner(v.z).position;
+        testTriangle(crossing, behind, behindAny, face.address, face.address | (face.cellInFront ? TSFSL_FLAG_BIT : 0u),
+                     0u, apex, face.cellInFront ? c : b, face.cellInFront ? b : c, tCur, tolerance, findEntry);
+        face = nextFace(face, header, crossing.cell);
+    }
+    work += 8u;  // what crossCell counts: one triangle and one face, four times
+    crossing.closed = face.address == cell.address;
+    if (!hitFound(crossing.exit)) crossing.exit = hitFound(behind) ? behind : behindAny;
+    return crossing;
+}
+
 CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
+    if (brickTetrahedra) return crossTetrahedron(cell, sheared, tCur, tolerance, findEntry);
     CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false);
     FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
     FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
@@ -354,17 +486,8 @@ CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, fl
                 const vec3 q1 = face.cellInFront ? c : b;
                 const vec3 q2 = face.cellInFront ? b : c;
                 b = c;
-                float t;
-                if (intersectSheared(apex, q1, q2, t)) {
-                    const FaceHit hit = FaceHit(t, faceWord, i);
-                    const bool recentFace = isRecent(face.address);
-                    const bool ahead = t > tCur || (t >= tCur - tolerance && !recentFace);
-                    if (ahead && t < crossing.exit.t) crossing.exit = hit;
-                    if (!ahead && !recentFace && t > behind.t) behind = hit;
-                    if (!ahead && t > behindAny.t) behindAny = hit;
-                } else if (findEntry && intersectSheared(apex, q2, q1, t)) {
-                    if (t <= tCur + tolerance && t > crossing.entry.t) crossing.entry = FaceHit(t, faceWord, i);
-                }
+                testTriangle(crossing, behind, behindAny, face.address, faceWord, i, apex, q1, q2, tCur, tolerance,
+                             findEntry);
             }
             loopCut = loopCut || i < triangles;
             work += i;
@@ -497,6 +620,7 @@ void main() {
     // without it: the entry hit, where the first segment starts and its value there, and the
     // mesh boundary where the ray enters it inside this brick's box (after the checks the
     // loop's first step makes of the same cell, as the reference orders them).
+    if (brickTetrahedra) loadTetrahedronEntryFace(cell, sheared);
     FaceHit entryHit = FaceHit(-FAR_AWAY, 0u, 0u);
     float firstSegmentStart = tCur;
     bool entryBoundaryTerminated = false;

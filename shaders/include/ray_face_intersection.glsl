@@ -57,10 +57,6 @@ ShearedTriangle shearedTriangle(vec3 a, vec3 b, vec3 c) {
                            differenceOfProducts(b.x, a.y, b.y, a.x), a.z, b.z, c.z);
 }
 
-ShearedTriangle shearTriangle(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2) {
-    return shearedTriangle(shearVertex(ray, p0), shearVertex(ray, p1), shearVertex(ray, p2));
-}
-
 // The hit test of intersectAlongNormal on vertices already in the sheared frame.
 bool intersectSheared(vec3 a, vec3 b, vec3 c, out float t) {
     t = 0.0;

@@ -12,11 +12,16 @@ bool raySphereMayHit(Ray ray, vec3 sphereCentre, float radiusSquared) {
     return distanceSquared <= margin;
 }
 
-vec3 triangleWeights(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2) {
-    const ShearedTriangle s = shearTriangle(ray, p0, p1, p2);
+// The weights from vertices already in the ray's sheared frame (shearVertex).
+vec3 shearedTriangleWeights(vec3 a, vec3 b, vec3 c) {
+    const ShearedTriangle s = shearedTriangle(a, b, c);
     precise float inverse = 1.0 / (s.u + s.v + s.w);
     precise vec3 weights = vec3(s.u * inverse, s.v * inverse, s.w * inverse);
     return weights;
+}
+
+vec3 triangleWeights(ShearedRay ray, vec3 p0, vec3 p1, vec3 p2) {
+    return shearedTriangleWeights(shearVertex(ray, p0), shearVertex(ray, p1), shearVertex(ray, p2));
 }
 
 #endif

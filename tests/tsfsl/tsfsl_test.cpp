@@ -150,6 +150,22 @@ TEST(Tsfsl, FanFacesStoreCentroidAndRadius) {
     EXPECT_EQ(sizeOf(b.packed.words[b.packed.faceAddress[1]]), 9u);
 }
 
+TEST(Tsfsl, TetrahedraAreRecognisedAndNothingElse) {
+    const PackedTsfsl tets = buildAndCheck(tetBlock(3, 3, 3, 0.2, 4)).packed;
+    EXPECT_TRUE(everyCellIsTetrahedron(tets.words, tets.cellAddress));
+    const PackedTsfsl hexes = buildAndCheck(hexBlock(2, 2, 2)).packed;
+    EXPECT_FALSE(everyCellIsTetrahedron(hexes.words, hexes.cellAddress));
+    // Two tetrahedra of one cube merged: six triangles.
+    Mesh block = tetBlock(1, 1, 1);
+    const PackedTsfsl merged = buildAndCheck(agglomerate(block, {0, 0, 1, 2, 3, 4})).packed;
+    EXPECT_FALSE(everyCellIsTetrahedron(merged.words, merged.cellAddress));
+    // Four triangles naming a fifth vertex are not a tetrahedron (nor a closed cell).
+    PackedTsfsl single = buildAndCheck(meshFromTets({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 1, 2, 3}})).packed;
+    ASSERT_TRUE(everyCellIsTetrahedron(single.words, single.cellAddress));
+    single.words[single.faceAddress[1] + 1] = 7;
+    EXPECT_FALSE(everyCellIsTetrahedron(single.words, single.cellAddress));
+}
+
 TEST(Tsfsl, FaceTooLargeForTheSizeFieldIsAClearError) {
     const Mesh m = prismStack(kMaxFanRing + 1, 1);
     try {

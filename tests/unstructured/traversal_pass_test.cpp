@@ -2,6 +2,7 @@
 // sampling mode, both projections, on a generated polyhedral mesh and on hotRoomDual.
 #include <algorithm>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -13,9 +14,11 @@
 #include "io/image_file.h"
 #include "mesh/generators/generate.h"
 #include "mesh/point_interpolation.h"
+#include "mesh/tsfsl/traversal.h"
 #include "ray_setup/ray_setup_support.h"
 #include "support/gpu_test.h"
 #include "support/image_compare.h"
+#include "tsfsl/test_meshes.h"
 #include "unstructured/unstructured_support.h"
 #include "volume/ray_setup_pass.h"
 #include "volume/surface_pass.h"
@@ -210,6 +213,10 @@ protected:
             }
     }
 
+    // The frame rendered with a loop budget below what one cell takes (defined below).
+    void expectResumedRaysMatchTheReference(const std::string& name, const mesh::Mesh& m, uint32_t cellsPerBrick,
+                                            const std::function<float(const glm::dvec3&)>& field);
+
     // Measured on lavapipe: constant, linear and maximum intensity agree to ~1e-5; mean value
     // (sin/asin differ in the last bits between the shader and libm) to 6e-5 on most images
     // and 2.5e-4 on one pixel of the per-brick image; means stay below 2e-6.
@@ -238,6 +245,20 @@ TEST_F(TraversalPass, GeneratedPolyhedraMatchTheReference) {
     expectMatchesReference("traverse_poly", {&bricked, &cellValues, &pointValues, mesh::meshBounds(poly), 0.0f, 1.0f, 0.125f});
 }
 
+// Bricks of tetrahedra only take the traversal's tetrahedron variant (each vertex fetched once).
+TEST_F(TraversalPass, TetrahedraMatchTheReference) {
+    const mesh::Mesh tets = tsfsl_test::tetBlock(9, 8, 7, 0.25, 3);
+    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(tets, 800);
+    ASSERT_GT(bricked.bricks.size(), 2u);
+    for (const mesh::bricks::Brick& brick : bricked.bricks)
+        ASSERT_TRUE(mesh::tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress));
+    std::vector<float> points;
+    for (const glm::dvec3& p : tets.points) points.push_back(float(0.5 + 0.05 * p.x + 0.04 * p.y - 0.03 * p.z));
+    const auto cellValues = volume::gatherBrickValues(bricked, hashedCellField(tets.cellCount), mesh::FieldLocation::Cell);
+    const auto pointValues = volume::gatherBrickValues(bricked, points, mesh::FieldLocation::Point);
+    expectMatchesReference("traverse_tets", {&bricked, &cellValues, &pointValues, mesh::meshBounds(tets), 0.0f, 1.0f, 0.125f});
+}
+
 TEST_F(TraversalPass, SamplingChosenPerBrickMatchesTheReference) {
     const mesh::Mesh poly = mesh::generateMesh("gen:poly?cells=1200");
     const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(poly, 400);
@@ -258,21 +279,22 @@ TEST_F(TraversalPass, SamplingChosenPerBrickMatchesTheReference) {
 // next dispatch, so the picture comes from many resumed dispatches and must not change.
 // Linear sampling starts from one dispatch per brick and layer, so the frame is rendered again
 // with more until no ray is left waiting; the others start with enough.
-TEST_F(TraversalPass, RaysResumedAfterEveryCellMatchTheReference) {
-    const mesh::Mesh poly = mesh::generateMesh("gen:poly?cells=1200");
-    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(poly, 500);
+void TraversalPass::expectResumedRaysMatchTheReference(const std::string& name, const mesh::Mesh& m,
+                                                       uint32_t cellsPerBrick,
+                                                       const std::function<float(const glm::dvec3&)>& field) {
+    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(m, cellsPerBrick);
     std::vector<float> points;
-    for (const glm::dvec3& p : poly.points) points.push_back(float(0.5 + 0.5 * std::sin(5.0 * p.x - 2.0 * p.y)));
-    const auto cellValues = volume::gatherBrickValues(bricked, hashedCellField(poly.cellCount), mesh::FieldLocation::Cell);
+    for (const glm::dvec3& p : m.points) points.push_back(field(p));
+    const auto cellValues = volume::gatherBrickValues(bricked, hashedCellField(m.cellCount), mesh::FieldLocation::Cell);
     const auto pointValues = volume::gatherBrickValues(bricked, points, mesh::FieldLocation::Point);
-    const Scene s{&bricked, &cellValues, &pointValues, mesh::meshBounds(poly), 0.0f, 1.0f, 0.125f};
+    const Scene s{&bricked, &cellValues, &pointValues, mesh::meshBounds(m), 0.0f, 1.0f, 0.125f};
     const scene::Camera camera = ray_setup_test::viewOf(s.box, {0.4f, -0.8f, 0.45f}, scene::Projection::Perspective);
     const FrameSetup setup = makeFrame(camera, transfer(s), float(glm::length(s.box.extent())) / 150.0f,
                                        volume::MarchMode::EmissionAbsorption, kSize, 1.0f / 255.0f);
     for (const SamplingMode mode : {SamplingMode::Linear, SamplingMode::Constant, SamplingMode::MeanValue}) {
         const Budget budget{8, mode == SamplingMode::Linear ? 1u : 48u};
         Resumes resumes;
-        expectMatches("traverse_poly_resumed_" + std::to_string(int(mode)), s, setup,
+        expectMatches(name + "_resumed_" + std::to_string(int(mode)), s, setup,
                       std::vector(bricked.bricks.size(), volume::UnstructuredSampling{mode, 0.0f}), budget, &resumes);
         uint32_t deepest = 0;  // the last dispatch that left rays waiting, plus one
         for (uint32_t slot = 0; slot < resumes.dispatches.size(); ++slot)
@@ -289,6 +311,20 @@ TEST_F(TraversalPass, RaysResumedAfterEveryCellMatchTheReference) {
         if (mode == SamplingMode::Linear) EXPECT_GE(resumes.frames, 4u) << "one dispatch grows to the 5+ needed";
         else EXPECT_EQ(resumes.frames, 1u);
     }
+}
+
+TEST_F(TraversalPass, RaysResumedAfterEveryCellMatchTheReference) {
+    expectResumedRaysMatchTheReference("traverse_poly", mesh::generateMesh("gen:poly?cells=1200"), 500,
+                                       [](const glm::dvec3& p) { return float(0.5 + 0.5 * std::sin(5.0 * p.x - 2.0 * p.y)); });
+}
+
+// The tetrahedron variant fetches the entry face again where a resumed ray carries on. A
+// gently varying field: with sin(5x - 2y) on these tetrahedra the mean value images of the
+// shader and the reference differ by up to 1.8e-3 on a few pixels whether resumed or not
+// (llvmpipe's sin and asin against libm's; docs/performance.md).
+TEST_F(TraversalPass, TetrahedraResumedAfterEveryCellMatchTheReference) {
+    expectResumedRaysMatchTheReference("traverse_tets", tsfsl_test::tetBlock(9, 8, 7, 0.25, 3), 800,
+                                       [](const glm::dvec3& p) { return float(0.5 + 0.05 * p.x - 0.04 * p.y); });
 }
 
 TEST_F(TraversalPass, HotRoomDualTemperatureMatchesTheReference) {

@@ -1,5 +1,7 @@
 #include "mesh/tsfsl/traversal.h"
 
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <stdexcept>
 #include <string>
@@ -56,6 +58,25 @@ FaceGeometry faceGeometry(std::span<const uint32_t> words, uint32_t address) {
     if (size <= kMaxPlainVertices) return {std::span<const uint32_t>(data, size), false, 0, 0.0f};
     return {std::span<const uint32_t>(data + kFanExtraWords, size - kFanExtraWords), true, data[0],
             std::bit_cast<float>(data[1])};
+}
+
+bool everyCellIsTetrahedron(std::span<const uint32_t> words, std::span<const uint32_t> cellAddress) {
+    for (const uint32_t start : cellAddress) {
+        std::array<uint32_t, 12> corners{};
+        FaceRef face{start, true};
+        for (uint32_t k = 0; k < 4; ++k) {
+            if (face.address >= words.size() || sizeOf(words[face.address]) != 3 || face.address + 3 >= words.size())
+                return false;
+            const uint32_t* v = words.data() + face.address + 1;
+            if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) return false;
+            std::copy(v, v + 3, corners.begin() + 3 * k);
+            face = nextFaceOfCell(words, face);
+        }
+        if (face.address != start) return false;
+        std::sort(corners.begin(), corners.end());
+        if (std::unique(corners.begin(), corners.end()) - corners.begin() != 4) return false;
+    }
+    return true;
 }
 
 }  // namespace facetray::mesh::tsfsl

@@ -42,4 +42,8 @@ struct FaceGeometry {
 };
 FaceGeometry faceGeometry(std::span<const uint32_t> words, uint32_t address);
 
+// Whether every cell (cellAddress: the start of each cell's sequence) is a tetrahedron: four
+// triangles on four distinct vertices, what the traversal's tetrahedron variant takes for granted.
+bool everyCellIsTetrahedron(std::span<const uint32_t> words, std::span<const uint32_t> cellAddress);
+
 }  // namespace facetray::mesh::tsfsl
