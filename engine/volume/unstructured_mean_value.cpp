@@ -27,10 +27,17 @@ void addMeanValueTriangle(MeanValueSums& sums, const MeanValueVertex& v0, const 
         }
         u[i] = v[i]->u;
     }
-    float theta[3];
+    // theta[i], the angle between the other two directions, from their chord l: its half
+    // angle has the sine l / 2. theta by atan2 and every sine below from the half angles'
+    // sines and cosines, in the shader too: llvmpipe's asin is too coarse for points near a
+    // face (docs/performance.md, "Mean value sums near faces").
+    float theta[3], halfSin[3], halfCos[3], sinTheta[3];
     for (int i = 0; i < 3; ++i) {
         const float l = glm::length(u[(i + 1) % 3] - u[(i + 2) % 3]);
-        theta[i] = 2.0f * std::asin(std::min(l * 0.5f, 1.0f));
+        halfSin[i] = std::min(l * 0.5f, 1.0f);
+        halfCos[i] = std::sqrt(std::max(0.0f, 1.0f - halfSin[i] * halfSin[i]));
+        theta[i] = 2.0f * std::atan2(halfSin[i], halfCos[i]);
+        sinTheta[i] = 2.0f * halfSin[i] * halfCos[i];
     }
     const float h = 0.5f * (theta[0] + theta[1] + theta[2]);
     if (std::numbers::pi_v<float> - h < kMeanValueAngleEpsilon) {
@@ -38,7 +45,7 @@ void addMeanValueTriangle(MeanValueSums& sums, const MeanValueVertex& v0, const 
         VertexValue wf(0.0f);
         float ws = 0.0f;
         for (int i = 0; i < 3; ++i) {
-            const float w = std::sin(theta[i]) * d[(i + 2) % 3] * d[(i + 1) % 3];
+            const float w = sinTheta[i] * d[(i + 2) % 3] * d[(i + 1) % 3];
             wf += w * f[i];
             ws += w;
         }
@@ -46,19 +53,24 @@ void addMeanValueTriangle(MeanValueSums& sums, const MeanValueVertex& v0, const 
         sums.exactValue = ws > 0.0f ? wf / ws : (f[0] + f[1] + f[2]) / 3.0f;
         return;
     }
-    const float sign = glm::dot(glm::cross(u[0], u[1]), u[2]) * orientation < 0.0f ? -1.0f : 1.0f;
-    const float sinH = std::sin(h);
+    // The sines of the dihedral angles from the spherical triangle's volume (det = sin(a) sin(b)
+    // sin(C)), first order in x's distance to the plane where sqrt(1 - c^2) loses it to rounding.
+    const float volume = glm::dot(glm::cross(u[0], u[1]), u[2]) * orientation;
     float c[3], s[3];
     for (int i = 0; i < 3; ++i) {
-        const float sinNext = std::sin(theta[(i + 1) % 3]), sinPrev = std::sin(theta[(i + 2) % 3]);
-        c[i] = (2.0f * sinH * std::sin(h - theta[i])) / (sinNext * sinPrev) - 1.0f;
-        s[i] = sign * std::sqrt(std::max(0.0f, 1.0f - c[i] * c[i]));
+        const int next = (i + 1) % 3, prev = (i + 2) % 3;
+        // sin(h) and sin(h - theta[i]), h the sum of the three half angles.
+        const float sinPair = halfSin[next] * halfCos[prev] + halfCos[next] * halfSin[prev];
+        const float cosPair = halfCos[next] * halfCos[prev] - halfSin[next] * halfSin[prev];
+        const float sinH = sinPair * halfCos[i] + cosPair * halfSin[i];
+        const float sinHMinusTheta = sinPair * halfCos[i] - cosPair * halfSin[i];
+        c[i] = (2.0f * sinH * sinHMinusTheta) / (sinTheta[next] * sinTheta[prev]) - 1.0f;
+        s[i] = volume / (sinTheta[next] * sinTheta[prev]);
         if (!(std::abs(s[i]) > kMeanValueAngleEpsilon)) return;  // x in the plane, outside the triangle
     }
     for (int i = 0; i < 3; ++i) {
         const int next = (i + 1) % 3, prev = (i + 2) % 3;
-        const float w = (theta[i] - c[next] * theta[prev] - c[prev] * theta[next]) /
-                        (d[i] * std::sin(theta[next]) * s[prev]);
+        const float w = (theta[i] - c[next] * theta[prev] - c[prev] * theta[next]) / (d[i] * sinTheta[next] * s[prev]);
         sums.weightedValues += w * f[i];
         sums.weights += w;
     }

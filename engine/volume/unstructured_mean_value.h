@@ -21,8 +21,11 @@ struct MeanValueSums {
     VertexValue exactValue{0.0f};
 };
 
-// Angle tolerance of the on-triangle and in-plane tests (radians).
-inline constexpr float kMeanValueAngleEpsilon = 1.0e-3f;
+// Tolerance of the on-triangle test (pi - h, radians: a point closer to the triangle than about
+// sqrt(1e-5), 3e-3, of its size counts as on it) and of the in-plane test (the sine of the
+// dihedral angle at x's direction to a vertex). Smaller, shader and reference start to decide
+// differently (1e-6: one pixel 1.5e-4 apart in TraversalPass's images).
+inline constexpr float kMeanValueAngleEpsilon = 1.0e-5f;
 
 // A vertex as seen from the point x: its distance d, the unit direction u towards it (when
 // d is not 0) and its values f. The triangles of a face that share a vertex share this.

@@ -3,7 +3,7 @@
 #ifndef FACETRAY_UNSTRUCTURED_MEAN_VALUE_GLSL
 #define FACETRAY_UNSTRUCTURED_MEAN_VALUE_GLSL
 
-const float MEAN_VALUE_ANGLE_EPSILON = 1.0e-3;
+const float MEAN_VALUE_ANGLE_EPSILON = 1.0e-5;
 const float MEAN_VALUE_PI = 3.14159265358979;
 
 // Values interpolated together: x the scalar, y the degree of interest.
@@ -44,17 +44,22 @@ void addMeanValueTriangle(inout MeanValueSums sums, MeanValueVertex v0, MeanValu
         }
         u[i] = v[i].u;
     }
-    float theta[3];
+    // theta[i] from the chord l between the other two directions (its half angle's sine is
+    // l / 2), by atan2, and the sines from the half angles' sines and cosines, as the reference.
+    float theta[3], halfSin[3], halfCos[3], sinTheta[3];
     for (int i = 0; i < 3; ++i) {
         const float l = length(u[(i + 1) % 3] - u[(i + 2) % 3]);
-        theta[i] = 2.0 * asin(min(l * 0.5, 1.0));
+        halfSin[i] = min(l * 0.5, 1.0);
+        halfCos[i] = sqrt(max(0.0, 1.0 - halfSin[i] * halfSin[i]));
+        theta[i] = 2.0 * atan(halfSin[i], halfCos[i]);
+        sinTheta[i] = 2.0 * halfSin[i] * halfCos[i];
     }
     const float h = 0.5 * (theta[0] + theta[1] + theta[2]);
     if (MEAN_VALUE_PI - h < MEAN_VALUE_ANGLE_EPSILON) {
         vec2 wf = vec2(0.0);
         float ws = 0.0;
         for (int i = 0; i < 3; ++i) {
-            const float w = sin(theta[i]) * d[(i + 2) % 3] * d[(i + 1) % 3];
+            const float w = sinTheta[i] * d[(i + 2) % 3] * d[(i + 1) % 3];
             wf += w * f[i];
             ws += w;
         }
@@ -62,18 +67,23 @@ void addMeanValueTriangle(inout MeanValueSums sums, MeanValueVertex v0, MeanValu
         sums.exactValue = ws > 0.0 ? wf / ws : (f[0] + f[1] + f[2]) / 3.0;
         return;
     }
-    const float signOfVolume = dot(cross(u[0], u[1]), u[2]) * orientation < 0.0 ? -1.0 : 1.0;
-    const float sinH = sin(h);
+    // The dihedral angles' sines from the spherical triangle's volume, as the reference.
+    const float volume = dot(cross(u[0], u[1]), u[2]) * orientation;
     float c[3], s[3];
     for (int i = 0; i < 3; ++i) {
-        const float sinNext = sin(theta[(i + 1) % 3]), sinPrev = sin(theta[(i + 2) % 3]);
-        c[i] = (2.0 * sinH * sin(h - theta[i])) / (sinNext * sinPrev) - 1.0;
-        s[i] = signOfVolume * sqrt(max(0.0, 1.0 - c[i] * c[i]));
+        const int next = (i + 1) % 3, prev = (i + 2) % 3;
+        // sin(h) and sin(h - theta[i]), h the sum of the three half angles.
+        const float sinPair = halfSin[next] * halfCos[prev] + halfCos[next] * halfSin[prev];
+        const float cosPair = halfCos[next] * halfCos[prev] - halfSin[next] * halfSin[prev];
+        const float sinH = sinPair * halfCos[i] + cosPair * halfSin[i];
+        const float sinHMinusTheta = sinPair * halfCos[i] - cosPair * halfSin[i];
+        c[i] = (2.0 * sinH * sinHMinusTheta) / (sinTheta[next] * sinTheta[prev]) - 1.0;
+        s[i] = volume / (sinTheta[next] * sinTheta[prev]);
         if (!(abs(s[i]) > MEAN_VALUE_ANGLE_EPSILON)) return;
     }
     for (int i = 0; i < 3; ++i) {
         const int next = (i + 1) % 3, prev = (i + 2) % 3;
-        const float w = (theta[i] - c[next] * theta[prev] - c[prev] * theta[next]) / (d[i] * sin(theta[next]) * s[prev]);
+        const float w = (theta[i] - c[next] * theta[prev] - c[prev] * theta[next]) / (d[i] * sinTheta[next] * s[prev]);
         sums.weightedValues += w * f[i];
         sums.weights += w;
     }

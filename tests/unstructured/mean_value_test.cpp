@@ -73,6 +73,28 @@ TEST(MeanValue, CornerWeightsArePositiveSumToOneAndGrowTowardTheirCorner) {
     }
 }
 
+// On a tetrahedron the mean value interpolant is the linear one, also 5e-3 from its faces and
+// edges, where an angle tolerance of 1e-3 once took points onto the face, 4e-3 off. (Closer than
+// about 3e-3 of the face's size a point is still taken onto it: the on-face test compares
+// pi - h, which shrinks with the square of the distance, with kMeanValueAngleEpsilon.)
+TEST(MeanValue, IsTheLinearInterpolantInATetrahedronUpToItsFacesAndEdges) {
+    const glm::vec3 p[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};  // wound outward
+    auto linear = [](const glm::vec3& q) { return 0.2f + 0.7f * q.x - 0.4f * q.y + 0.9f * q.z; };
+    const float near = 5e-3f;
+    for (const glm::vec3 x : {glm::vec3(0.25f), glm::vec3(0.3f, 0.3f, near), glm::vec3(0.5f, near, near),
+                              glm::vec3(near, 0.4f, 0.2f), glm::vec3(0.33f, 0.33f, 0.34f - near),
+                              glm::vec3(0.49f, 0.5f - near, near)}) {
+        MeanValueSums sums;
+        for (const auto& face : faces) {
+            auto seen = [&](int i) { return meanValueVertex(x, p[i], VertexValue(linear(p[i]), 0.0f)); };
+            addMeanValueTriangle(sums, seen(face[0]), seen(face[1]), seen(face[2]), 1.0f, 1e-6f);
+        }
+        EXPECT_NEAR(meanValueResult(sums, VertexValue(-100.0f)).x, linear(x), 1e-5f)
+            << "at (" << x.x << ", " << x.y << ", " << x.z << ")";
+    }
+}
+
 TEST(MeanValue, FallsBackWhenWeightsCancel) {
     MeanValueSums sums;
     EXPECT_EQ(meanValueResult(sums, VertexValue(0.75f, 0.5f)), VertexValue(0.75f, 0.5f));

@@ -2,7 +2,6 @@
 // sampling mode, both projections, on a generated polyhedral mesh and on hotRoomDual.
 #include <algorithm>
 #include <cstring>
-#include <functional>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -214,13 +213,11 @@ protected:
     }
 
     // The frame rendered with a loop budget below what one cell takes (defined below).
-    void expectResumedRaysMatchTheReference(const std::string& name, const mesh::Mesh& m, uint32_t cellsPerBrick,
-                                            const std::function<float(const glm::dvec3&)>& field);
+    void expectResumedRaysMatchTheReference(const std::string& name, const mesh::Mesh& m, uint32_t cellsPerBrick);
 
-    // Measured on lavapipe: constant, linear and maximum intensity agree to ~1e-5; mean value
-    // (sin/asin differ in the last bits between the shader and libm) to 6e-5 on most images
-    // and 2.5e-4 on one pixel of the per-brick image; means stay below 2e-6.
-    static constexpr double kMaxError = 5e-4;
+    // Measured on lavapipe: constant, linear and maximum intensity agree to ~1e-5, mean value
+    // to 5e-5 (hotRoomDual); means stay below 3e-6.
+    static constexpr double kMaxError = 1e-4;
     static constexpr double kMeanError = 1e-5;
 
 private:
@@ -280,11 +277,10 @@ TEST_F(TraversalPass, SamplingChosenPerBrickMatchesTheReference) {
 // Linear sampling starts from one dispatch per brick and layer, so the frame is rendered again
 // with more until no ray is left waiting; the others start with enough.
 void TraversalPass::expectResumedRaysMatchTheReference(const std::string& name, const mesh::Mesh& m,
-                                                       uint32_t cellsPerBrick,
-                                                       const std::function<float(const glm::dvec3&)>& field) {
+                                                       uint32_t cellsPerBrick) {
     const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(m, cellsPerBrick);
     std::vector<float> points;
-    for (const glm::dvec3& p : m.points) points.push_back(field(p));
+    for (const glm::dvec3& p : m.points) points.push_back(float(0.5 + 0.5 * std::sin(5.0 * p.x - 2.0 * p.y)));
     const auto cellValues = volume::gatherBrickValues(bricked, hashedCellField(m.cellCount), mesh::FieldLocation::Cell);
     const auto pointValues = volume::gatherBrickValues(bricked, points, mesh::FieldLocation::Point);
     const Scene s{&bricked, &cellValues, &pointValues, mesh::meshBounds(m), 0.0f, 1.0f, 0.125f};
@@ -314,17 +310,37 @@ void TraversalPass::expectResumedRaysMatchTheReference(const std::string& name, 
 }
 
 TEST_F(TraversalPass, RaysResumedAfterEveryCellMatchTheReference) {
-    expectResumedRaysMatchTheReference("traverse_poly", mesh::generateMesh("gen:poly?cells=1200"), 500,
-                                       [](const glm::dvec3& p) { return float(0.5 + 0.5 * std::sin(5.0 * p.x - 2.0 * p.y)); });
+    expectResumedRaysMatchTheReference("traverse_poly", mesh::generateMesh("gen:poly?cells=1200"), 500);
 }
 
-// The tetrahedron variant fetches the entry face again where a resumed ray carries on. A
-// gently varying field: with sin(5x - 2y) on these tetrahedra the mean value images of the
-// shader and the reference differ by up to 1.8e-3 on a few pixels whether resumed or not
-// (llvmpipe's sin and asin against libm's; docs/performance.md).
+// The tetrahedron variant fetches the entry face again where a resumed ray carries on.
 TEST_F(TraversalPass, TetrahedraResumedAfterEveryCellMatchTheReference) {
-    expectResumedRaysMatchTheReference("traverse_tets", tsfsl_test::tetBlock(9, 8, 7, 0.25, 3), 800,
-                                       [](const glm::dvec3& p) { return float(0.5 + 0.05 * p.x - 0.04 * p.y); });
+    expectResumedRaysMatchTheReference("traverse_tets", tsfsl_test::tetBlock(9, 8, 7, 0.25, 3), 800);
+}
+
+// On a tetrahedron the mean value interpolant is the linear one, so the mean value image must
+// be the linear image, the shader's and the reference's alike: an exact answer near faces and
+// edges too, where the shader's asin and sin once put it 1.8e-3 off.
+TEST_F(TraversalPass, MeanValueOnTetrahedraIsTheLinearImage) {
+    const mesh::Mesh m = tsfsl_test::tetBlock(9, 8, 7, 0.25, 3);
+    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(m, 800);
+    std::vector<float> points;
+    for (const glm::dvec3& p : m.points) points.push_back(float(0.5 + 0.5 * std::sin(5.0 * p.x - 2.0 * p.y)));
+    const auto cellValues = volume::gatherBrickValues(bricked, hashedCellField(m.cellCount), mesh::FieldLocation::Cell);
+    const auto pointValues = volume::gatherBrickValues(bricked, points, mesh::FieldLocation::Point);
+    const Scene s{&bricked, &cellValues, &pointValues, mesh::meshBounds(m), 0.0f, 1.0f, 0.125f};
+    const scene::Camera camera = ray_setup_test::viewOf(s.box, {0.4f, -0.8f, 0.45f}, scene::Projection::Perspective);
+    const FrameSetup setup = makeFrame(camera, transfer(s), float(glm::length(s.box.extent())) / 150.0f,
+                                       volume::MarchMode::EmissionAbsorption, kSize, 1.0f / 255.0f);
+    auto everyBrick = [&](SamplingMode mode) {
+        return std::vector(bricked.bricks.size(), volume::UnstructuredSampling{mode, 0.0f});
+    };
+    const io::RgbaImage linear = referenceImage(s, setup, everyBrick(SamplingMode::Linear));
+    const double tolerance = 5e-5, meanTolerance = 1e-6;
+    testing::expectImagesMatch("mean_value_reference_is_linear", referenceImage(s, setup, everyBrick(SamplingMode::MeanValue)),
+                               linear, tolerance, meanTolerance);
+    testing::expectImagesMatch("mean_value_gpu_is_linear", gpuImage(s, setup, everyBrick(SamplingMode::MeanValue), kDeviceBudget),
+                               linear, tolerance, meanTolerance);
 }
 
 TEST_F(TraversalPass, HotRoomDualTemperatureMatchesTheReference) {
