@@ -42,6 +42,15 @@ struct Scene {
     float unitDistanceFraction;  // of the box diagonal
 };
 
+// A mesh in bricks with hashed cell values and the point field 0.5 + 0.5 sin(5x - 2y)
+// (wavyMesh, below), which its Scene points into.
+struct WavyMesh {
+    mesh::bricks::BrickedMesh bricked;
+    std::vector<volume::BrickValues> cellValues, pointValues;
+    mesh::Bounds box;
+    Scene scene() const { return {&bricked, &cellValues, &pointValues, box, 0.0f, 1.0f, 0.125f}; }
+};
+
 class TraversalPass : public testing::GpuTest {
 protected:
     void SetUp() override {
@@ -212,6 +221,13 @@ protected:
             }
     }
 
+    // A wavy mesh seen in perspective, emission-absorption.
+    static FrameSetup wavyFrame(const Scene& s) {
+        const scene::Camera camera = ray_setup_test::viewOf(s.box, {0.4f, -0.8f, 0.45f}, scene::Projection::Perspective);
+        return makeFrame(camera, transfer(s), float(glm::length(s.box.extent())) / 150.0f,
+                         volume::MarchMode::EmissionAbsorption, kSize, 1.0f / 255.0f);
+    }
+
     // The frame rendered with a loop budget below what one cell takes (defined below).
     void expectResumedRaysMatchTheReference(const std::string& name, const mesh::Mesh& m, uint32_t cellsPerBrick);
 
@@ -230,6 +246,15 @@ std::vector<float> hashedCellField(uint32_t cells) {
     std::vector<float> field(cells);
     for (uint32_t c = 0; c < cells; ++c) field[c] = float((c * 2654435761u) >> 8) / float(1u << 24);
     return field;
+}
+
+WavyMesh wavyMesh(const mesh::Mesh& m, uint32_t cellsPerBrick) {
+    WavyMesh w{mesh::bricks::buildBricks(m, cellsPerBrick), {}, {}, mesh::meshBounds(m)};
+    std::vector<float> points;
+    for (const glm::dvec3& p : m.points) points.push_back(float(0.5 + 0.5 * std::sin(5.0 * p.x - 2.0 * p.y)));
+    w.cellValues = volume::gatherBrickValues(w.bricked, hashedCellField(m.cellCount), mesh::FieldLocation::Cell);
+    w.pointValues = volume::gatherBrickValues(w.bricked, points, mesh::FieldLocation::Point);
+    return w;
 }
 
 TEST_F(TraversalPass, GeneratedPolyhedraMatchTheReference) {
@@ -278,20 +303,14 @@ TEST_F(TraversalPass, SamplingChosenPerBrickMatchesTheReference) {
 // with more until no ray is left waiting; the others start with enough.
 void TraversalPass::expectResumedRaysMatchTheReference(const std::string& name, const mesh::Mesh& m,
                                                        uint32_t cellsPerBrick) {
-    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(m, cellsPerBrick);
-    std::vector<float> points;
-    for (const glm::dvec3& p : m.points) points.push_back(float(0.5 + 0.5 * std::sin(5.0 * p.x - 2.0 * p.y)));
-    const auto cellValues = volume::gatherBrickValues(bricked, hashedCellField(m.cellCount), mesh::FieldLocation::Cell);
-    const auto pointValues = volume::gatherBrickValues(bricked, points, mesh::FieldLocation::Point);
-    const Scene s{&bricked, &cellValues, &pointValues, mesh::meshBounds(m), 0.0f, 1.0f, 0.125f};
-    const scene::Camera camera = ray_setup_test::viewOf(s.box, {0.4f, -0.8f, 0.45f}, scene::Projection::Perspective);
-    const FrameSetup setup = makeFrame(camera, transfer(s), float(glm::length(s.box.extent())) / 150.0f,
-                                       volume::MarchMode::EmissionAbsorption, kSize, 1.0f / 255.0f);
+    const WavyMesh wavy = wavyMesh(m, cellsPerBrick);
+    const Scene s = wavy.scene();
+    const FrameSetup setup = wavyFrame(s);
     for (const SamplingMode mode : {SamplingMode::Linear, SamplingMode::Constant, SamplingMode::MeanValue}) {
         const Budget budget{8, mode == SamplingMode::Linear ? 1u : 48u};
         Resumes resumes;
         expectMatches(name + "_resumed_" + std::to_string(int(mode)), s, setup,
-                      std::vector(bricked.bricks.size(), volume::UnstructuredSampling{mode, 0.0f}), budget, &resumes);
+                      std::vector(wavy.bricked.bricks.size(), volume::UnstructuredSampling{mode, 0.0f}), budget, &resumes);
         uint32_t deepest = 0;  // the last dispatch that left rays waiting, plus one
         for (uint32_t slot = 0; slot < resumes.dispatches.size(); ++slot)
             for (uint32_t d = 0; d < resumes.dispatches[slot]; ++d) {
@@ -322,18 +341,11 @@ TEST_F(TraversalPass, TetrahedraResumedAfterEveryCellMatchTheReference) {
 // be the linear image, the shader's and the reference's alike: an exact answer near faces and
 // edges too, where the shader's asin and sin once put it 1.8e-3 off.
 TEST_F(TraversalPass, MeanValueOnTetrahedraIsTheLinearImage) {
-    const mesh::Mesh m = tsfsl_test::tetBlock(9, 8, 7, 0.25, 3);
-    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(m, 800);
-    std::vector<float> points;
-    for (const glm::dvec3& p : m.points) points.push_back(float(0.5 + 0.5 * std::sin(5.0 * p.x - 2.0 * p.y)));
-    const auto cellValues = volume::gatherBrickValues(bricked, hashedCellField(m.cellCount), mesh::FieldLocation::Cell);
-    const auto pointValues = volume::gatherBrickValues(bricked, points, mesh::FieldLocation::Point);
-    const Scene s{&bricked, &cellValues, &pointValues, mesh::meshBounds(m), 0.0f, 1.0f, 0.125f};
-    const scene::Camera camera = ray_setup_test::viewOf(s.box, {0.4f, -0.8f, 0.45f}, scene::Projection::Perspective);
-    const FrameSetup setup = makeFrame(camera, transfer(s), float(glm::length(s.box.extent())) / 150.0f,
-                                       volume::MarchMode::EmissionAbsorption, kSize, 1.0f / 255.0f);
+    const WavyMesh wavy = wavyMesh(tsfsl_test::tetBlock(9, 8, 7, 0.25, 3), 800);
+    const Scene s = wavy.scene();
+    const FrameSetup setup = wavyFrame(s);
     auto everyBrick = [&](SamplingMode mode) {
-        return std::vector(bricked.bricks.size(), volume::UnstructuredSampling{mode, 0.0f});
+        return std::vector(wavy.bricked.bricks.size(), volume::UnstructuredSampling{mode, 0.0f});
     };
     const io::RgbaImage linear = referenceImage(s, setup, everyBrick(SamplingMode::Linear));
     const double tolerance = 5e-5, meanTolerance = 1e-6;
