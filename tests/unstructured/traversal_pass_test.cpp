@@ -337,6 +337,25 @@ TEST_F(TraversalPass, TetrahedraResumedAfterEveryCellMatchTheReference) {
     expectResumedRaysMatchTheReference("traverse_tets", tsfsl_test::tetBlock(9, 8, 7, 0.25, 3), 800);
 }
 
+// The mesh boundary where rays enter and leave, drawn by each boundary style, in the
+// tetrahedron variant (whose hit values come from the kept corners, its normals from the words).
+TEST_F(TraversalPass, TetrahedraWithBoundaryStylesMatchTheReference) {
+    const WavyMesh wavy = wavyMesh(tsfsl_test::tetBlock(9, 8, 7, 0.25, 3), 800);
+    const Scene s = wavy.scene();
+    const scene::Camera camera = ray_setup_test::viewOf(s.box, {0.4f, -0.8f, 0.45f}, scene::Projection::Perspective);
+    for (const volume::BoundaryStyle style : {volume::BoundaryStyle::Silhouette, volume::BoundaryStyle::Shaded,
+                                              volume::BoundaryStyle::ShadedBackSilhouetteFront}) {
+        volume::MarchSettings settings;
+        settings.step = float(glm::length(s.box.extent())) / 150.0f;
+        settings.termination_transmittance = 1.0f / 255.0f;
+        settings.boundary = style;
+        for (const SamplingMode mode : {SamplingMode::Linear, SamplingMode::Constant})
+            expectMatches("traverse_tets_boundary_" + std::to_string(int(style)) + "_" + std::to_string(int(mode)), s,
+                          makeFrame(camera, transfer(s), settings, kSize),
+                          std::vector(wavy.bricked.bricks.size(), volume::UnstructuredSampling{mode, 0.0f}));
+    }
+}
+
 // On a tetrahedron the mean value interpolant is the linear one, so the mean value image must
 // be the linear image, the shader's and the reference's alike: an exact answer near faces and
 // edges too, where the shader's asin and sin once put it 1.8e-3 off.
