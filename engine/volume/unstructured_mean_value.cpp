@@ -64,8 +64,9 @@ void addMeanValueTriangle(MeanValueSums& sums, const MeanValueVertex& v0, const 
         const float cosPair = halfCos[next] * halfCos[prev] - halfSin[next] * halfSin[prev];
         const float sinH = sinPair * halfCos[i] + cosPair * halfSin[i];
         const float sinHMinusTheta = sinPair * halfCos[i] - cosPair * halfSin[i];
-        c[i] = (2.0f * sinH * sinHMinusTheta) / (sinTheta[next] * sinTheta[prev]) - 1.0f;
-        s[i] = volume / (sinTheta[next] * sinTheta[prev]);
+        const float sinSides = sinTheta[next] * sinTheta[prev];  // of the two sides meeting at u[i]
+        c[i] = (2.0f * sinH * sinHMinusTheta) / sinSides - 1.0f;
+        s[i] = volume / sinSides;
         if (!(std::abs(s[i]) > kMeanValueAngleEpsilon)) return;  // x in the plane, outside the triangle
     }
     for (int i = 0; i < 3; ++i) {

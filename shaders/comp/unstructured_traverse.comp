@@ -208,6 +208,11 @@ struct TetrahedronCorner {
     vec2 value;
 };
 
+// The vertex words of the triangle face at address (a tetrahedron's faces are all triangles).
+uvec3 triangleFaceVertices(uint address) {
+    return uvec3(TSFSL_WORD(address + 1u), TSFSL_WORD(address + 2u), TSFSL_WORD(address + 3u));
+}
+
 TetrahedronCorner loadTetrahedronCorner(ShearedRay sheared, uint v) {
     return TetrahedronCorner(shearVertex(sheared, vertexPosition(v)),
                              samplingMode == SAMPLING_CONSTANT ? vec2(0.0) : storedValue(v));
@@ -245,7 +250,7 @@ vec2 hitValue(ShearedRay sheared, FaceHit hit) {
     const uint address = hitAddress(hit);
     if (brickTetrahedra) {
         // The hit is on the tetrahedron crossed last: its vertices are sheared already.
-        const uvec3 tri = uvec3(TSFSL_WORD(address + 1u), TSFSL_WORD(address + 2u), TSFSL_WORD(address + 3u));
+        const uvec3 tri = triangleFaceVertices(address);
         const TetrahedronCorner a = tetrahedronCorner(tri.x), b = tetrahedronCorner(tri.y), c = tetrahedronCorner(tri.z);
         const vec3 w = shearedTriangleWeights(a.position, b.position, c.position);
         return w.x * a.value + w.y * b.value + w.z * c.value;
@@ -271,11 +276,9 @@ vec2 meanValueInTetrahedron(FaceRef start, vec3 x, float vertexEpsilon, vec2 fal
     FaceRef face = start;
     for (uint k = 0u; k < 4u; ++k) {
         const uint header = TSFSL_WORD(face.address);
+        const uvec3 v = triangleFaceVertices(face.address);
         MeanValueVertex corner[3];
-        for (uint j = 0u; j < 3u; ++j) {
-            const uint v = TSFSL_WORD(face.address + 1u + j);
-            corner[j] = v == known.x ? m0 : v == known.y ? m1 : v == known.z ? m2 : m3;
-        }
+        for (uint j = 0u; j < 3u; ++j) corner[j] = v[j] == known.x ? m0 : v[j] == known.y ? m1 : v[j] == known.z ? m2 : m3;
         addMeanValueTriangle(sums, corner[0], corner[1], corner[2], face.cellInFront ? 1.0 : -1.0, vertexEpsilon);
         face = nextFace(face, header, unusedCell);
     }
@@ -412,7 +415,7 @@ void testTriangle(inout CellCrossing crossing, inout FaceHit behind, inout FaceH
 // Where a ray's walk through a brick of tetrahedra starts (or resumes): the vertices of the
 // cell's first face, the face it enters through, fetched and sheared.
 void loadTetrahedronEntryFace(FaceRef cell, ShearedRay sheared) {
-    const uvec3 v = uvec3(TSFSL_WORD(cell.address + 1u), TSFSL_WORD(cell.address + 2u), TSFSL_WORD(cell.address + 3u));
+    const uvec3 v = triangleFaceVertices(cell.address);
     const TetrahedronCorner none = TetrahedronCorner(vec3(0.0), vec2(0.0));
     tetrahedron = ShearedTetrahedron(v, 0u, loadTetrahedronCorner(sheared, v.x), loadTetrahedronCorner(sheared, v.y),
                                      loadTetrahedronCorner(sheared, v.z), none);
@@ -432,8 +435,7 @@ CellCrossing crossTetrahedron(FaceRef cell, ShearedRay sheared, float tCur, floa
     // under a branch.
     for (uint k = 0u; k < 4u; ++k) {
         const uint header = TSFSL_WORD(face.address);
-        const uvec3 v = uvec3(TSFSL_WORD(face.address + 1u), TSFSL_WORD(face.address + 2u),
-                              TSFSL_WORD(face.address + 3u));
+        const uvec3 v = triangleFaceVertices(face.address);
         if (k == 0u) {
             // The face the ray came in through: a face of the tetrahedron crossed before, or
             // the one loadTetrahedronEntryFace fetched.

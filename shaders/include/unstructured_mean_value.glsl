@@ -77,8 +77,9 @@ void addMeanValueTriangle(inout MeanValueSums sums, MeanValueVertex v0, MeanValu
         const float cosPair = halfCos[next] * halfCos[prev] - halfSin[next] * halfSin[prev];
         const float sinH = sinPair * halfCos[i] + cosPair * halfSin[i];
         const float sinHMinusTheta = sinPair * halfCos[i] - cosPair * halfSin[i];
-        c[i] = (2.0 * sinH * sinHMinusTheta) / (sinTheta[next] * sinTheta[prev]) - 1.0;
-        s[i] = volume / (sinTheta[next] * sinTheta[prev]);
+        const float sinSides = sinTheta[next] * sinTheta[prev];  // of the two sides meeting at u[i]
+        c[i] = (2.0 * sinH * sinHMinusTheta) / sinSides - 1.0;
+        s[i] = volume / sinSides;
         if (!(abs(s[i]) > MEAN_VALUE_ANGLE_EPSILON)) return;
     }
     for (int i = 0; i < 3; ++i) {
