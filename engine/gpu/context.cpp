@@ -174,6 +174,15 @@ bool hasExtension(VkPhysicalDevice device, const char* name) {
     return false;
 }
 
+// The rasterising passes share a triangle's pixels among a subgroup's lanes (ray_setup.glsl).
+bool computeHasSubgroupShuffle(VkPhysicalDevice device) {
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+    vkGetPhysicalDeviceProperties2(device, &properties);
+    const VkSubgroupFeatureFlags needed = VK_SUBGROUP_FEATURE_VOTE_BIT | VK_SUBGROUP_FEATURE_SHUFFLE_BIT;
+    return (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) && (subgroup.supportedOperations & needed) == needed;
+}
+
 }  // namespace
 
 void Context::pickPhysicalDevice(bool preferCpu) {
@@ -185,6 +194,7 @@ void Context::pickPhysicalDevice(bool preferCpu) {
     int bestRank = 1 << 30;
     for (VkPhysicalDevice candidate : devices) {
         if (!hasExtension(candidate, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)) continue;
+        if (!computeHasSubgroupShuffle(candidate)) continue;
         if (surface_ && !hasExtension(candidate, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) continue;
         if (!queueFamilyFor(candidate)) continue;
         VkPhysicalDeviceProperties props;
@@ -196,10 +206,10 @@ void Context::pickPhysicalDevice(bool preferCpu) {
         }
     }
     if (!physical_ && surface_)
-        throw GpuError("no Vulkan device can both compute (with VK_KHR_push_descriptor) and present to the "
+        throw GpuError("no Vulkan device can both compute (with VK_KHR_push_descriptor, subgroup vote and shuffle) and present to the "
                        "window", VK_ERROR_INCOMPATIBLE_DRIVER);
     if (!physical_)
-        throw GpuError("no Vulkan device with VK_KHR_push_descriptor and a compute queue was found "
+        throw GpuError("no Vulkan device with VK_KHR_push_descriptor, subgroup vote and shuffle in compute shaders and a compute queue was found "
                        "(install mesa-vulkan-drivers for the CPU device lavapipe)", VK_ERROR_INCOMPATIBLE_DRIVER);
     VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, &subgroup};

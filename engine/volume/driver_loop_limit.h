@@ -24,6 +24,12 @@ inline constexpr uint32_t kLoopIterationBudget = 60000;
 // how many triangles one invocation rasterises (0 counts as 1).
 uint32_t rowSlices(uint32_t rows, uint32_t columns, uint32_t trianglesPerInvocation);
 
+// As rowSlices, for passes whose subgroups of `lanes` share the pixels of each lane's
+// triangle larger than `lanes` pixels (ray_setup.glsl): per triangle the batch iterates
+// once for the triangle, at most 2 lanes times over the small triangles' rows and pixels,
+// and once per lane plus ceil(pixels / lanes) per large triangle of a lane.
+uint32_t sharedRowSlices(uint32_t rows, uint32_t columns, uint32_t trianglesPerInvocation, uint32_t lanes);
+
 // A bound on the pixels, along x or y, between two points at most `length` apart that lie in
 // `bounds`: with depth at least d there, they project at most (1 + u) length / d apart, u the
 // largest image-plane offset of the bounds. Infinity where the bounds reach the eye plane

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "gpu/context.h"
 #include "mesh/tsfsl/layout.h"
 #include "volume/driver_loop_limit.h"
 #include "volume/unstructured_face_geometry.h"
@@ -16,12 +17,11 @@ using graph::ResourceHandle;
 namespace {
 
 constexpr uint32_t kFaceGroupSize = 64;  // ray_setup.glsl local size
-constexpr uint32_t kPixelGroupSize = 8;  // ray_setup_clear.comp local size
 
 }  // namespace
 
 RaySetupPipelines::RaySetupPipelines(gpu::Context& context)
-    : clear_(context, {"ray_setup_clear.comp", {gpu::BindingType::StorageImage, gpu::BindingType::StorageImage}, 0}),
+    : subgroupSize_(context.subgroupSize()),
       depth_(context, {"ray_setup_depth.comp",
                        {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
@@ -55,10 +55,10 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
             out.entryDepth = b.write(out.entryDepth);
             if (firstLayer) startDepth = b.write(startDepth);
         },
-        [&pipelines, out, startDepth, firstLayer, view](PassContext& ctx) {
-            gpu::BoundResource images[] = {ctx.image(out.entryFace), ctx.image(out.entryDepth)};
-            pipelines.clear().dispatch(ctx.commandBuffer(), images, nullptr, gpu::groupCount(view.width, kPixelGroupSize),
-                                       gpu::groupCount(view.height, kPixelGroupSize));
+        [out, startDepth, firstLayer](PassContext& ctx) {
+            const uint32_t none[4] = {0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu};
+            ctx.image(out.entryFace).recordClear(ctx.commandBuffer(), none);
+            ctx.image(out.entryDepth).recordClear(ctx.commandBuffer(), none);
             if (firstLayer) {
                 const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
                 ctx.image(startDepth).recordClear(ctx.commandBuffer(), zero);
@@ -71,12 +71,12 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
                              std::min(rect.y1, whole.y1));
     // Nothing to rasterise: the cleared images are the answer (and empty buffers cannot be bound).
     const bool idle = brick.boundaryFaceCount == 0 || rect.empty() || clipped.z < clipped.x || clipped.w < clipped.y;
-    // Each invocation of a face loops over the pixel boxes of its triangles: within the rect,
+    // Each subgroup loops over the pixel boxes of its faces' triangles: within the rect,
     // and no wider than the largest face (plus the pixels its rounding may add).
     const auto side = [&view](int32_t rectSide) { return coveredSide(view.largestFacePixels, 2u, uint32_t(rectSide)); };
     const uint32_t slices = idle ? 1u
-                                 : rowSlices(side(clipped.w - clipped.y + 1), side(clipped.z - clipped.x + 1),
-                                             brick.maxFaceTriangles);
+                                 : sharedRowSlices(side(clipped.w - clipped.y + 1), side(clipped.z - clipped.x + 1),
+                                                   brick.maxFaceTriangles, pipelines.subgroupSize());
     const RaySetupPush push{view.camera, glm::uvec4(view.width, view.height, brick.boundaryFaceCount, view.startUlps),
                             clipped, glm::uvec4(slices, 0u, 0u, 0u)};
     const glm::uvec2 groups(gpu::groupCount(brick.boundaryFaceCount, kFaceGroupSize), slices);

@@ -28,7 +28,7 @@ struct RaySetupPush {
     scene::PackedCamera camera;
     glm::uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     glm::ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
-    glm::uvec4 rows;   // x: row slices (rowSlices); each invocation takes every x-th row
+    glm::uvec4 rows;   // x: row slices (sharedRowSlices); each invocation takes every x-th row
 };
 static_assert(sizeof(RaySetupPush) == 128);
 
@@ -38,12 +38,13 @@ uint32_t largestFaceTriangleCount(std::span<const uint32_t> words, std::span<con
 class RaySetupPipelines {
 public:
     explicit RaySetupPipelines(gpu::Context& context);
-    const gpu::ComputePipeline& clear() const { return clear_; }
     const gpu::ComputePipeline& depth() const { return depth_; }
     const gpu::ComputePipeline& face() const { return face_; }
+    // The lanes that share each triangle's pixels (sharedRowSlices).
+    uint32_t subgroupSize() const { return subgroupSize_; }
 
 private:
-    gpu::ComputePipeline clear_;
+    uint32_t subgroupSize_;
     gpu::ComputePipeline depth_;
     gpu::ComputePipeline face_;
 };

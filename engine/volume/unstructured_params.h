@@ -88,7 +88,7 @@ UnstructuredBrickParams makeUnstructuredBrickParams(const mesh::bricks::Brick& b
 float projectedCellPixels(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera);
 
 // A bound on the pixels any face of the brick's cells spans on screen, along x or y: how
-// much of the image one ray-setup invocation may have to loop over (rowSlices). Every vertex
+// much of the image one ray-setup invocation may have to loop over (sharedRowSlices). Every vertex
 // lies in the brick's cell bounds and no two of a face are further apart than the largest
 // cell diameter (largestSpanPixels). Infinity where the cell bounds reach the eye plane
 // (perspective).

@@ -2,7 +2,8 @@
 // C++ reference engine/volume/ray_setup_reference.cpp (read the rules there). One
 // invocation per boundaryFaces entry fetches its face record from the TSFSL words,
 // splits it into triangles (quads as (v0,v1,v2)+(v0,v2,v3), fans around the centroid),
-// bounds each triangle's projection and tests the ray of every pixel centre inside.
+// bounds each triangle's projection and tests the ray of every pixel centre inside: alone
+// for a triangle of a few pixels, with the other lanes of its subgroup for a larger one.
 // The including shader defines recordHit(), which receives every entering hit with
 // t > the pixel's start depth (moved on by sizes.w ulps), and pixelMayTake(), which lets it skip a triangle at a pixel
 // where it cannot win: that only saves work, so the reference has no counterpart.
@@ -19,6 +20,10 @@
 // Local size 64; dispatch ceil(boundary faces / 64) groups.
 #ifndef FACETRAY_RAY_SETUP_GLSL
 #define FACETRAY_RAY_SETUP_GLSL
+
+#extension GL_KHR_shader_subgroup_vote : require
+#extension GL_KHR_shader_subgroup_shuffle : require
+#extension GL_KHR_shader_subgroup_ballot : require
 
 #include "camera.glsl"
 #include "dispatch_parameters.glsl"
@@ -144,47 +149,87 @@ uint triangleNearestTBits(vec3 p[3]) {
     return lower > 0.0 ? floatBitsToUint(lower) : 0u;
 }
 
-void rasteriseTriangle(vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint slice) {
-    if (facesAwayFromCamera(p0, p1, p2)) return;
-    const vec3 p[3] = vec3[3](p0, p1, p2);
-    const uint tLowerBits = triangleNearestTBits(p);
-    const ivec4 tri = projectedTriangleRect(p);
-    const ivec4 r = ivec4(max(tri.xy, setup.rect.xy), min(tri.zw, setup.rect.zw));
-    // This invocation's rows only (rowSlices in driver_loop_limit.h): the driver cuts longer loops short.
-    const uint slices = setup.rows.x;
-    const int firstRow = r.y + int((slice + slices - uint(r.y) % slices) % slices);
-    for (int y = firstRow; y <= r.w; y += int(slices))
-        for (int x = r.x; x <= r.z; ++x) {
-            const ivec2 pixel = ivec2(x, y);
-            // Only a finite t >= 0 starts a layer; 0xFFFFFFFF (done) and the traversal's other
-            // markers are NaN patterns, skipped without relying on NaN comparisons.
-            const uint start = imageLoad(startDepth, pixel).r;
-            if (start >= FIRST_NON_FINITE_BITS || !pixelMayTake(pixel, tLowerBits)) continue;
-            const Ray ray = cameraRay(setup.camera, uvec2(pixel));
-            float t;
-            if (!intersectAlongNormal(shearRay(ray.origin, ray.direction), p0, p1, p2, t)) continue;
-            if (!(t > uintBitsToFloat(start + setup.sizes.w))) continue;
-            recordHit(pixel, floatBitsToUint(t), faceReference);
-        }
+void testPixel(vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint tLowerBits, ivec2 pixel) {
+    // Only a finite t >= 0 starts a layer; 0xFFFFFFFF (done) and the traversal's other
+    // markers are NaN patterns, skipped without relying on NaN comparisons.
+    const uint start = imageLoad(startDepth, pixel).r;
+    if (start >= FIRST_NON_FINITE_BITS || !pixelMayTake(pixel, tLowerBits)) return;
+    const Ray ray = cameraRay(setup.camera, uvec2(pixel));
+    float t;
+    if (!intersectAlongNormal(shearRay(ray.origin, ray.direction), p0, p1, p2, t)) return;
+    if (!(t > uintBitsToFloat(start + setup.sizes.w))) return;
+    recordHit(pixel, floatBitsToUint(t), faceReference);
 }
 
-void rasteriseBoundaryFace(uint entryIndex, uint slice) {
-    const uint entry = boundaryFaces[entryIndex];
-    const uint address = entry & TSFSL_LINK_MASK;
-    const uint faceReference = entry & (TSFSL_LINK_MASK | TSFSL_FLAG_BIT | TSFSL_ON_MESH_BOUNDARY_BIT);
-    const uint header = words[address];
-    // Fans need no bounding-sphere test here: each triangle's projected box culls pixels.
-    for (uint i = 0u; i < faceTriangleCount(header); ++i) {
-        const uvec3 v = faceTriangle(address, header, i);
-        const bool turned = (entry & BOUNDARY_ENTRY_TURNED_AROUND_BIT) != 0u;
-        rasteriseTriangle(vertexPosition(v.x), vertexPosition(turned ? v.z : v.y), vertexPosition(turned ? v.y : v.z),
-                          faceReference, slice);
+// A lane tests the pixels of a triangle of at most this many alone; the subgroup's lanes
+// test those of each larger one together, in turn: a lane looping over its own large
+// triangle's pixels would hold the others for as long as the largest. (sharedRowSlices
+// counts the loops' iterations with this bound.)
+#define SHARED_TRIANGLE_PIXELS gl_SubgroupSize
+
+// Every lane of the subgroup calls this, those with a triangle with hasTriangle set.
+void rasteriseTriangle(bool hasTriangle, vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint slice) {
+    const vec3 p[3] = vec3[3](p0, p1, p2);
+    const uint tLowerBits = triangleNearestTBits(p);
+    // This invocation's rows only (sharedRowSlices in driver_loop_limit.h): the driver cuts longer loops short.
+    const int slices = int(setup.rows.x);
+    ivec2 origin = ivec2(0);
+    uint width = 0u, rows = 0u;
+    if (hasTriangle && !facesAwayFromCamera(p0, p1, p2)) {
+        const ivec4 tri = projectedTriangleRect(p);
+        const ivec4 r = ivec4(max(tri.xy, setup.rect.xy), min(tri.zw, setup.rect.zw));
+        origin = ivec2(r.x, r.y + int((slice + uint(slices) - uint(r.y) % uint(slices)) % uint(slices)));
+        if (r.x <= r.z && origin.y <= r.w) {
+            width = uint(r.z - r.x + 1);
+            rows = uint(r.w - origin.y) / uint(slices) + 1u;
+        }
+    }
+    const uint pixels = width * rows;
+    if (pixels <= SHARED_TRIANGLE_PIXELS)
+        for (int row = 0; row < int(rows); ++row)
+            for (int column = 0; column < int(width); ++column)
+                testPixel(p0, p1, p2, faceReference, tLowerBits, origin + ivec2(column, row * slices));
+    uvec4 sharedLanes = subgroupBallot(pixels > SHARED_TRIANGLE_PIXELS);
+    while (subgroupBallotBitCount(sharedLanes) > 0u) {
+        const uint lane = subgroupBallotFindLSB(sharedLanes);
+        sharedLanes[lane / 32u] &= ~(1u << (lane % 32u));
+        const vec3 q0 = subgroupShuffle(p0, lane), q1 = subgroupShuffle(p1, lane), q2 = subgroupShuffle(p2, lane);
+        const uint qReference = subgroupShuffle(faceReference, lane), qLowerBits = subgroupShuffle(tLowerBits, lane);
+        const ivec2 qOrigin = subgroupShuffle(origin, lane);
+        const uint qPixels = subgroupShuffle(pixels, lane);
+        // Lane i takes pixels i, i + n, ... (n lanes) of the triangle's, row-major; the
+        // divisions once per triangle (integer division does not vectorise).
+        const int qWidth = int(subgroupShuffle(width, lane)), lanes = int(gl_SubgroupSize);
+        const int rowStep = lanes / qWidth, columnStep = lanes % qWidth;
+        int row = int(gl_SubgroupInvocationID) / qWidth, column = int(gl_SubgroupInvocationID) % qWidth;
+        for (uint k = gl_SubgroupInvocationID; k < qPixels; k += gl_SubgroupSize) {
+            testPixel(q0, q1, q2, qReference, qLowerBits, qOrigin + ivec2(column, row * slices));
+            row += rowStep;
+            column += columnStep;
+            if (column >= qWidth) {
+                column -= qWidth;
+                ++row;
+            }
+        }
     }
 }
 
 void main() {
-    // Dispatched (face groups, row slices): gl_WorkGroupID.y is the slice.
-    if (gl_GlobalInvocationID.x < setup.sizes.z) rasteriseBoundaryFace(gl_GlobalInvocationID.x, gl_WorkGroupID.y);
+    // Dispatched (face groups, row slices): gl_WorkGroupID.y is the slice. Lanes past the
+    // last face take part in their subgroup's loops with no triangles of their own.
+    const bool hasFace = gl_GlobalInvocationID.x < setup.sizes.z;
+    const uint entry = hasFace ? boundaryFaces[gl_GlobalInvocationID.x] : 0u;
+    const uint address = entry & TSFSL_LINK_MASK;
+    const uint faceReference = entry & (TSFSL_LINK_MASK | TSFSL_FLAG_BIT | TSFSL_ON_MESH_BOUNDARY_BIT);
+    const bool turned = (entry & BOUNDARY_ENTRY_TURNED_AROUND_BIT) != 0u;
+    const uint header = hasFace ? words[address] : 0u;
+    const uint triangles = hasFace ? faceTriangleCount(header) : 0u;
+    // Fans need no bounding-sphere test here: each triangle's projected box culls pixels.
+    for (uint i = 0u; subgroupAny(i < triangles); ++i) {
+        const uvec3 v = i < triangles ? faceTriangle(address, header, i) : uvec3(0u);
+        rasteriseTriangle(i < triangles, vertexPosition(v.x), vertexPosition(turned ? v.z : v.y),
+                          vertexPosition(turned ? v.y : v.z), faceReference, gl_WorkGroupID.y);
+    }
 }
 
 #endif

@@ -41,13 +41,13 @@ TEST_F(UnstructuredRendererTest, CellsOfSeveralPixelsKeepLinearSampling) {
     EXPECT_GT(testing::compareImages(linear, constant, 0.0).maxError, 1e-3);
 }
 
-// One hexahedron seen close up: each triangle of its faces covers more pixels than one
-// invocation of the ray setup may loop over on llvmpipe (65535 iterations of all its loops),
-// so the rows are shared among invocations (raySetupRowSlices); cut short, the top of the
-// cube would stand alone and the rest stay empty.
+// One hexahedron seen close up: its faces' triangles cover more pixels than the lanes of one
+// subgroup of the ray setup, sharing them, may loop over on llvmpipe (65535 iterations of
+// all its loops), so the rows are shared among invocations too (sharedRowSlices); cut
+// short, the top of the cube would stand alone and the rest stay empty.
 TEST_F(UnstructuredRendererTest, FacesCoveringMostOfTheImageMatchTheReference) {
     scene::Scene s = scene::loadScene(std::filesystem::path(FACETRAY_SOURCE_DIR) / "scenes/gen_hexbox.json");
-    applyOverrides(s, {.data = "gen:hexbox?nx=1&ny=1&nz=1", .width = 512u, .height = 512u});
+    applyOverrides(s, {.data = "gen:hexbox?nx=1&ny=1&nz=1", .width = 1024u, .height = 1024u});
     auto renderer = makeRenderer(context(), s);  // frames the cube
     s.camera.position = s.camera.focal_point + 0.6f * (s.camera.position - s.camera.focal_point);
     renderer->setCamera(s.camera);
@@ -56,9 +56,10 @@ TEST_F(UnstructuredRendererTest, FacesCoveringMostOfTheImageMatchTheReference) {
     renderer->renderReference(reference, 2);
     size_t covered = 0;
     for (size_t i = 3; i < reference.pixels.size(); i += 4) covered += reference.pixels[i] > 0.0f ? 1 : 0;
-    ASSERT_GT(covered, size_t(2) * 65535) << "the cube must cover more pixels than one loop may run";
+    ASSERT_GT(covered, size_t(context().subgroupSize()) * 65535)
+        << "the cube must cover more pixels than one subgroup's loops may run";
     // Up to 1/255 where early termination (at transparency 1/255) falls on one side on the GPU
-    // and on the other on the host (one pixel of this view); a cut ray setup misses half the cube.
+    // and on the other on the host (a pixel or two of this view); a cut ray setup misses half the cube.
     testing::expectImagesMatch("hexahedron_close_up", image, reference, 5e-3, 1e-5);
 }
 

@@ -31,6 +31,30 @@ TEST(RowSlices, KeepEveryInvocationUnderTheDriversLoopLimit) {
             }
 }
 
+TEST(SharedRowSlices, KeepEverySubgroupUnderTheDriversLoopLimit) {
+    for (uint32_t lanes : {1u, 8u, 32u})
+        for (uint32_t rows : {1u, 40u, 512u, 4096u})
+            for (uint32_t columns : {1u, 64u, 1024u, 4096u})
+                for (uint32_t triangles : {0u, 1u, 2u, 12u, 400u}) {
+                    const uint32_t slices = sharedRowSlices(rows, columns, triangles, lanes);
+                    ASSERT_GE(slices, 1u);
+                    ASSERT_LE(slices, rows);
+                    // Per triangle step: 1, up to 2 lanes for the small triangles' loops, and for every
+                    // lane's triangle as large as the slice allows 1 + ceil(pixels / lanes) (less than
+                    // 2 + pixels / lanes).
+                    const auto iterations = [&](uint32_t n) {
+                        const uint64_t pixels = uint64_t((rows + n - 1) / n) * columns;
+                        return uint64_t(std::max(triangles, 1u)) * (1 + 4 * lanes + pixels);
+                    };
+                    if (iterations(rows) <= kLoopIterationBudget) {
+                        EXPECT_LE(iterations(slices), kLoopIterationBudget) << rows << " x " << columns;
+                    }
+                    if (slices > 1) {
+                        EXPECT_GT(iterations(slices - 1), kLoopIterationBudget) << rows << " x " << columns;
+                    }
+                }
+}
+
 // Continuous pixel coordinates of p, as the shaders project (perspective: onto the image
 // plane at distance 1).
 glm::dvec2 pixelOf(const scene::PackedCamera& camera, const glm::dvec3& p) {
