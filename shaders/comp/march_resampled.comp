@@ -67,6 +67,7 @@ DISPATCH_PARAMETERS(13) ResampledBrickParams {
 } brick;
 
 #include "tsfsl.glsl"
+#include "ray_box.glsl"
 
 const uint NO_FACE = 0xFFFFFFFFu;
 const uint NO_FURTHER_LAYER = 0xFFFFFFFFu;
@@ -74,24 +75,6 @@ const float FAR_AWAY = 3.0e38;
 const float MAX_SUB_STEPS = 1048576.0;
 const vec3 TINT = vec3(1.0, 0.0, 0.0);
 const uint SHELL_GAP_ULPS = 16u;  // kShellGapUlps: the next entry may lie this close before the exit
-
-bool intersectBox(Ray ray, out float t_enter, out float t_exit) {
-    t_enter = 0.0;
-    t_exit = FAR_AWAY;
-    for (int a = 0; a < 3; ++a) {
-        const float o = ray.origin[a], d = ray.direction[a];
-        if (d == 0.0) {
-            if (o < brick.bounds_min[a] || o > brick.bounds_max[a]) return false;
-            continue;
-        }
-        const float inverse = 1.0 / d;
-        const float t0 = (brick.bounds_min[a] - o) * inverse;
-        const float t1 = (brick.bounds_max[a] - o) * inverse;
-        t_enter = max(t_enter, min(t0, t1));
-        t_exit = min(t_exit, max(t0, t1));
-    }
-    return t_enter < t_exit;
-}
 
 vec2 sampleVoxels(vec3 p) {
     const uvec3 res = brick.resolution.xyz;
@@ -161,7 +144,7 @@ void main() {
     if (isnan(tEntry) || isinf(tEntry)) return;
     const Ray ray = cameraRay(frame.camera, pixel);
     float tb0, tb1;
-    if (!intersectBox(ray, tb0, tb1)) return;
+    if (!intersectBox(ray, brick.bounds_min.xyz, brick.bounds_max.xyz, tb0, tb1)) return;
     // Only the part of the ray before the next surface layer and behind the last one.
     const vec2 interval = imageLoad(ray_interval_image, texel).xy;
     tb0 = max(tb0, interval.x);

@@ -24,6 +24,7 @@
 #define ACCUMULATION_BINDING 3
 #include "march_params.glsl"
 #include "optical_model.glsl"
+#include "ray_box.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
@@ -45,25 +46,6 @@ layout(std430, set = 0, binding = 4) readonly buffer Occupancy {
 const float FAR_AWAY = 3.0e38;
 const float MAX_SAMPLES = 1.0e9;      // per ray and brick
 const float MAX_SAMPLE_INDEX = 4.0e9;  // below 2^32
-
-// The ray parameters [t_enter, t_exit) of the ray (t >= 0) inside the brick box.
-bool intersectBrick(Ray ray, out float t_enter, out float t_exit) {
-    t_enter = 0.0;
-    t_exit = FAR_AWAY;
-    for (int a = 0; a < 3; ++a) {
-        const float o = ray.origin[a], d = ray.direction[a];
-        if (d == 0.0) {
-            if (o < brick.bounds_min[a] || o > brick.bounds_max[a]) return false;
-            continue;
-        }
-        const float inverse = 1.0 / d;
-        const float t0 = (brick.bounds_min[a] - o) * inverse;
-        const float t1 = (brick.bounds_max[a] - o) * inverse;
-        t_enter = max(t_enter, min(t0, t1));
-        t_exit = min(t_exit, max(t0, t1));
-    }
-    return t_enter < t_exit;
-}
 
 // The smallest k with k * step >= t.
 float firstSampleIndex(float t, float step) {
@@ -116,7 +98,7 @@ void main() {
 
     const Ray ray = cameraRay(frame.camera, pixel);
     float t_enter, t_exit;
-    if (!intersectBrick(ray, t_enter, t_exit)) return;
+    if (!intersectBox(ray, brick.bounds_min.xyz, brick.bounds_max.xyz, t_enter, t_exit)) return;
 
     const ivec2 texel = ivec2(pixel);
     const vec4 accumulation = imageLoad(accumulation_image, texel);

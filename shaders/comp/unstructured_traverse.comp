@@ -84,6 +84,7 @@ DISPATCH_PARAMETERS(12) UnstructuredBrickParams {
 #include "tsfsl.glsl"
 #include "unstructured_face_geometry.glsl"
 #include "unstructured_mean_value.glsl"
+#include "ray_box.glsl"
 
 const uint SAMPLING_CONSTANT = 0u;
 const uint SAMPLING_MEAN_VALUE = 2u;
@@ -177,26 +178,6 @@ void recordFailure(uvec2 pixel, uint marker, uint steps, uint entryFace, uint en
     failures[r + 24u] = a.y;
     failures[r + 25u] = a.z;
     failures[r + 26u] = a.w;
-}
-
-// The ray parameters [t_enter, t_exit) of the ray (t >= 0) inside the brick box (as the
-// reference's intersectBrick).
-bool intersectBox(Ray ray, out float t_enter, out float t_exit) {
-    t_enter = 0.0;
-    t_exit = FAR_AWAY;
-    for (int a = 0; a < 3; ++a) {
-        const float o = ray.origin[a], d = ray.direction[a];
-        if (d == 0.0) {
-            if (o < brick.box_min[a] || o > brick.box_max[a]) return false;
-            continue;
-        }
-        const float inverse = 1.0 / d;
-        const float t0 = (brick.box_min[a] - o) * inverse;
-        const float t1 = (brick.box_max[a] - o) * inverse;
-        t_enter = max(t_enter, min(t0, t1));
-        t_exit = min(t_exit, max(t0, t1));
-    }
-    return t_enter < t_exit;
 }
 
 vec2 storedValue(uint i) { return texelFetch(valueTexels, int(i)).xy; }
@@ -576,7 +557,7 @@ void main() {
     if (isnan(tEntry) || isinf(tEntry)) return;
     const Ray ray = cameraRay(frame.camera, pixel);
     float tb0, tb1;
-    if (!intersectBox(ray, tb0, tb1)) return;
+    if (!intersectBox(ray, brick.box_min.xyz, brick.box_max.xyz, tb0, tb1)) return;
     // Only the part of the ray before the next surface layer and behind the last one.
     const vec2 interval = imageLoad(ray_interval_image, texel).xy;
     tb0 = max(tb0, interval.x);
