@@ -17,6 +17,11 @@ using graph::ResourceHandle;
 namespace {
 
 constexpr uint32_t kFaceGroupSize = 64;  // ray_setup.glsl local size
+constexpr uint32_t kPixelGroupSize = 8;  // ray_setup_resolve.comp local size
+
+struct ResolvePush {
+    glm::ivec4 rect;
+};
 
 }  // namespace
 
@@ -25,13 +30,18 @@ RaySetupPipelines::RaySetupPipelines(gpu::Context& context)
       depth_(context, {"ray_setup_depth.comp",
                        {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
+                        gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage},
                        sizeof(RaySetupPush)}),
       face_(context, {"ray_setup_face.comp",
                       {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                        gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
-                      sizeof(RaySetupPush)}) {}
+                      sizeof(RaySetupPush)}),
+      resolve_(context, {"ray_setup_resolve.comp",
+                         {gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
+                          gpu::BindingType::StorageImage},
+                         sizeof(ResolvePush)}) {}
 
 uint32_t largestFaceTriangleCount(std::span<const uint32_t> words, std::span<const uint32_t> faceReferences) {
     uint32_t largest = 0;
@@ -44,6 +54,9 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
                            const RaySetupView& view, ResourceHandle previousExitDepth) {
     const graph::ImageDesc desc{view.width, view.height, VK_FORMAT_R32_UINT};
     RaySetupImages out{graph.createImage("entry_face", desc), graph.createImage("entry_depth", desc)};
+    // The last entering and leaving crossings before the brick's box (ray_setup_depth.comp).
+    ResourceHandle enteredBeforeBox = graph.createImage("entered_before_box", desc);
+    ResourceHandle leftBeforeBox = graph.createImage("left_before_box", desc);
     // Layer 0 starts every pixel at t = 0: an image of zeros stands in for an exit depth.
     const bool firstLayer = !previousExitDepth.valid();
     ResourceHandle startDepth = firstLayer ? graph.createImage("ray_setup_start_depth", desc) : previousExitDepth;
@@ -53,12 +66,17 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
         [&](PassBuilder& b) {
             out.entryFace = b.write(out.entryFace);
             out.entryDepth = b.write(out.entryDepth);
+            enteredBeforeBox = b.write(enteredBeforeBox);
+            leftBeforeBox = b.write(leftBeforeBox);
             if (firstLayer) startDepth = b.write(startDepth);
         },
-        [out, startDepth, firstLayer](PassContext& ctx) {
+        [out, startDepth, firstLayer, enteredBeforeBox, leftBeforeBox](PassContext& ctx) {
             const uint32_t none[4] = {0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu};
+            const uint32_t noCrossing[4] = {0u, 0u, 0u, 0u};
             ctx.image(out.entryFace).recordClear(ctx.commandBuffer(), none);
             ctx.image(out.entryDepth).recordClear(ctx.commandBuffer(), none);
+            ctx.image(enteredBeforeBox).recordClear(ctx.commandBuffer(), noCrossing);
+            ctx.image(leftBeforeBox).recordClear(ctx.commandBuffer(), noCrossing);
             if (firstLayer) {
                 const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
                 ctx.image(startDepth).recordClear(ctx.commandBuffer(), zero);
@@ -77,8 +95,13 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
     const uint32_t slices = idle ? 1u
                                  : sharedRowSlices(side(clipped.w - clipped.y + 1), side(clipped.z - clipped.x + 1),
                                                    brick.maxFaceTriangles, pipelines.subgroupSize());
-    const RaySetupPush push{view.camera, glm::uvec4(view.width, view.height, brick.boundaryFaceCount, view.startUlps),
-                            clipped, glm::uvec4(slices, 0u, 0u, 0u)};
+    const SetupBox box = brick.walkTo.value_or(SetupBox{});
+    const RaySetupPush push{view.camera,
+                            glm::uvec4(view.width, view.height, brick.boundaryFaceCount, view.startUlps),
+                            clipped,
+                            glm::uvec4(slices, 0u, 0u, 0u),
+                            glm::vec4(box.lo, brick.walkTo ? 1.0f : 0.0f),
+                            glm::vec4(box.hi, 0.0f)};
     const glm::uvec2 groups(gpu::groupCount(brick.boundaryFaceCount, kFaceGroupSize), slices);
 
     graph.addPass(
@@ -86,13 +109,35 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
         [&](PassBuilder& b) {
             b.read(startDepth);
             out.entryDepth = b.modify(out.entryDepth);
+            enteredBeforeBox = b.modify(enteredBeforeBox);
+            leftBeforeBox = b.modify(leftBeforeBox);
         },
-        [&pipelines, brick, push, startDepth, entryDepth = out.entryDepth, idle, groups](PassContext& ctx) {
+        [&pipelines, brick, push, startDepth, entryDepth = out.entryDepth, enteredBeforeBox, leftBeforeBox, idle,
+         groups](PassContext& ctx) {
             if (idle) return;
-            gpu::BoundResource resources[] = {brick.words, brick.vertices, brick.boundaryFaces, ctx.image(startDepth),
-                                              ctx.image(entryDepth)};
+            gpu::BoundResource resources[] = {brick.words,           brick.vertices,
+                                              brick.boundaryFaces,   ctx.image(startDepth),
+                                              ctx.image(entryDepth), ctx.image(enteredBeforeBox),
+                                              ctx.image(leftBeforeBox)};
             pipelines.depth().dispatch(ctx.commandBuffer(), resources, &push, groups.x, groups.y);
         });
+
+    if (brick.walkTo && !idle)
+        graph.addPass(
+            "ray_setup_resolve",
+            [&](PassBuilder& b) {
+                b.read(enteredBeforeBox);
+                b.read(leftBeforeBox);
+                out.entryDepth = b.modify(out.entryDepth);
+            },
+            [&pipelines, entryDepth = out.entryDepth, enteredBeforeBox, leftBeforeBox, clipped](PassContext& ctx) {
+                gpu::BoundResource resources[] = {ctx.image(entryDepth), ctx.image(enteredBeforeBox),
+                                                  ctx.image(leftBeforeBox)};
+                const ResolvePush resolvePush{clipped};
+                pipelines.resolve().dispatch(ctx.commandBuffer(), resources, &resolvePush,
+                                             gpu::groupCount(uint32_t(clipped.z - clipped.x + 1), kPixelGroupSize),
+                                             gpu::groupCount(uint32_t(clipped.w - clipped.y + 1), kPixelGroupSize));
+            });
 
     graph.addPass(
         "ray_setup_face",

@@ -29,8 +29,10 @@ struct RaySetupPush {
     glm::uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     glm::ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
     glm::uvec4 rows;   // x: row slices (sharedRowSlices); each invocation takes every x-th row
+    glm::vec4 boxMin;  // xyz: the box rays are walked to (RaySetupBrick::walkTo); w: 1 with one, 0 without
+    glm::vec4 boxMax;  // xyz
 };
-static_assert(sizeof(RaySetupPush) == 128);
+static_assert(sizeof(RaySetupPush) == 160);
 
 // The most triangles any of the listed faces of a TSFSL array is drawn as (faceTriangle).
 uint32_t largestFaceTriangleCount(std::span<const uint32_t> words, std::span<const uint32_t> faceReferences);
@@ -40,6 +42,7 @@ public:
     explicit RaySetupPipelines(gpu::Context& context);
     const gpu::ComputePipeline& depth() const { return depth_; }
     const gpu::ComputePipeline& face() const { return face_; }
+    const gpu::ComputePipeline& resolve() const { return resolve_; }
     // The lanes that share each triangle's pixels (sharedRowSlices).
     uint32_t subgroupSize() const { return subgroupSize_; }
 
@@ -47,6 +50,7 @@ private:
     uint32_t subgroupSize_;
     gpu::ComputePipeline depth_;
     gpu::ComputePipeline face_;
+    gpu::ComputePipeline resolve_;
 };
 
 // A brick's device arrays (docs/tsfsl-layout.md), owned by the caller.
@@ -56,6 +60,8 @@ struct RaySetupBrick {
     const gpu::Buffer& boundaryFaces;
     uint32_t boundaryFaceCount;
     uint32_t maxFaceTriangles;  // largestFaceTriangleCount of the boundary faces
+    // A brick's box, where its cells reach beyond it: rays are walked to it (referenceRaySetup).
+    std::optional<SetupBox> walkTo;
 };
 
 struct RaySetupView {
@@ -77,7 +83,8 @@ struct RaySetupImages {
     graph::ResourceHandle entryDepth;
 };
 
-// Adds "ray_setup_clear", "ray_setup_depth" and "ray_setup_face" for one brick and layer.
+// Adds "ray_setup_clear", "ray_setup_depth", "ray_setup_resolve" (bricks with walkTo) and
+// "ray_setup_face" for one brick and layer.
 // previousExitDepth: the exit_depth image of the previous layer's traversal; an invalid
 // handle for layer 0 (every pixel then starts at t = 0). Returns the two new images
 // (transients of the graph: mark them as outputs or read them in a later pass).

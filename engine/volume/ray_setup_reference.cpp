@@ -9,6 +9,7 @@
 
 #include "mesh/tsfsl/layout.h"
 #include "volume/ray_face_intersection.h"
+#include "volume/reference_marcher.h"
 #include "volume/unstructured_face_geometry.h"
 
 namespace facetray::volume {
@@ -167,7 +168,7 @@ PixelRect projectedBoxRect(const scene::PackedCamera& camera, uint32_t width, ui
 }
 
 RaySetupLayer referenceRaySetup(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera, uint32_t width,
-                                uint32_t height, std::span<const float> tMin) {
+                                uint32_t height, std::span<const float> tMin, const std::optional<SetupBox>& walkTo) {
     const size_t pixels = size_t(width) * height;
     if (tMin.size() != pixels)
         throw std::invalid_argument("referenceRaySetup: tMin holds " + std::to_string(tMin.size()) +
@@ -176,29 +177,61 @@ RaySetupLayer referenceRaySetup(const mesh::bricks::Brick& brick, const scene::P
     constexpr float kNone = std::numeric_limits<float>::infinity();
     RaySetupLayer layer{width, height, std::vector<uint32_t>(pixels, kNoFaceReference),
                         std::vector<float>(pixels, kNone)};
+    // Per pixel: where the ray meets the box (0 without one; infinity where it misses it),
+    // and the last entering (with its face) and leaving crossings before it (0: none).
+    std::vector<float> tBox(pixels, 0.0f), lastEntering(pixels, 0.0f), lastLeaving(pixels, 0.0f);
+    std::vector<uint32_t> lastEnteringFace(pixels, kNoFaceReference);
     std::vector<ShearedRay> rays;
     rays.reserve(pixels);
     for (uint32_t y = 0; y < height; ++y)
         for (uint32_t x = 0; x < width; ++x) {
             const scene::Ray ray = scene::packedCameraRay(camera, x, y);
             rays.push_back(shearRay(ray.origin, ray.direction));
+            if (!walkTo) continue;
+            MarchBrick box{};
+            box.bounds_min = glm::vec4(walkTo->lo, 0.0f);
+            box.bounds_max = glm::vec4(walkTo->hi, 0.0f);
+            float tExit;
+            if (!intersectBrick(ray, box, tBox[size_t(y) * width + x], tExit)) tBox[size_t(y) * width + x] = kNone;
         }
     // Rasterise: each boundary triangle visits the pixels its projection may cover.
     for (const BoundaryTriangle& tri : boundaryTriangles(brick)) {
-        if (facesAwayFromCamera(camera, tri.p0, tri.p1, tri.p2)) continue;
-        const PixelRect rect = projectedTriangleRect(camera, width, height, tri.p0, tri.p1, tri.p2);
+        // Turned away from the camera, a face is only crossed leaving the submesh; turned
+        // around, the ray moves along its normal there.
+        const bool leaving = facesAwayFromCamera(camera, tri.p0, tri.p1, tri.p2);
+        // A triangle in the box (closed) has its hits there, from where the ray meets it on.
+        const bool crossesBeforeBox =
+            walkTo && !(glm::all(glm::greaterThanEqual(glm::min(glm::min(tri.p0, tri.p1), tri.p2), walkTo->lo)) &&
+                        glm::all(glm::lessThanEqual(glm::max(glm::max(tri.p0, tri.p1), tri.p2), walkTo->hi)));
+        if (leaving && !crossesBeforeBox) continue;
+        const glm::vec3& p1 = leaving ? tri.p2 : tri.p1;
+        const glm::vec3& p2 = leaving ? tri.p1 : tri.p2;
+        const PixelRect rect = projectedTriangleRect(camera, width, height, tri.p0, p1, p2);
         for (int32_t y = rect.y0; y <= rect.y1; ++y)
             for (int32_t x = rect.x0; x <= rect.x1; ++x) {
                 const size_t i = size_t(y) * width + size_t(x);
-                if (!(tMin[i] < kNone)) continue;
+                if (!(tMin[i] < kNone) || (crossesBeforeBox && !(tBox[i] < kNone))) continue;
                 float t;
-                if (!intersectAlongNormal(rays[i], tri.p0, tri.p1, tri.p2, t) || !(t > tMin[i])) continue;
-                if (t < layer.entryT[i] || (t == layer.entryT[i] && tri.faceReference < layer.entryFace[i])) {
+                if (!intersectAlongNormal(rays[i], tri.p0, p1, p2, t) || !(t > tMin[i])) continue;
+                if (crossesBeforeBox && t < tBox[i]) {
+                    if (leaving) {
+                        lastLeaving[i] = std::max(lastLeaving[i], t);
+                    } else if (t > lastEntering[i] || (t == lastEntering[i] && tri.faceReference < lastEnteringFace[i])) {
+                        lastEntering[i] = t;
+                        lastEnteringFace[i] = tri.faceReference;
+                    }
+                } else if (!leaving && (t < layer.entryT[i] || (t == layer.entryT[i] && tri.faceReference < layer.entryFace[i]))) {
                     layer.entryT[i] = t;
                     layer.entryFace[i] = tri.faceReference;
                 }
             }
     }
+    for (size_t i = 0; i < pixels; ++i)
+        if (lastEntering[i] > 0.0f &&
+            (lastLeaving[i] == 0.0f || lastEntering[i] >= lastLeaving[i] * (1.0f - kCrossingOrderTolerance))) {
+            layer.entryT[i] = lastEntering[i];
+            layer.entryFace[i] = lastEnteringFace[i];
+        }
     return layer;
 }
 

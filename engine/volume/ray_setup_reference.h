@@ -9,9 +9,22 @@
 // submeshes are entered once per layer (depth peeling). Equal t: the smaller face
 // reference wins. Triangles are tested with ray_face_intersection.h (watertight), quads as
 // (v0,v1,v2) + (v0,v2,v3), fans as (centroid, v(i), v(i+1)).
+//
+// A brick's cells reach beyond its kD-tree box, and only the part of the ray inside the box
+// counts: with that box (walkTo), rays are walked to it (Figure 2.18). A ray that misses the
+// box has no entry. One that meets it at tBox (0 where it starts inside) and crosses the
+// submesh boundary between tMin and tBox starts at the last of those crossings if that one
+// enters (the ray is inside the submesh where it meets the box, cases 0 and 1; the
+// traversal walks it there); otherwise (or without crossings) at the nearest entering hit
+// from tBox on (cases 2-4). Leaving crossings are the hits on triangles facing away from the
+// camera, tested turned around; one less than kCrossingOrderTolerance (relative) beyond an
+// entering crossing counts as before it, so that where the two meet the ray is taken as
+// inside: a wrong "inside" only costs the traversal a walk out of the submesh and the next
+// layer, a wrong "outside" would skip the box up to the next entry.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -44,11 +57,20 @@ struct RaySetupLayer {
     std::vector<float> entryT;        // t along the unit-direction camera ray; +infinity: no entry
 };
 
+inline constexpr float kCrossingOrderTolerance = 1e-5f;
+
+// The box a brick's rays are walked to, in the floats the traversal clips with
+// (UnstructuredBrickParams::box_min, box_max).
+struct SetupBox {
+    glm::vec3 lo{0.0f}, hi{0.0f};
+};
+
 // Per pixel, row-major from the top: tMin[i] is where this layer starts (+infinity: skip).
 // Throws std::invalid_argument when tMin does not hold width * height values, and
 // std::runtime_error when a boundary entry or face names a word or vertex outside the brick.
 RaySetupLayer referenceRaySetup(const mesh::bricks::Brick& brick, const scene::PackedCamera& camera, uint32_t width,
-                                uint32_t height, std::span<const float> tMin);
+                                uint32_t height, std::span<const float> tMin,
+                                const std::optional<SetupBox>& walkTo = std::nullopt);
 
 // One triangle of a boundary entry face, in the stored orientation (normal into the submesh),
 // or turned around where the entry says so.

@@ -116,7 +116,9 @@ void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues,
 
 RaySetupBrick UnstructuredVolume::raySetupBrick(uint32_t brick) const {
     const DeviceBrick& b = bricks_[brick];
-    return {b.words.buffer(), b.vertices.buffer(), b.boundaryFaces, b.boundaryFaceCount, b.maxFaceTriangles};
+    return {b.words.buffer(),   b.vertices.buffer(),
+            b.boundaryFaces,    b.boundaryFaceCount,
+            b.maxFaceTriangles, SetupBox{glm::vec3(b.params.box_min), glm::vec3(b.params.box_max)}};
 }
 
 VkDeviceSize UnstructuredVolume::residentBytes() const {

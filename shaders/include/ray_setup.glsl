@@ -7,6 +7,11 @@
 // The including shader defines recordHit(), which receives every entering hit with
 // t > the pixel's start depth (moved on by sizes.w ulps), and pixelMayTake(), which lets it skip a triangle at a pixel
 // where it cannot win: that only saves work, so the reference has no counterpart.
+// Bricks whose rays are walked to their box (box_min.w = 1, referenceRaySetup's walkTo):
+// a shader that defines RAY_SETUP_CROSSINGS_BEFORE_BOX gets the crossings of the submesh
+// boundary before the ray meets the box in recordCrossingBeforeBox() instead, leaving ones
+// (faces turned away from the camera, tested turned around) included; recordHit() gets the
+// entering hits from the box on. Without it (or the flag) every entering hit is recordHit's.
 //
 // Descriptor set 0, shared by ray_setup_depth.comp and ray_setup_face.comp:
 //   binding 0  storage buffer  uint words[]          the brick's TSFSL array
@@ -15,7 +20,7 @@
 //                                                    turned around are rasterised reversed)
 //   binding 3  storage image   r32ui start depth     floatBitsToUint(tMin); not finite (0xFFFFFFFF): skip
 //   binding RAY_SETUP_PARAMETERS_BINDING (defined by the including shader, after its own)
-//              storage buffer  RaySetupPush (engine/volume/ray_setup_pass.h, 128 bytes): the
+//              storage buffer  RaySetupPush (engine/volume/ray_setup_pass.h, 160 bytes): the
 //                              dispatch's parameters
 // Local size 64; dispatch ceil(boundary faces / 64) groups.
 #ifndef FACETRAY_RAY_SETUP_GLSL
@@ -27,6 +32,7 @@
 
 #include "camera.glsl"
 #include "dispatch_parameters.glsl"
+#include "ray_box.glsl"
 #include "ray_face_intersection.glsl"
 
 layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
@@ -39,6 +45,8 @@ DISPATCH_PARAMETERS(RAY_SETUP_PARAMETERS_BINDING) RaySetupPush {
     uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
     uvec4 rows;   // x: row slices; invocation (face, slice) takes the rows y = slice mod rows.x
+    vec4 box_min;  // xyz: the box rays are walked to; w: 1 where they are, 0 where not
+    vec4 box_max;  // xyz
 } setup;
 
 layout(std430, set = 0, binding = 0) readonly buffer Words { uint words[]; };
@@ -58,6 +66,12 @@ const float NEAREST_T_MARGIN = 1e-3;
 const uint BOUNDARY_ENTRY_TURNED_AROUND_BIT = 0x20000000u;
 
 void recordHit(ivec2 pixel, uint tBits, uint faceReference);
+#ifdef RAY_SETUP_CROSSINGS_BEFORE_BOX
+void recordCrossingBeforeBox(ivec2 pixel, uint tBits, bool leaving);
+const bool crossingsBeforeBox = true;
+#else
+const bool crossingsBeforeBox = false;
+#endif
 // Whether a hit with t bits >= tLowerBits could still change the pixel (an early-z test
 // on what the including shader has found so far; it must never drop a possible winner).
 bool pixelMayTake(ivec2 pixel, uint tLowerBits);
@@ -149,16 +163,34 @@ uint triangleNearestTBits(vec3 p[3]) {
     return lower > 0.0 ? floatBitsToUint(lower) : 0u;
 }
 
-void testPixel(vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint tLowerBits, ivec2 pixel) {
+// crossesBeforeBox: the triangle reaches outside the box rays are walked to, so that its hits
+// may lie before the ray meets the box.
+void testPixel(vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint tLowerBits, bool leaving, bool crossesBeforeBox,
+               ivec2 pixel) {
     // Only a finite t >= 0 starts a layer; 0xFFFFFFFF (done) and the traversal's other
     // markers are NaN patterns, skipped without relying on NaN comparisons.
     const uint start = imageLoad(startDepth, pixel).r;
-    if (start >= FIRST_NON_FINITE_BITS || !pixelMayTake(pixel, tLowerBits)) return;
+    if (start >= FIRST_NON_FINITE_BITS) return;
     const Ray ray = cameraRay(setup.camera, uvec2(pixel));
+    // Where the ray meets the brick's box: hits before it are crossings, not entries.
+    float tBox = 0.0;
+    if (crossesBeforeBox) {
+        float tBoxExit;
+        if (!intersectBox(ray, setup.box_min.xyz, setup.box_max.xyz, tBox, tBoxExit)) return;
+    }
+    const bool crossings = uintBitsToFloat(start) < tBox;
+    if (leaving && !crossings) return;
+    if (!crossings && !pixelMayTake(pixel, tLowerBits)) return;
     float t;
     if (!intersectAlongNormal(shearRay(ray.origin, ray.direction), p0, p1, p2, t)) return;
     if (!(t > uintBitsToFloat(start + setup.sizes.w))) return;
-    recordHit(pixel, floatBitsToUint(t), faceReference);
+#ifdef RAY_SETUP_CROSSINGS_BEFORE_BOX
+    if (t < tBox) {
+        recordCrossingBeforeBox(pixel, floatBitsToUint(t), leaving);
+        return;
+    }
+#endif
+    if (!leaving) recordHit(pixel, floatBitsToUint(t), faceReference);
 }
 
 // A lane tests the pixels of a triangle of at most this many alone; the subgroup's lanes
@@ -169,13 +201,26 @@ void testPixel(vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint tLowerBits, i
 
 // Every lane of the subgroup calls this, those with a triangle with hasTriangle set.
 void rasteriseTriangle(bool hasTriangle, vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint slice) {
+    // A face turned away from the camera is only crossed leaving the submesh: tested turned
+    // around (the ray moves along that normal), it counts only before the box.
+    const bool leaving = facesAwayFromCamera(p0, p1, p2);
+    // A triangle in the box (closed) has its hits there, from where the ray meets it on.
+    const bool walked = crossingsBeforeBox && setup.box_min.w != 0.0;
+    const vec3 lo = setup.box_min.xyz, hi = setup.box_max.xyz;
+    const bool crossesBeforeBox = walked && !(all(greaterThanEqual(min(min(p0, p1), p2), lo)) &&
+                                              all(lessThanEqual(max(max(p0, p1), p2), hi)));
+    if (leaving) {
+        const vec3 swapped = p1;
+        p1 = p2;
+        p2 = swapped;
+    }
     const vec3 p[3] = vec3[3](p0, p1, p2);
     const uint tLowerBits = triangleNearestTBits(p);
     // This invocation's rows only (sharedRowSlices in driver_loop_limit.h): the driver cuts longer loops short.
     const int slices = int(setup.rows.x);
     ivec2 origin = ivec2(0);
     uint width = 0u, rows = 0u;
-    if (hasTriangle && !facesAwayFromCamera(p0, p1, p2)) {
+    if (hasTriangle && (!leaving || crossesBeforeBox)) {
         const ivec4 tri = projectedTriangleRect(p);
         const ivec4 r = ivec4(max(tri.xy, setup.rect.xy), min(tri.zw, setup.rect.zw));
         origin = ivec2(r.x, r.y + int((slice + uint(slices) - uint(r.y) % uint(slices)) % uint(slices)));
@@ -188,7 +233,7 @@ void rasteriseTriangle(bool hasTriangle, vec3 p0, vec3 p1, vec3 p2, uint faceRef
     if (pixels <= SHARED_TRIANGLE_PIXELS)
         for (int row = 0; row < int(rows); ++row)
             for (int column = 0; column < int(width); ++column)
-                testPixel(p0, p1, p2, faceReference, tLowerBits, origin + ivec2(column, row * slices));
+                testPixel(p0, p1, p2, faceReference, tLowerBits, leaving, crossesBeforeBox, origin + ivec2(column, row * slices));
     uvec4 sharedLanes = subgroupBallot(pixels > SHARED_TRIANGLE_PIXELS);
     while (subgroupBallotBitCount(sharedLanes) > 0u) {
         const uint lane = subgroupBallotFindLSB(sharedLanes);
@@ -197,13 +242,14 @@ void rasteriseTriangle(bool hasTriangle, vec3 p0, vec3 p1, vec3 p2, uint faceRef
         const uint qReference = subgroupShuffle(faceReference, lane), qLowerBits = subgroupShuffle(tLowerBits, lane);
         const ivec2 qOrigin = subgroupShuffle(origin, lane);
         const uint qPixels = subgroupShuffle(pixels, lane);
+        const bool qLeaving = subgroupShuffle(leaving, lane), qCrosses = subgroupShuffle(crossesBeforeBox, lane);
         // Lane i takes pixels i, i + n, ... (n lanes) of the triangle's, row-major; the
         // divisions once per triangle (integer division does not vectorise).
         const int qWidth = int(subgroupShuffle(width, lane)), lanes = int(gl_SubgroupSize);
         const int rowStep = lanes / qWidth, columnStep = lanes % qWidth;
         int row = int(gl_SubgroupInvocationID) / qWidth, column = int(gl_SubgroupInvocationID) % qWidth;
         for (uint k = gl_SubgroupInvocationID; k < qPixels; k += gl_SubgroupSize) {
-            testPixel(q0, q1, q2, qReference, qLowerBits, qOrigin + ivec2(column, row * slices));
+            testPixel(q0, q1, q2, qReference, qLowerBits, qLeaving, qCrosses, qOrigin + ivec2(column, row * slices));
             row += rowStep;
             column += columnStep;
             if (column >= qWidth) {

@@ -32,6 +32,7 @@ constexpr uint32_t N = kImageSize;
 struct DeviceBrick {
     gpu::Buffer words, vertices, boundaryFaces;
     uint32_t boundaryFaceCount, maxFaceTriangles;
+    std::optional<volume::SetupBox> walkTo;  // none: every ray starts at its nearest entry
     DeviceBrick(gpu::Context& context, const Brick& brick)
         : words(context, brick.tsfsl.words.size() * sizeof(uint32_t)),
           vertices(context, brick.tsfsl.vertices.size() * sizeof(float)),
@@ -42,7 +43,9 @@ struct DeviceBrick {
         vertices.upload<float>(brick.tsfsl.vertices);
         if (boundaryFaceCount) boundaryFaces.upload<uint32_t>(brick.boundaryFaces);
     }
-    volume::RaySetupBrick view() const { return {words, vertices, boundaryFaces, boundaryFaceCount, maxFaceTriangles}; }
+    volume::RaySetupBrick view() const {
+        return {words, vertices, boundaryFaces, boundaryFaceCount, maxFaceTriangles, walkTo};
+    }
 };
 
 class RaySetupPass : public testing::GpuTest {
@@ -98,7 +101,8 @@ protected:
     size_t expectMatchesReference(const Brick& brick, const DeviceBrick& device, const scene::PackedCamera& camera,
                                   std::span<const float> tMin) {
         const std::vector<float> zeros(N * N, 0.0f);
-        const RaySetupLayer expected = volume::referenceRaySetup(brick, camera, N, N, tMin.empty() ? zeros : tMin);
+        const RaySetupLayer expected =
+            volume::referenceRaySetup(brick, camera, N, N, tMin.empty() ? zeros : tMin, device.walkTo);
         const RaySetupLayer actual = run(device, camera, tMin);
         size_t ties = 0, failures = 0;
         for (uint32_t y = 0; y < N; ++y)
@@ -253,25 +257,40 @@ struct MeshCase {
 
 class RaySetupPassMeshes : public RaySetupPass, public ::testing::WithParamInterface<MeshCase> {};
 
+// Each brick with rays starting at their nearest entry, and walked to its box (the fringe of
+// cells beyond it crossed before the box starts none).
 TEST_P(RaySetupPassMeshes, EveryBrickMatchesTheReferenceInBothProjections) {
     const MeshCase& c = GetParam();
     const Mesh m = loadTestMesh(c.source);
     const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(m, c.maxCellsPerBrick);
-    size_t ties = 0;
+    size_t ties = 0, walkedElsewhere = 0;
     for (size_t b = 0; b < bricked.bricks.size(); ++b) {
         const Brick& brick = bricked.bricks[b];
-        const DeviceBrick device(context(), brick);
-        for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
-            SCOPED_TRACE("brick " + std::to_string(b) + (p == Projection::Perspective ? " perspective" : " orthographic"));
-            const scene::PackedCamera camera = viewOf(mesh::meshBounds(m), {-0.6f, -1.0f, -0.45f}, p).packed(N, N);
-            ties += expectMatchesReference(brick, device, camera, {});
-            const RaySetupLayer first = volume::referenceRaySetup(brick, camera, N, N, std::vector<float>(N * N, 0.0f));
-            ties += expectMatchesReference(brick, device, camera, submeshExit(brick, camera, first));
+        DeviceBrick device(context(), brick);
+        for (const bool walked : {false, true}) {
+            device.walkTo.reset();
+            if (walked) device.walkTo = volume::SetupBox{glm::vec3(brick.box.lo), glm::vec3(brick.box.hi)};
+            const std::string brickName = "brick " + std::to_string(b) + (walked ? " walked to its box" : "");
+            for (Projection p : {Projection::Perspective, Projection::Orthographic}) {
+                SCOPED_TRACE(brickName + (p == Projection::Perspective ? " perspective" : " orthographic"));
+                const scene::PackedCamera camera = viewOf(mesh::meshBounds(m), {-0.6f, -1.0f, -0.45f}, p).packed(N, N);
+                ties += expectMatchesReference(brick, device, camera, {});
+                const RaySetupLayer first =
+                    volume::referenceRaySetup(brick, camera, N, N, std::vector<float>(N * N, 0.0f), device.walkTo);
+                if (walked) {
+                    const RaySetupLayer nearest =
+                        volume::referenceRaySetup(brick, camera, N, N, std::vector<float>(N * N, 0.0f));
+                    for (size_t i = 0; i < first.entryFace.size(); ++i)
+                        walkedElsewhere += first.entryFace[i] != nearest.entryFace[i];
+                }
+                ties += expectMatchesReference(brick, device, camera, submeshExit(brick, camera, first));
+            }
+            SCOPED_TRACE(brickName + " from inside");
+            ties += expectMatchesReference(brick, device, eyeInside(m).packed(N, N), {});
         }
-        SCOPED_TRACE("brick " + std::to_string(b) + " from inside");
-        ties += expectMatchesReference(brick, device, eyeInside(m).packed(N, N), {});
     }
     EXPECT_EQ(ties, 0u);
+    if (bricked.bricks.size() > 1) EXPECT_GT(walkedElsewhere, 0u) << "some rays must start elsewhere when walked";
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, RaySetupPassMeshes,

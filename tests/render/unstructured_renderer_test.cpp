@@ -41,6 +41,24 @@ TEST_F(UnstructuredRendererTest, CellsOfSeveralPixelsKeepLinearSampling) {
     EXPECT_GT(testing::compareImages(linear, constant, 0.0).maxError, 1e-3);
 }
 
+// gen:mixed fills a box, so the part of it in any brick's box is convex: each ray crosses it
+// once, and the ray setup walks rays that leave a brick's cells in the fringe beyond its box
+// (where the cells cut by the box reach) to the box. One depth layer then gives the picture of
+// four; starting each layer at the nearest entry instead, the rays that leave the fringe and
+// come back lost their part of the brick (up to 0.44 at 128x128 with one layer).
+TEST_F(UnstructuredRendererTest, BricksOfAConvexMeshNeedOneDepthLayer) {
+    io::RgbaImage images[2];
+    for (uint32_t layers : {1u, 4u}) {
+        scene::Scene s = scene::loadScene(std::filesystem::path(FACETRAY_SOURCE_DIR) / "scenes/gen_mixed.json");
+        applyOverrides(s, {.width = 128u, .height = 128u});
+        s.render.max_cells_per_brick = 3000;
+        s.render.depth_layers = layers;
+        auto renderer = makeRenderer(context(), s);
+        renderer->renderFrame(images[layers == 1 ? 0 : 1], false);
+    }
+    testing::expectImagesMatch("convex_bricks_one_layer", images[0], images[1], 1e-6, 1e-7);
+}
+
 // One hexahedron seen close up: its faces' triangles cover more pixels than the lanes of one
 // subgroup of the ray setup, sharing them, may loop over on llvmpipe (65535 iterations of
 // all its loops), so the rows are shared among invocations too (sharedRowSlices); cut
