@@ -16,9 +16,10 @@ uint32_t rowSlices(uint32_t rows, uint32_t columns, uint32_t trianglesPerInvocat
 
 uint32_t sharedRowSlices(uint32_t rows, uint32_t columns, uint32_t trianglesPerInvocation, uint32_t lanes) {
     const uint64_t triangles = std::max(trianglesPerInvocation, 1u), n = std::max(lanes, 1u);
-    // Per triangle: 1 + 2n + n + sum over lanes of ceil(lane's pixels / n) <= 1 + 4n + ceil(rows / slices) * columns.
-    const uint64_t perTriangle = kLoopIterationBudget / triangles;
-    const uint64_t pixelBudget = perTriangle > 1 + 4 * n ? perTriangle - 1 - 4 * n : 0;
+    // Per triangle: 1 + kSharedTileScanIterations + 2n + n + sum over lanes of ceil(lane's pixels / n)
+    // <= 1 + kSharedTileScanIterations + 4n + ceil(rows / slices) * columns.
+    const uint64_t perTriangle = kLoopIterationBudget / triangles, overhead = 1 + kSharedTileScanIterations + 4 * n;
+    const uint64_t pixelBudget = perTriangle > overhead ? perTriangle - overhead : 0;
     const uint64_t rowsPerSlice = std::max<uint64_t>(1, pixelBudget / std::max(columns, 1u));
     return uint32_t(std::clamp<uint64_t>((rows + rowsPerSlice - 1) / rowsPerSlice, 1, std::max(rows, 1u)));
 }

@@ -26,8 +26,10 @@ uint32_t rowSlices(uint32_t rows, uint32_t columns, uint32_t trianglesPerInvocat
 
 // As rowSlices, for passes whose subgroups of `lanes` share the pixels of each lane's
 // triangle larger than `lanes` pixels (ray_setup.glsl): per triangle the batch iterates
-// once for the triangle, at most 2 lanes times over the small triangles' rows and pixels,
-// and once per lane plus ceil(pixels / lanes) per large triangle of a lane.
+// once for the triangle, up to kSharedTileScanIterations over the tiles of rays that go on,
+// at most 2 lanes times over the small triangles' rows and pixels, and once per lane plus
+// ceil(pixels / lanes) per large triangle of a lane.
+inline constexpr uint32_t kSharedTileScanIterations = 32;  // 16 tiles (MAX_SCANNED_TILES) in up to 16 rows
 uint32_t sharedRowSlices(uint32_t rows, uint32_t columns, uint32_t trianglesPerInvocation, uint32_t lanes);
 
 // A bound on the pixels, along x or y, between two points at most `length` apart that lie in

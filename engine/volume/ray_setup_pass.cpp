@@ -31,12 +31,13 @@ RaySetupPipelines::RaySetupPipelines(gpu::Context& context)
                        {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                         gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
                         gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
-                        gpu::BindingType::StorageImage},
+                        gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
                        sizeof(RaySetupPush)}),
       face_(context, {"ray_setup_face.comp",
                       {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
                        gpu::BindingType::StorageBuffer, gpu::BindingType::StorageImage,
-                       gpu::BindingType::StorageImage, gpu::BindingType::StorageImage},
+                       gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
+                       gpu::BindingType::StorageImage},
                       sizeof(RaySetupPush)}),
       resolve_(context, {"ray_setup_resolve.comp",
                          {gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
@@ -51,7 +52,7 @@ uint32_t largestFaceTriangleCount(std::span<const uint32_t> words, std::span<con
 }
 
 RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines, const RaySetupBrick& brick,
-                           const RaySetupView& view, ResourceHandle previousExitDepth) {
+                           const RaySetupView& view, ResourceHandle previousExitDepth, ResourceHandle startTiles) {
     const graph::ImageDesc desc{view.width, view.height, VK_FORMAT_R32_UINT};
     RaySetupImages out{graph.createImage("entry_face", desc), graph.createImage("entry_depth", desc)};
     // The last entering and leaving crossings before the brick's box (ray_setup_depth.comp).
@@ -99,26 +100,29 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
     const RaySetupPush push{view.camera,
                             glm::uvec4(view.width, view.height, brick.boundaryFaceCount, view.startUlps),
                             clipped,
-                            glm::uvec4(slices, 0u, 0u, 0u),
+                            glm::uvec4(slices, startTiles.valid() ? 1u : 0u, 0u, 0u),
                             glm::vec4(box.lo, brick.walkTo ? 1.0f : 0.0f),
                             glm::vec4(box.hi, 0.0f)};
     const glm::uvec2 groups(gpu::groupCount(brick.boundaryFaceCount, kFaceGroupSize), slices);
+    // Without tiles (push.rows.y 0) the shaders read none: the start depth stands in for them.
+    const ResourceHandle tiles = startTiles.valid() ? startTiles : startDepth;
 
     graph.addPass(
         "ray_setup_depth",
         [&](PassBuilder& b) {
             b.read(startDepth);
+            if (startTiles.valid()) b.read(startTiles);
             out.entryDepth = b.modify(out.entryDepth);
             enteredBeforeBox = b.modify(enteredBeforeBox);
             leftBeforeBox = b.modify(leftBeforeBox);
         },
-        [&pipelines, brick, push, startDepth, entryDepth = out.entryDepth, enteredBeforeBox, leftBeforeBox, idle,
+        [&pipelines, brick, push, startDepth, tiles, entryDepth = out.entryDepth, enteredBeforeBox, leftBeforeBox, idle,
          groups](PassContext& ctx) {
             if (idle) return;
             gpu::BoundResource resources[] = {brick.words,           brick.vertices,
                                               brick.boundaryFaces,   ctx.image(startDepth),
-                                              ctx.image(entryDepth), ctx.image(enteredBeforeBox),
-                                              ctx.image(leftBeforeBox)};
+                                              ctx.image(tiles),      ctx.image(entryDepth),
+                                              ctx.image(enteredBeforeBox), ctx.image(leftBeforeBox)};
             pipelines.depth().dispatch(ctx.commandBuffer(), resources, &push, groups.x, groups.y);
         });
 
@@ -143,14 +147,16 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
         "ray_setup_face",
         [&](PassBuilder& b) {
             b.read(startDepth);
+            if (startTiles.valid()) b.read(startTiles);
             b.read(out.entryDepth);
             out.entryFace = b.modify(out.entryFace);
         },
-        [&pipelines, brick, push, startDepth, entryDepth = out.entryDepth, entryFace = out.entryFace, idle,
+        [&pipelines, brick, push, startDepth, tiles, entryDepth = out.entryDepth, entryFace = out.entryFace, idle,
          groups](PassContext& ctx) {
             if (idle) return;
             gpu::BoundResource resources[] = {brick.words,           brick.vertices,        brick.boundaryFaces,
-                                              ctx.image(startDepth), ctx.image(entryDepth), ctx.image(entryFace)};
+                                              ctx.image(startDepth), ctx.image(tiles),      ctx.image(entryDepth),
+                                              ctx.image(entryFace)};
             pipelines.face().dispatch(ctx.commandBuffer(), resources, &push, groups.x, groups.y);
         });
     return out;

@@ -86,9 +86,12 @@ struct RaySetupImages {
 // Adds "ray_setup_clear", "ray_setup_depth", "ray_setup_resolve" (bricks with walkTo) and
 // "ray_setup_face" for one brick and layer.
 // previousExitDepth: the exit_depth image of the previous layer's traversal; an invalid
-// handle for layer 0 (every pixel then starts at t = 0). Returns the two new images
-// (transients of the graph: mark them as outputs or read them in a later pass).
+// handle for layer 0 (every pixel then starts at t = 0). startTiles: the previous layer's
+// next_layer_tiles (traversal_check_pass.h), where the rays that go on lie; invalid: look
+// everywhere. Returns the two new images (transients of the graph: mark them as outputs or
+// read them in a later pass).
 RaySetupImages addRaySetup(graph::FrameGraph& graph, const RaySetupPipelines& pipelines, const RaySetupBrick& brick,
-                           const RaySetupView& view, graph::ResourceHandle previousExitDepth);
+                           const RaySetupView& view, graph::ResourceHandle previousExitDepth,
+                           graph::ResourceHandle startTiles = {});
 
 }  // namespace facetray::volume

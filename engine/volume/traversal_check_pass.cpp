@@ -19,7 +19,9 @@ struct CheckPush {
 }  // namespace
 
 TraversalCheckPipeline::TraversalCheckPipeline(gpu::Context& context)
-    : pipeline_(context, {"traversal_check.comp", {gpu::BindingType::StorageImage, gpu::BindingType::StorageBuffer},
+    : pipeline_(context, {"traversal_check.comp",
+                          {gpu::BindingType::StorageImage, gpu::BindingType::StorageBuffer,
+                           gpu::BindingType::StorageImage},
                           sizeof(CheckPush)}) {}
 
 graph::ResourceHandle addClearTraversalFailures(graph::FrameGraph& graph, graph::ResourceHandle failures) {
@@ -31,22 +33,34 @@ graph::ResourceHandle addClearTraversalFailures(graph::FrameGraph& graph, graph:
     return failures;
 }
 
-graph::ResourceHandle addTraversalCheck(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
-                                        graph::ResourceHandle exitDepth, graph::ResourceHandle failures, uint32_t slot,
-                                        const PixelRect& rect) {
+TraversalCheckImages addTraversalCheck(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
+                                       graph::ResourceHandle exitDepth, graph::ResourceHandle failures, uint32_t slot,
+                                       const PixelRect& rect, uint32_t width, uint32_t height) {
+    TraversalCheckImages out{failures,
+                             graph.createImage("next_layer_tiles", {gpu::groupCount(width, kLayerTileSize),
+                                                                    gpu::groupCount(height, kLayerTileSize),
+                                                                    VK_FORMAT_R32_UINT})};
+    graph.addPass(
+        "clear_next_layer_tiles", [&](graph::PassBuilder& b) { out.nextLayerTiles = b.write(out.nextLayerTiles); },
+        [tiles = out.nextLayerTiles](graph::PassContext& ctx) {
+            const uint32_t none[4] = {0u, 0u, 0u, 0u};
+            ctx.image(tiles).recordClear(ctx.commandBuffer(), none);
+        });
     graph.addPass(
         "check_traversal",
         [&](graph::PassBuilder& b) {
             b.read(exitDepth);
-            failures = b.modify(failures);
+            out.failures = b.modify(out.failures);
+            out.nextLayerTiles = b.modify(out.nextLayerTiles);
         },
-        [&pipeline, exitDepth, failures, slot, rect](graph::PassContext& ctx) {
-            gpu::BoundResource resources[] = {ctx.image(exitDepth), ctx.buffer(failures)};
+        [&pipeline, exitDepth, out, slot, rect](graph::PassContext& ctx) {
+            gpu::BoundResource resources[] = {ctx.image(exitDepth), ctx.buffer(out.failures),
+                                              ctx.image(out.nextLayerTiles)};
             const CheckPush push{glm::ivec4(rect.x0, rect.y0, rect.x1, rect.y1), slot};
             pipeline.pipeline().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
                                          gpu::groupCount(rect.height(), 8));
         });
-    return failures;
+    return out;
 }
 
 void reportTraversalFailures(std::span<const uint32_t> counters, uint32_t layers) {

@@ -1,6 +1,8 @@
 // Counts, per brick and depth layer, the rays whose TSFSL traversal failed (the failure
 // markers of unstructured_params.h in exit_depth), into a small buffer the host reads after
 // the frame: a corrupt array or a traversal fault is reported with its brick, not drawn.
+// It also marks the tiles of the rays that go on to the next layer (a finite exit depth),
+// where that layer's ray setup looks (ray_setup.glsl).
 #pragma once
 
 #include <cstdint>
@@ -35,11 +37,22 @@ private:
 // "clear_traversal_failures": zeroes the counters; returns the cleared handle.
 graph::ResourceHandle addClearTraversalFailures(graph::FrameGraph& graph, graph::ResourceHandle failures);
 
-// "check_traversal": adds the failed rays of one exit_depth image, within the rectangle its
-// traversal dispatched, to the words of `slot`.
-graph::ResourceHandle addTraversalCheck(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
-                                        graph::ResourceHandle exitDepth, graph::ResourceHandle failures, uint32_t slot,
-                                        const PixelRect& rect);
+// Pixels per side of a tile of nextLayerTiles.
+inline constexpr uint32_t kLayerTileSize = 8;
+
+struct TraversalCheckImages {
+    graph::ResourceHandle failures;
+    // r32ui, ceil(width / kLayerTileSize) x ceil(height / kLayerTileSize): nonzero where a
+    // pixel of the tile has a finite exit depth (a transient of the graph).
+    graph::ResourceHandle nextLayerTiles;
+};
+
+// "clear_next_layer_tiles" and "check_traversal": adds the failed rays of one exit_depth
+// image of width x height, within the rectangle its traversal dispatched, to the words of
+// `slot`, and marks the tiles of the rays that go on.
+TraversalCheckImages addTraversalCheck(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
+                                       graph::ResourceHandle exitDepth, graph::ResourceHandle failures, uint32_t slot,
+                                       const PixelRect& rect, uint32_t width, uint32_t height);
 
 // Throws TraversalError naming the first brick and layer with failed rays, and a pixel of
 // one, with its recorded state (describe) when the traversal recorded one, and counting the

@@ -19,6 +19,9 @@
 //   binding 2  storage buffer  uint boundaryFaces[]  the brick's boundary entries (faces marked
 //                                                    turned around are rasterised reversed)
 //   binding 3  storage image   r32ui start depth     floatBitsToUint(tMin); not finite (0xFFFFFFFF): skip
+//   binding 4  storage image   r32ui start tiles     per LAYER_TILE_SIZE^2 pixels (tile (x, y) at (x, y)):
+//                                                    nonzero where a start depth is finite; read
+//                                                    where rows.y is 1 (a layer after the first)
 //   binding RAY_SETUP_PARAMETERS_BINDING (defined by the including shader, after its own)
 //              storage buffer  RaySetupPush (engine/volume/ray_setup_pass.h, 160 bytes): the
 //                              dispatch's parameters
@@ -44,7 +47,8 @@ DISPATCH_PARAMETERS(RAY_SETUP_PARAMETERS_BINDING) RaySetupPush {
     PackedCamera camera;
     uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
-    uvec4 rows;   // x: row slices; invocation (face, slice) takes the rows y = slice mod rows.x
+    uvec4 rows;   // x: row slices; invocation (face, slice) takes the rows y = slice mod rows.x;
+                  // y: 1 where the start tiles tell which pixels may start, 0 where all may
     vec4 box_min;  // xyz: the box rays are walked to; w: 1 where they are, 0 where not
     vec4 box_max;  // xyz
 } setup;
@@ -53,6 +57,7 @@ layout(std430, set = 0, binding = 0) readonly buffer Words { uint words[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Vertices { float vertices[]; };
 layout(std430, set = 0, binding = 2) readonly buffer BoundaryFaces { uint boundaryFaces[]; };
 layout(set = 0, binding = 3, r32ui) uniform readonly uimage2D startDepth;
+layout(set = 0, binding = 4, r32ui) uniform readonly uimage2D startTiles;
 
 #include "tsfsl.glsl"
 
@@ -199,6 +204,23 @@ void testPixel(vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint tLowerBits, b
 // counts the loops' iterations with this bound.)
 #define SHARED_TRIANGLE_PIXELS gl_SubgroupSize
 
+// The tiles of the pixels that go on (traversal_check.comp): a layer after the first starts
+// few rays, and a triangle whose pixel box holds none of them is not looked at further. A box
+// of more than MAX_SCANNED_TILES tiles is taken as holding some (sharedRowSlices counts the
+// scan's iterations with this bound).
+const int LAYER_TILE_SIZE_LOG2 = 3;  // kLayerTileSize 8 of traversal_check_pass.h
+const int MAX_SCANNED_TILES = 16;
+
+bool startsInTiles(ivec4 r) {
+    if (setup.rows.y == 0u) return true;
+    const ivec4 tiles = r >> LAYER_TILE_SIZE_LOG2;
+    if ((tiles.z - tiles.x + 1) * (tiles.w - tiles.y + 1) > MAX_SCANNED_TILES) return true;
+    for (int y = tiles.y; y <= tiles.w; ++y)
+        for (int x = tiles.x; x <= tiles.z; ++x)
+            if (imageLoad(startTiles, ivec2(x, y)).r != 0u) return true;
+    return false;
+}
+
 // Every lane of the subgroup calls this, those with a triangle with hasTriangle set.
 void rasteriseTriangle(bool hasTriangle, vec3 p0, vec3 p1, vec3 p2, uint faceReference, uint slice) {
     // A face turned away from the camera is only crossed leaving the submesh: tested turned
@@ -224,7 +246,7 @@ void rasteriseTriangle(bool hasTriangle, vec3 p0, vec3 p1, vec3 p2, uint faceRef
         const ivec4 tri = projectedTriangleRect(p);
         const ivec4 r = ivec4(max(tri.xy, setup.rect.xy), min(tri.zw, setup.rect.zw));
         origin = ivec2(r.x, r.y + int((slice + uint(slices) - uint(r.y) % uint(slices)) % uint(slices)));
-        if (r.x <= r.z && origin.y <= r.w) {
+        if (r.x <= r.z && origin.y <= r.w && startsInTiles(r)) {
             width = uint(r.z - r.x + 1);
             rows = uint(r.w - origin.y) / uint(slices) + 1u;
         }

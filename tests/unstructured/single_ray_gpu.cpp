@@ -61,7 +61,7 @@ GpuRayResult gpuTraverseRay(gpu::Context& context, const mesh::bricks::Brick& br
             graph, pipelines, frame, device, 0, graph.importImage("entry_face", faceImage),
             graph.importImage("entry_depth", depthImage), graph.importImage("accumulation", accumulationImage),
             graph.importImage("ray_interval", intervalImage), {failures, 0}, {waiting, &resume, dispatches}, 1, 1, rect);
-        graph.markOutput(volume::addTraversalCheck(graph, checkPipeline, out.exitDepth, out.failures, 0, rect));
+        graph.markOutput(volume::addTraversalCheck(graph, checkPipeline, out.exitDepth, out.failures, 0, rect, 1, 1).failures);
         graph.markOutput(out.accumulation);
         graph.markOutput(out.exitDepth);
         graph::ResourcePool pool(context);

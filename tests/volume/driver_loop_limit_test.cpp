@@ -39,12 +39,12 @@ TEST(SharedRowSlices, KeepEverySubgroupUnderTheDriversLoopLimit) {
                     const uint32_t slices = sharedRowSlices(rows, columns, triangles, lanes);
                     ASSERT_GE(slices, 1u);
                     ASSERT_LE(slices, rows);
-                    // Per triangle step: 1, up to 2 lanes for the small triangles' loops, and for every
-                    // lane's triangle as large as the slice allows 1 + ceil(pixels / lanes) (less than
-                    // 2 + pixels / lanes).
+                    // Per triangle step: 1, the tile scan, up to 2 lanes for the small triangles' loops,
+                    // and for every lane's triangle as large as the slice allows 1 + ceil(pixels / lanes)
+                    // (less than 2 + pixels / lanes).
                     const auto iterations = [&](uint32_t n) {
                         const uint64_t pixels = uint64_t((rows + n - 1) / n) * columns;
-                        return uint64_t(std::max(triangles, 1u)) * (1 + 4 * lanes + pixels);
+                        return uint64_t(std::max(triangles, 1u)) * (1 + kSharedTileScanIterations + 4 * lanes + pixels);
                     };
                     if (iterations(rows) <= kLoopIterationBudget) {
                         EXPECT_LE(iterations(slices), kLoopIterationBudget) << rows << " x " << columns;
