@@ -255,7 +255,8 @@ void rasteriseTriangle(bool hasTriangle, vec3 p0, vec3 p1, vec3 p2, uint faceRef
     if (pixels <= SHARED_TRIANGLE_PIXELS)
         for (int row = 0; row < int(rows); ++row)
             for (int column = 0; column < int(width); ++column)
-                testPixel(p0, p1, p2, faceReference, tLowerBits, leaving, crossesBeforeBox, origin + ivec2(column, row * slices));
+                testPixel(p0, p1, p2, faceReference, tLowerBits, leaving, crossesBeforeBox,
+                          origin + ivec2(column, row * slices));
     uvec4 sharedLanes = subgroupBallot(pixels > SHARED_TRIANGLE_PIXELS);
     while (subgroupBallotBitCount(sharedLanes) > 0u) {
         const uint lane = subgroupBallotFindLSB(sharedLanes);
