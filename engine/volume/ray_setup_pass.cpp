@@ -23,6 +23,141 @@ struct ResolvePush {
     glm::ivec4 rect;
 };
 
+// One brick and layer's images, as its passes hand them on.
+struct SetupImages {
+    ResourceHandle entryFace, entryDepth;
+    ResourceHandle enteredBeforeBox, leftBeforeBox;  // the last crossings before the box (ray_setup_depth.comp)
+    ResourceHandle startDepth;
+    ResourceHandle startTiles;  // invalid: none (the shaders then read none, push rows.y 0)
+    // What the shaders' binding of the start tiles gets: the start depth where there are none.
+    ResourceHandle tilesBinding() const { return startTiles.valid() ? startTiles : startDepth; }
+    void readStart(PassBuilder& b) const {
+        b.read(startDepth);
+        if (startTiles.valid()) b.read(startTiles);
+    }
+};
+
+struct SetupDispatch {
+    RaySetupPush push;
+    glm::uvec2 groups;   // face groups, row slices
+    glm::ivec4 clipped;  // the pixels set up, inside the image: x0, y0, x1, y1
+    bool idle;           // nothing to rasterise: the cleared images are the answer
+};
+
+SetupDispatch setupDispatch(const RaySetupPipelines& pipelines, const RaySetupBrick& brick, const RaySetupView& view,
+                            bool tiles) {
+    const PixelRect whole{0, 0, int32_t(view.width) - 1, int32_t(view.height) - 1};
+    const PixelRect rect = view.rect.value_or(whole);
+    const glm::ivec4 clipped(std::max(rect.x0, 0), std::max(rect.y0, 0), std::min(rect.x1, whole.x1),
+                             std::min(rect.y1, whole.y1));
+    // Empty buffers cannot be bound either.
+    const bool idle = brick.boundaryFaceCount == 0 || rect.empty() || clipped.z < clipped.x || clipped.w < clipped.y;
+    // Each subgroup loops over the pixel boxes of its faces' triangles: within the rect,
+    // and no wider than the largest face (plus the pixels its rounding may add).
+    const auto side = [&view](int32_t rectSide) { return coveredSide(view.largestFacePixels, 2u, uint32_t(rectSide)); };
+    const uint32_t slices = idle ? 1u
+                                 : sharedRowSlices(side(clipped.w - clipped.y + 1), side(clipped.z - clipped.x + 1),
+                                                   brick.maxFaceTriangles, pipelines.subgroupSize());
+    const SetupBox box = brick.walkTo.value_or(SetupBox{});
+    return {{view.camera, glm::uvec4(view.width, view.height, brick.boundaryFaceCount, view.startUlps), clipped,
+             glm::uvec4(slices, tiles ? 1u : 0u, 0u, 0u), glm::vec4(box.lo, brick.walkTo ? 1.0f : 0.0f),
+             glm::vec4(box.hi, 0.0f)},
+            {gpu::groupCount(brick.boundaryFaceCount, kFaceGroupSize), slices},
+            clipped,
+            idle};
+}
+
+void addClear(FrameGraph& graph, SetupImages& images, bool firstLayer) {
+    graph.addPass(
+        "ray_setup_clear",
+        [&](PassBuilder& b) {
+            images.entryFace = b.write(images.entryFace);
+            images.entryDepth = b.write(images.entryDepth);
+            images.enteredBeforeBox = b.write(images.enteredBeforeBox);
+            images.leftBeforeBox = b.write(images.leftBeforeBox);
+            if (firstLayer) images.startDepth = b.write(images.startDepth);
+        },
+        [images, firstLayer](PassContext& ctx) {
+            const uint32_t none[4] = {0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu};
+            const uint32_t noCrossing[4] = {0u, 0u, 0u, 0u};
+            ctx.image(images.entryFace).recordClear(ctx.commandBuffer(), none);
+            ctx.image(images.entryDepth).recordClear(ctx.commandBuffer(), none);
+            ctx.image(images.enteredBeforeBox).recordClear(ctx.commandBuffer(), noCrossing);
+            ctx.image(images.leftBeforeBox).recordClear(ctx.commandBuffer(), noCrossing);
+            if (firstLayer) {
+                const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+                ctx.image(images.startDepth).recordClear(ctx.commandBuffer(), zero);
+            }
+        });
+}
+
+void addDepth(FrameGraph& graph, const RaySetupPipelines& pipelines, const RaySetupBrick& brick,
+              const SetupDispatch& dispatch, SetupImages& images) {
+    graph.addPass(
+        "ray_setup_depth",
+        [&](PassBuilder& b) {
+            images.readStart(b);
+            images.entryDepth = b.modify(images.entryDepth);
+            images.enteredBeforeBox = b.modify(images.enteredBeforeBox);
+            images.leftBeforeBox = b.modify(images.leftBeforeBox);
+        },
+        [&pipelines, brick, dispatch, images](PassContext& ctx) {
+            if (dispatch.idle) return;
+            gpu::BoundResource resources[] = {brick.words,
+                                              brick.vertices,
+                                              brick.boundaryFaces,
+                                              ctx.image(images.startDepth),
+                                              ctx.image(images.tilesBinding()),
+                                              ctx.image(images.entryDepth),
+                                              ctx.image(images.enteredBeforeBox),
+                                              ctx.image(images.leftBeforeBox)};
+            pipelines.depth().dispatch(ctx.commandBuffer(), resources, &dispatch.push, dispatch.groups.x,
+                                       dispatch.groups.y);
+        });
+}
+
+void addResolve(FrameGraph& graph, const RaySetupPipelines& pipelines, const SetupDispatch& dispatch,
+                SetupImages& images) {
+    graph.addPass(
+        "ray_setup_resolve",
+        [&](PassBuilder& b) {
+            b.read(images.enteredBeforeBox);
+            b.read(images.leftBeforeBox);
+            images.entryDepth = b.modify(images.entryDepth);
+        },
+        [&pipelines, images, clipped = dispatch.clipped](PassContext& ctx) {
+            gpu::BoundResource resources[] = {ctx.image(images.entryDepth), ctx.image(images.enteredBeforeBox),
+                                              ctx.image(images.leftBeforeBox)};
+            const ResolvePush push{clipped};
+            pipelines.resolve().dispatch(ctx.commandBuffer(), resources, &push,
+                                         gpu::groupCount(uint32_t(clipped.z - clipped.x + 1), kPixelGroupSize),
+                                         gpu::groupCount(uint32_t(clipped.w - clipped.y + 1), kPixelGroupSize));
+        });
+}
+
+void addFace(FrameGraph& graph, const RaySetupPipelines& pipelines, const RaySetupBrick& brick,
+             const SetupDispatch& dispatch, SetupImages& images) {
+    graph.addPass(
+        "ray_setup_face",
+        [&](PassBuilder& b) {
+            images.readStart(b);
+            b.read(images.entryDepth);
+            images.entryFace = b.modify(images.entryFace);
+        },
+        [&pipelines, brick, dispatch, images](PassContext& ctx) {
+            if (dispatch.idle) return;
+            gpu::BoundResource resources[] = {brick.words,
+                                              brick.vertices,
+                                              brick.boundaryFaces,
+                                              ctx.image(images.startDepth),
+                                              ctx.image(images.tilesBinding()),
+                                              ctx.image(images.entryDepth),
+                                              ctx.image(images.entryFace)};
+            pipelines.face().dispatch(ctx.commandBuffer(), resources, &dispatch.push, dispatch.groups.x,
+                                      dispatch.groups.y);
+        });
+}
+
 }  // namespace
 
 RaySetupPipelines::RaySetupPipelines(gpu::Context& context)
@@ -54,112 +189,20 @@ uint32_t largestFaceTriangleCount(std::span<const uint32_t> words, std::span<con
 RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines, const RaySetupBrick& brick,
                            const RaySetupView& view, ResourceHandle previousExitDepth, ResourceHandle startTiles) {
     const graph::ImageDesc desc{view.width, view.height, VK_FORMAT_R32_UINT};
-    RaySetupImages out{graph.createImage("entry_face", desc), graph.createImage("entry_depth", desc)};
-    // The last entering and leaving crossings before the brick's box (ray_setup_depth.comp).
-    ResourceHandle enteredBeforeBox = graph.createImage("entered_before_box", desc);
-    ResourceHandle leftBeforeBox = graph.createImage("left_before_box", desc);
     // Layer 0 starts every pixel at t = 0: an image of zeros stands in for an exit depth.
     const bool firstLayer = !previousExitDepth.valid();
-    ResourceHandle startDepth = firstLayer ? graph.createImage("ray_setup_start_depth", desc) : previousExitDepth;
-
-    graph.addPass(
-        "ray_setup_clear",
-        [&](PassBuilder& b) {
-            out.entryFace = b.write(out.entryFace);
-            out.entryDepth = b.write(out.entryDepth);
-            enteredBeforeBox = b.write(enteredBeforeBox);
-            leftBeforeBox = b.write(leftBeforeBox);
-            if (firstLayer) startDepth = b.write(startDepth);
-        },
-        [out, startDepth, firstLayer, enteredBeforeBox, leftBeforeBox](PassContext& ctx) {
-            const uint32_t none[4] = {0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu};
-            const uint32_t noCrossing[4] = {0u, 0u, 0u, 0u};
-            ctx.image(out.entryFace).recordClear(ctx.commandBuffer(), none);
-            ctx.image(out.entryDepth).recordClear(ctx.commandBuffer(), none);
-            ctx.image(enteredBeforeBox).recordClear(ctx.commandBuffer(), noCrossing);
-            ctx.image(leftBeforeBox).recordClear(ctx.commandBuffer(), noCrossing);
-            if (firstLayer) {
-                const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
-                ctx.image(startDepth).recordClear(ctx.commandBuffer(), zero);
-            }
-        });
-
-    const PixelRect whole{0, 0, int32_t(view.width) - 1, int32_t(view.height) - 1};
-    const PixelRect rect = view.rect.value_or(whole);
-    const glm::ivec4 clipped(std::max(rect.x0, 0), std::max(rect.y0, 0), std::min(rect.x1, whole.x1),
-                             std::min(rect.y1, whole.y1));
-    // Nothing to rasterise: the cleared images are the answer (and empty buffers cannot be bound).
-    const bool idle = brick.boundaryFaceCount == 0 || rect.empty() || clipped.z < clipped.x || clipped.w < clipped.y;
-    // Each subgroup loops over the pixel boxes of its faces' triangles: within the rect,
-    // and no wider than the largest face (plus the pixels its rounding may add).
-    const auto side = [&view](int32_t rectSide) { return coveredSide(view.largestFacePixels, 2u, uint32_t(rectSide)); };
-    const uint32_t slices = idle ? 1u
-                                 : sharedRowSlices(side(clipped.w - clipped.y + 1), side(clipped.z - clipped.x + 1),
-                                                   brick.maxFaceTriangles, pipelines.subgroupSize());
-    const SetupBox box = brick.walkTo.value_or(SetupBox{});
-    const RaySetupPush push{view.camera,
-                            glm::uvec4(view.width, view.height, brick.boundaryFaceCount, view.startUlps),
-                            clipped,
-                            glm::uvec4(slices, startTiles.valid() ? 1u : 0u, 0u, 0u),
-                            glm::vec4(box.lo, brick.walkTo ? 1.0f : 0.0f),
-                            glm::vec4(box.hi, 0.0f)};
-    const glm::uvec2 groups(gpu::groupCount(brick.boundaryFaceCount, kFaceGroupSize), slices);
-    // Without tiles (push.rows.y 0) the shaders read none: the start depth stands in for them.
-    const ResourceHandle tiles = startTiles.valid() ? startTiles : startDepth;
-
-    graph.addPass(
-        "ray_setup_depth",
-        [&](PassBuilder& b) {
-            b.read(startDepth);
-            if (startTiles.valid()) b.read(startTiles);
-            out.entryDepth = b.modify(out.entryDepth);
-            enteredBeforeBox = b.modify(enteredBeforeBox);
-            leftBeforeBox = b.modify(leftBeforeBox);
-        },
-        [&pipelines, brick, push, startDepth, tiles, entryDepth = out.entryDepth, enteredBeforeBox, leftBeforeBox, idle,
-         groups](PassContext& ctx) {
-            if (idle) return;
-            gpu::BoundResource resources[] = {brick.words,           brick.vertices,
-                                              brick.boundaryFaces,   ctx.image(startDepth),
-                                              ctx.image(tiles),      ctx.image(entryDepth),
-                                              ctx.image(enteredBeforeBox), ctx.image(leftBeforeBox)};
-            pipelines.depth().dispatch(ctx.commandBuffer(), resources, &push, groups.x, groups.y);
-        });
-
-    if (brick.walkTo && !idle)
-        graph.addPass(
-            "ray_setup_resolve",
-            [&](PassBuilder& b) {
-                b.read(enteredBeforeBox);
-                b.read(leftBeforeBox);
-                out.entryDepth = b.modify(out.entryDepth);
-            },
-            [&pipelines, entryDepth = out.entryDepth, enteredBeforeBox, leftBeforeBox, clipped](PassContext& ctx) {
-                gpu::BoundResource resources[] = {ctx.image(entryDepth), ctx.image(enteredBeforeBox),
-                                                  ctx.image(leftBeforeBox)};
-                const ResolvePush resolvePush{clipped};
-                pipelines.resolve().dispatch(ctx.commandBuffer(), resources, &resolvePush,
-                                             gpu::groupCount(uint32_t(clipped.z - clipped.x + 1), kPixelGroupSize),
-                                             gpu::groupCount(uint32_t(clipped.w - clipped.y + 1), kPixelGroupSize));
-            });
-
-    graph.addPass(
-        "ray_setup_face",
-        [&](PassBuilder& b) {
-            b.read(startDepth);
-            if (startTiles.valid()) b.read(startTiles);
-            b.read(out.entryDepth);
-            out.entryFace = b.modify(out.entryFace);
-        },
-        [&pipelines, brick, push, startDepth, tiles, entryDepth = out.entryDepth, entryFace = out.entryFace, idle,
-         groups](PassContext& ctx) {
-            if (idle) return;
-            gpu::BoundResource resources[] = {brick.words,           brick.vertices,        brick.boundaryFaces,
-                                              ctx.image(startDepth), ctx.image(tiles),      ctx.image(entryDepth),
-                                              ctx.image(entryFace)};
-            pipelines.face().dispatch(ctx.commandBuffer(), resources, &push, groups.x, groups.y);
-        });
-    return out;
+    SetupImages images{graph.createImage("entry_face", desc),
+                       graph.createImage("entry_depth", desc),
+                       graph.createImage("entered_before_box", desc),
+                       graph.createImage("left_before_box", desc),
+                       firstLayer ? graph.createImage("ray_setup_start_depth", desc) : previousExitDepth,
+                       startTiles};
+    const SetupDispatch dispatch = setupDispatch(pipelines, brick, view, startTiles.valid());
+    addClear(graph, images, firstLayer);
+    addDepth(graph, pipelines, brick, dispatch, images);
+    if (brick.walkTo && !dispatch.idle) addResolve(graph, pipelines, dispatch, images);
+    addFace(graph, pipelines, brick, dispatch, images);
+    return {images.entryFace, images.entryDepth};
 }
 
 }  // namespace facetray::volume
