@@ -67,6 +67,20 @@ SetupDispatch setupDispatch(const RaySetupPipelines& pipelines, const RaySetupBr
             idle};
 }
 
+// Both rasterising dispatches bind ray_setup.glsl's inputs (bindings 0-4), then their own images.
+template <typename... Own>
+void dispatchRasteriser(PassContext& ctx, const gpu::ComputePipeline& pipeline, const RaySetupBrick& brick,
+                        const SetupDispatch& dispatch, const SetupImages& images, Own... own) {
+    if (dispatch.idle) return;
+    gpu::BoundResource resources[] = {brick.words,
+                                      brick.vertices,
+                                      brick.boundaryFaces,
+                                      ctx.image(images.startDepth),
+                                      ctx.image(images.tilesBinding()),
+                                      ctx.image(own)...};
+    pipeline.dispatch(ctx.commandBuffer(), resources, &dispatch.push, dispatch.groups.x, dispatch.groups.y);
+}
+
 void addClear(FrameGraph& graph, SetupImages& images, bool firstLayer) {
     graph.addPass(
         "ray_setup_clear",
@@ -102,17 +116,8 @@ void addDepth(FrameGraph& graph, const RaySetupPipelines& pipelines, const RaySe
             images.leftBeforeBox = b.modify(images.leftBeforeBox);
         },
         [&pipelines, brick, dispatch, images](PassContext& ctx) {
-            if (dispatch.idle) return;
-            gpu::BoundResource resources[] = {brick.words,
-                                              brick.vertices,
-                                              brick.boundaryFaces,
-                                              ctx.image(images.startDepth),
-                                              ctx.image(images.tilesBinding()),
-                                              ctx.image(images.entryDepth),
-                                              ctx.image(images.enteredBeforeBox),
-                                              ctx.image(images.leftBeforeBox)};
-            pipelines.depth().dispatch(ctx.commandBuffer(), resources, &dispatch.push, dispatch.groups.x,
-                                       dispatch.groups.y);
+            dispatchRasteriser(ctx, pipelines.depth(), brick, dispatch, images, images.entryDepth,
+                               images.enteredBeforeBox, images.leftBeforeBox);
         });
 }
 
@@ -145,16 +150,7 @@ void addFace(FrameGraph& graph, const RaySetupPipelines& pipelines, const RaySet
             images.entryFace = b.modify(images.entryFace);
         },
         [&pipelines, brick, dispatch, images](PassContext& ctx) {
-            if (dispatch.idle) return;
-            gpu::BoundResource resources[] = {brick.words,
-                                              brick.vertices,
-                                              brick.boundaryFaces,
-                                              ctx.image(images.startDepth),
-                                              ctx.image(images.tilesBinding()),
-                                              ctx.image(images.entryDepth),
-                                              ctx.image(images.entryFace)};
-            pipelines.face().dispatch(ctx.commandBuffer(), resources, &dispatch.push, dispatch.groups.x,
-                                      dispatch.groups.y);
+            dispatchRasteriser(ctx, pipelines.face(), brick, dispatch, images, images.entryDepth, images.entryFace);
         });
 }
 
