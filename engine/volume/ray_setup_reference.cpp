@@ -216,11 +216,13 @@ RaySetupLayer referenceRaySetup(const mesh::bricks::Brick& brick, const scene::P
                 if (crossesBeforeBox && t < tBox[i]) {
                     if (leaving) {
                         lastLeaving[i] = std::max(lastLeaving[i], t);
-                    } else if (t > lastEntering[i] || (t == lastEntering[i] && tri.faceReference < lastEnteringFace[i])) {
+                    } else if (t > lastEntering[i] ||
+                               (t == lastEntering[i] && tri.faceReference < lastEnteringFace[i])) {
                         lastEntering[i] = t;
                         lastEnteringFace[i] = tri.faceReference;
                     }
-                } else if (!leaving && (t < layer.entryT[i] || (t == layer.entryT[i] && tri.faceReference < layer.entryFace[i]))) {
+                } else if (!leaving && (t < layer.entryT[i] ||
+                                        (t == layer.entryT[i] && tri.faceReference < layer.entryFace[i]))) {
                     layer.entryT[i] = t;
                     layer.entryFace[i] = tri.faceReference;
                 }

@@ -17,10 +17,12 @@
 // enters (the ray is inside the submesh where it meets the box, cases 0 and 1; the
 // traversal walks it there); otherwise (or without crossings) at the nearest entering hit
 // from tBox on (cases 2-4). Leaving crossings are the hits on triangles facing away from the
-// camera, tested turned around; one less than kCrossingOrderTolerance (relative) beyond an
-// entering crossing counts as before it, so that where the two meet the ray is taken as
-// inside: a wrong "inside" only costs the traversal a walk out of the submesh and the next
-// layer, a wrong "outside" would skip the box up to the next entry.
+// camera, tested turned around; only triangles reaching outside the (closed) box are tested
+// for crossings, the hits of one inside it count from tBox on. A leaving crossing less than
+// kCrossingOrderTolerance (relative) beyond an entering one counts as before it, so that
+// where the two meet the ray is taken as inside: a wrong "inside" only costs the traversal a
+// walk out of the submesh and the next layer, a wrong "outside" would skip the box up to the
+// next entry.
 #pragma once
 
 #include <cstdint>

@@ -290,7 +290,9 @@ TEST_P(RaySetupPassMeshes, EveryBrickMatchesTheReferenceInBothProjections) {
         }
     }
     EXPECT_EQ(ties, 0u);
-    if (bricked.bricks.size() > 1) EXPECT_GT(walkedElsewhere, 0u) << "some rays must start elsewhere when walked";
+    if (bricked.bricks.size() > 1) {
+        EXPECT_GT(walkedElsewhere, 0u) << "some rays must start elsewhere when walked";
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Meshes, RaySetupPassMeshes,
