@@ -174,12 +174,14 @@ bool hasExtension(VkPhysicalDevice device, const char* name) {
     return false;
 }
 
-// The rasterising passes share a triangle's pixels among a subgroup's lanes (ray_setup.glsl).
-bool computeHasSubgroupShuffle(VkPhysicalDevice device) {
+// The rasterising passes share a triangle's pixels among a subgroup's lanes (ray_setup.glsl:
+// subgroupAny, subgroupBallot and its bit queries, subgroupShuffle).
+bool computeHasSubgroupOperations(VkPhysicalDevice device) {
     VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
     VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
     vkGetPhysicalDeviceProperties2(device, &properties);
-    const VkSubgroupFeatureFlags needed = VK_SUBGROUP_FEATURE_VOTE_BIT | VK_SUBGROUP_FEATURE_SHUFFLE_BIT;
+    const VkSubgroupFeatureFlags needed =
+        VK_SUBGROUP_FEATURE_VOTE_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT | VK_SUBGROUP_FEATURE_SHUFFLE_BIT;
     return (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) && (subgroup.supportedOperations & needed) == needed;
 }
 
@@ -194,7 +196,7 @@ void Context::pickPhysicalDevice(bool preferCpu) {
     int bestRank = 1 << 30;
     for (VkPhysicalDevice candidate : devices) {
         if (!hasExtension(candidate, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)) continue;
-        if (!computeHasSubgroupShuffle(candidate)) continue;
+        if (!computeHasSubgroupOperations(candidate)) continue;
         if (surface_ && !hasExtension(candidate, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) continue;
         if (!queueFamilyFor(candidate)) continue;
         VkPhysicalDeviceProperties props;
@@ -206,11 +208,14 @@ void Context::pickPhysicalDevice(bool preferCpu) {
         }
     }
     if (!physical_ && surface_)
-        throw GpuError("no Vulkan device can both compute (with VK_KHR_push_descriptor, subgroup vote and shuffle) and present to the "
-                       "window", VK_ERROR_INCOMPATIBLE_DRIVER);
+        throw GpuError("no Vulkan device can both compute (with VK_KHR_push_descriptor and subgroup vote, ballot and "
+                       "shuffle) and present to the window",
+                       VK_ERROR_INCOMPATIBLE_DRIVER);
     if (!physical_)
-        throw GpuError("no Vulkan device with VK_KHR_push_descriptor, subgroup vote and shuffle in compute shaders and a compute queue was found "
-                       "(install mesa-vulkan-drivers for the CPU device lavapipe)", VK_ERROR_INCOMPATIBLE_DRIVER);
+        throw GpuError("no Vulkan device with VK_KHR_push_descriptor, subgroup vote, ballot and shuffle in compute "
+                       "shaders and a compute queue was found (install mesa-vulkan-drivers for the CPU device "
+                       "lavapipe)",
+                       VK_ERROR_INCOMPATIBLE_DRIVER);
     VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES, &subgroup};
     VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
