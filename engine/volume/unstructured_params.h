@@ -25,6 +25,7 @@
 
 #include "mesh/bricks/bricked_mesh.h"
 #include "scene/camera.h"
+#include "volume/ray_setup_reference.h"
 
 namespace facetray::volume {
 
@@ -81,6 +82,11 @@ struct UnstructuredSampling {
 // the face bound is the largest face count of a cell in the brick. Throws
 // std::invalid_argument for a negative adaptive threshold.
 UnstructuredBrickParams makeUnstructuredBrickParams(const mesh::bricks::Brick& brick, const UnstructuredSampling& sampling);
+
+// The box the ray setup walks the brick's rays to: the one the traversal clips them with.
+inline SetupBox walkToBox(const UnstructuredBrickParams& params) {
+    return {glm::vec3(params.box_min), glm::vec3(params.box_max)};
+}
 
 // The brick's largest cell diameter in pixels, measured at the brick-box corner nearest to
 // the eye plane (thesis §2.4.2.3: bricks whose cells project to one pixel or less are worth

@@ -77,8 +77,8 @@ uint32_t renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint
                       : 0.0f;
     uint32_t layers = 0;
     for (uint32_t layer = 0; layer < maxLayers; ++layer) {
-        const RaySetupLayer setup = referenceRaySetup(brick, frame.camera, width, height, tMin,
-                                                      SetupBox{glm::vec3(view.params.box_min), glm::vec3(view.params.box_max)});
+        const RaySetupLayer setup =
+            referenceRaySetup(brick, frame.camera, width, height, tMin, walkToBox(view.params));
         for (size_t i = 0; i < pixels; ++i) entryDepth[i] = std::bit_cast<uint32_t>(setup.entryT[i]);
         const std::optional<TraversalFailure> failure =
             traverseLayer(frame, table, view, setup.entryFace, entryDepth, accumulation, exitDepth, threads, intervals);

@@ -116,9 +116,8 @@ void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues,
 
 RaySetupBrick UnstructuredVolume::raySetupBrick(uint32_t brick) const {
     const DeviceBrick& b = bricks_[brick];
-    return {b.words.buffer(),   b.vertices.buffer(),
-            b.boundaryFaces,    b.boundaryFaceCount,
-            b.maxFaceTriangles, SetupBox{glm::vec3(b.params.box_min), glm::vec3(b.params.box_max)}};
+    return {b.words.buffer(),    b.vertices.buffer(), b.boundaryFaces,
+            b.boundaryFaceCount, b.maxFaceTriangles,  walkToBox(b.params)};
 }
 
 VkDeviceSize UnstructuredVolume::residentBytes() const {
