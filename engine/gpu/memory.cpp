@@ -53,7 +53,6 @@ uint32_t bytesPerTexel(VkFormat format) {
     switch (format) {
         case VK_FORMAT_R32G32B32A32_SFLOAT:
         case VK_FORMAT_R32G32B32A32_UINT: return 16;
-        case VK_FORMAT_R32G32B32_SFLOAT: return 12;  // texel buffers only
         case VK_FORMAT_R32G32_SFLOAT:
         case VK_FORMAT_R32G32_UINT: return 8;
         case VK_FORMAT_R32_SFLOAT:

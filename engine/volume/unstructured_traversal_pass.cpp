@@ -67,7 +67,7 @@ UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context
             brick.tsfsl.centroidCount > 0,
             mesh::tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress),
             texelArray(context, VK_FORMAT_R32_UINT, 1, std::span<const uint32_t>(brick.tsfsl.words)),
-            texelArray(context, VK_FORMAT_R32G32B32_SFLOAT, 3, std::span<const float>(brick.tsfsl.vertices)),
+            texelArray(context, VK_FORMAT_R32_SFLOAT, 1, std::span<const float>(brick.tsfsl.vertices)),
             gpu::deviceArray(context, brick.boundaryFaces),
             {}};
 }

@@ -10,7 +10,7 @@
 // Descriptor set 0 (mirrored in engine/volume/unstructured_params.h):
 //   binding 0  storage buffer  MarchFrame (160 bytes)
 //   binding 1  uniform texel buffer  r32ui    the brick's TSFSL array
-//   binding 2  uniform texel buffer  rgb32f   x, y, z per vertex
+//   binding 2  uniform texel buffer  r32f     x, y, z of vertex v at texels 3v, 3v + 1, 3v + 2
 //   binding 3  uniform texel buffer  rg32f    (scalar, DOI) per local cell (constant) or point
 //   binding 4  uniform texel buffer  rgba32f transfer_table
 //   binding 5  storage image   r32ui entry_face     (readonly)
@@ -57,12 +57,16 @@ layout(constant_id = 4) const bool brickTetrahedra = false;
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
 // Texel buffers rather than storage buffers: on llvmpipe a storage-buffer load at an address
-// that differs per lane is a loop over the lanes, a texel fetch one gather.
+// that differs per lane is a loop over the lanes, a texel fetch one gather. The vertices are
+// single floats, three fetches a vertex: llvmpipe gathers a one-component texel, where it
+// loads a three-component one lane by lane (hotRoomDual's traversal 1532 -> 1446 ms).
 layout(set = 0, binding = 1) uniform usamplerBuffer wordTexels;
 layout(set = 0, binding = 2) uniform samplerBuffer vertexTexels;
 layout(set = 0, binding = 3) uniform samplerBuffer valueTexels;
 #define TSFSL_WORD(i) texelFetch(wordTexels, int(i)).r
-#define TSFSL_VERTEX(v) texelFetch(vertexTexels, int(v)).xyz
+#define TSFSL_VERTEX(v) \
+    vec3(texelFetch(vertexTexels, 3 * int(v)).r, texelFetch(vertexTexels, 3 * int(v) + 1).r, \
+         texelFetch(vertexTexels, 3 * int(v) + 2).r)
 layout(set = 0, binding = 5, r32ui) uniform readonly uimage2D entry_face_image;
 layout(set = 0, binding = 6, r32ui) uniform readonly uimage2D entry_depth_image;
 layout(set = 0, binding = 7, rgba32f) uniform image2D accumulation_image;
