@@ -52,14 +52,21 @@ struct ShearedTriangle {
     float za, zb, zc;
 };
 
+// One vertex in the ray's sheared frame: (x, y, z) with the ray along +z.
+inline glm::vec3 shearVertex(const ShearedRay& ray, const glm::vec3& p) {
+    const glm::vec3 a = p - ray.origin;
+    return {a[ray.kx] - ray.sx * a[ray.kz], a[ray.ky] - ray.sy * a[ray.kz], ray.sz * a[ray.kz]};
+}
+
+// p.x q.y - p.y q.x of two sheared vertices, with its exact sign: positive where the ray passes
+// to the left of p -> q, seen along the ray.
+inline float edgeFunction(const glm::vec3& p, const glm::vec3& q) { return differenceOfProducts(p.x, q.y, p.y, q.x); }
+
 inline ShearedTriangle shearTriangle(const ShearedRay& ray, const glm::vec3& p0, const glm::vec3& p1,
                                      const glm::vec3& p2) {
-    const glm::vec3 a = p0 - ray.origin, b = p1 - ray.origin, c = p2 - ray.origin;
-    const float ax = a[ray.kx] - ray.sx * a[ray.kz], ay = a[ray.ky] - ray.sy * a[ray.kz];
-    const float bx = b[ray.kx] - ray.sx * b[ray.kz], by = b[ray.ky] - ray.sy * b[ray.kz];
-    const float cx = c[ray.kx] - ray.sx * c[ray.kz], cy = c[ray.ky] - ray.sy * c[ray.kz];
-    return {differenceOfProducts(cx, by, cy, bx), differenceOfProducts(ax, cy, ay, cx),
-            differenceOfProducts(bx, ay, by, ax), ray.sz * a[ray.kz], ray.sz * b[ray.kz], ray.sz * c[ray.kz]};
+    const glm::vec3 a = shearVertex(ray, p0), b = shearVertex(ray, p1), c = shearVertex(ray, p2);
+    return {differenceOfProducts(c.x, b.y, c.y, b.x), differenceOfProducts(a.x, c.y, a.y, c.x),
+            differenceOfProducts(b.x, a.y, b.y, a.x), a.z, b.z, c.z};
 }
 
 // Ray parameter t of the hit (along the direction shearRay was given; unit length gives

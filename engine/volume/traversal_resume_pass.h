@@ -11,7 +11,9 @@
 //                       list d % 2, dispatch d + 1 reads it
 //   [stateWord, +k * n) per pixel the state of its waiting ray (kResumeStateWords): the cell's
 //                       face reference, t, the value (s0) there, steps taken, the last 8 faces,
-//                       the accumulation when the layer started (for a failure record)
+//                       the accumulation when the layer started (for a failure record), and
+//                       in a brick of tetrahedra the vertices of the entry face in the order
+//                       the walk keeps them (walkTetrahedron)
 // n = width * height of the largest image. Colour and opacity wait in the accumulation image.
 #pragma once
 
@@ -25,7 +27,7 @@
 
 namespace facetray::volume {
 
-inline constexpr uint32_t kResumeStateWords = 17;
+inline constexpr uint32_t kResumeStateWords = 20;
 
 class TraversalResumeBuffer {
 public:

@@ -66,8 +66,7 @@ uint32_t renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint
         throw std::invalid_argument("brick " + std::to_string(index) + " has " + std::to_string(values.size()) +
                                     " values, its " + (constant ? "cells" : "points") + " need " +
                                     std::to_string(expected));
-    const UnstructuredBrickView view{brick.tsfsl.words, brick.tsfsl.vertices, values,
-                                     makeUnstructuredBrickParams(brick, sampling)};
+    const UnstructuredBrickView view = brickView(brick, values, sampling);
     std::vector<float> tMin(pixels);
     std::vector<uint32_t> entryDepth(pixels), exitDepth;
     // Layer 0 starts at t = 0; terminated rays skip the brick.

@@ -226,6 +226,84 @@ CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray
     return crossing;
 }
 
+namespace {
+
+glm::uvec3 triangleVertices(std::span<const uint32_t> words, uint32_t address) {
+    return {words[address + 1u], words[address + 2u], words[address + 3u]};
+}
+
+}  // namespace
+
+UnstructuredBrickView brickView(const mesh::bricks::Brick& brick, std::span<const VertexValue> values,
+                                const UnstructuredSampling& sampling) {
+    return {brick.tsfsl.words, brick.tsfsl.vertices, values, makeUnstructuredBrickParams(brick, sampling),
+            tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress)};
+}
+
+TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const ShearedRay& sheared, tsfsl::FaceRef cell,
+                                const glm::uvec3& entry, float tCurrent) {
+    TetrahedronStep step;
+    CellCrossing& crossing = step.crossing;
+    const std::span<const uint32_t> words = brick.words;
+    const tsfsl::FaceRef f1 = nextFace(words, cell, crossing.cell);
+    const tsfsl::FaceRef f2 = nextFace(words, f1, crossing.cell);
+    const tsfsl::FaceRef f3 = nextFace(words, f2, crossing.cell);
+    crossing.closed = nextFace(words, f3, crossing.cell).address == cell.address;
+    const glm::uvec3 v1 = triangleVertices(words, f1.address), v2 = triangleVertices(words, f2.address);
+    auto known = [&](uint32_t v) { return v == entry.x || v == entry.y || v == entry.z; };
+    const uint32_t fourth = !known(v1.x) ? v1.x : !known(v1.y) ? v1.y : v1.z;
+
+    const bool values = SamplingMode(brick.params.mode_counts.x) != SamplingMode::Constant;
+    struct Corner {
+        glm::vec3 position;
+        VertexValue value;
+    };
+    auto corner = [&](uint32_t v) {
+        return Corner{shearVertex(sheared, vertexPosition(brick.vertices, v)), values ? brick.values[v] : VertexValue(0.0f)};
+    };
+    const Corner a = corner(entry.x), b = corner(entry.y), c = corner(entry.z), d = corner(fourth);
+    const float eab = edgeFunction(a.position, b.position), ebc = edgeFunction(b.position, c.position),
+                eca = edgeFunction(c.position, a.position);
+    const bool positive = eab + ebc + eca >= 0.0f;
+    const float eda = edgeFunction(d.position, a.position), edb = edgeFunction(d.position, b.position),
+                edc = edgeFunction(d.position, c.position);
+    // How well the face (x, y, d) holds the ray: 3 strictly inside, 2 on its boundary, 1 on
+    // the boundary of a face seen edge-on (all its edge functions 0 at the ray), 0 outside.
+    auto holds = [&](float edx, float edy, float exy) {
+        const bool closed = positive ? edx >= 0.0f && edy <= 0.0f : edx <= 0.0f && edy >= 0.0f;
+        const bool strict = positive ? edx > 0.0f && edy < 0.0f : edx < 0.0f && edy > 0.0f;
+        return !closed ? 0 : -edy + edx + exy == 0.0f ? 1 : strict ? 3 : 2;
+    };
+    const int holdsC = holds(eda, edb, eab), holdsA = holds(edb, edc, ebc), holdsB = holds(edc, eda, eca);
+    // The entry corner the exit leaves out (0 a, 1 b, 2 c): the face that holds the ray best,
+    // the first of (a, b, d), (b, c, d), (c, a, d) among equals.
+    const int left = holdsC >= holdsA && holdsC >= holdsB ? 2 : holdsA >= holdsB ? 0 : 1;
+    const Corner& x = left == 2 ? a : left == 0 ? b : c;
+    const Corner& y = left == 2 ? b : left == 0 ? c : a;
+    const float exy = left == 2 ? eab : left == 0 ? ebc : eca;
+    const float edx = left == 2 ? eda : left == 0 ? edb : edc;
+    const float edy = left == 2 ? edb : left == 0 ? edc : eda;
+    const uint32_t leftVertex = entry[left];
+    const uint32_t exitSum = entry.x + entry.y + entry.z + fourth - leftVertex;
+    const tsfsl::FaceRef exitFace = v1.x + v1.y + v1.z == exitSum   ? f1
+                                    : v2.x + v2.y + v2.z == exitSum ? f2
+                                                                    : f3;
+    // Barycentric weights of (x, y, d): e(y, d) = -e(d, y), e(d, x), e(x, y).
+    const float wx = -edy, wy = edx;
+    const float sum = wx + wy + exy;
+    float t = tCurrent;
+    glm::vec3 weights(1.0f / 3.0f);
+    if (sum != 0.0f) {
+        t = (wx * x.position.z + wy * y.position.z + exy * d.position.z) / sum;
+        const float inverse = 1.0f / sum;
+        weights = {wx * inverse, wy * inverse, exy * inverse};
+    }
+    crossing.exit = {true, t, exitFace.address, exitFace.cellInFront, 0u};
+    step.exitValue = weights.x * x.value + weights.y * y.value + weights.z * d.value;
+    step.exitEntry = {entry[(left + 1) % 3], entry[(left + 2) % 3], fourth};
+    return step;
+}
+
 LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
                            const scene::Ray& ray, uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation,
                            glm::vec2 interval, std::vector<CellSegment>* segments) {
@@ -261,13 +339,24 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
     VertexValue s0(0.0f);
     bool first = true;
     uint32_t steps = 0;
+    glm::uvec3 walkEntry(0u);  // brick.tetrahedra: the face the ray entered its cell through (walkTetrahedron)
     for (;; ++steps) {
         if (steps >= p.mode_counts.z) {
             result.exitDepth = kStepLimitExceeded;
             break;
         }
-        const CellCrossing crossing = crossCell(brick, ray, sheared, cell, tCur,
-                                                p.box_max.w * (std::abs(tCur) + diagonal), recent, first);
+        CellCrossing crossing;
+        VertexValue exitValue(0.0f);
+        if (brick.tetrahedra && !first) {
+            const TetrahedronStep step = walkTetrahedron(brick, sheared, cell, walkEntry, tCur);
+            crossing = step.crossing;
+            exitValue = step.exitValue;
+            walkEntry = step.exitEntry;
+        } else {
+            crossing = crossCell(brick, ray, sheared, cell, tCur, p.box_max.w * (std::abs(tCur) + diagonal), recent, first);
+            if (mode != SamplingMode::Constant && crossing.exit.found) exitValue = hitValue(brick, sheared, crossing.exit);
+            if (brick.tetrahedra && crossing.exit.found) walkEntry = triangleVertices(brick.words, crossing.exit.address);
+        }
         if (!crossing.closed) {
             result.exitDepth = kStepLimitExceeded;
             break;
@@ -291,7 +380,7 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
         if (mode == SamplingMode::Constant) {
             s.s0 = s.s1 = brick.values[cellIndex];
         } else {
-            s.s1 = hitValue(brick, sheared, exitHit);
+            s.s1 = exitValue;
             if (first) {
                 s.t0 = entryHit.found ? std::min(entryHit.t, tCur) : tCur;
                 s0 = entryHit.found ? hitValue(brick, sheared, entryHit) : s.s1;

@@ -14,7 +14,9 @@
 // then leaves a cell before it last entered it). The outer loop samples the
 // segment and steps across the exit face (negated flag) until the ray leaves the submesh
 // (no cell behind), passes the far side of the brick box, or terminates early. A non-convex
-// cell is simply entered again later; every step counts against 4 x cells + 64.
+// cell is simply entered again later; every step counts against 4 x cells + 64. In a brick
+// of tetrahedra the cells after a layer's first are crossed by walkTetrahedron instead, which
+// needs neither the tolerance nor the recent faces.
 //
 // exit_depth per pixel: floatBitsToUint(t) where the ray left the submesh inside the box
 // (the next depth layer starts beyond it), kNoFurtherLayer, or a failure marker
@@ -52,6 +54,7 @@
 
 #include <glm/glm.hpp>
 
+#include "mesh/bricks/bricked_mesh.h"
 #include "mesh/tsfsl/traversal.h"
 #include "volume/march_params.h"
 #include "volume/ray_face_intersection.h"
@@ -69,7 +72,15 @@ struct UnstructuredBrickView {
     // (scalar, DOI) per local cell (Constant) or per local point (other modes)
     std::span<const VertexValue> values;
     UnstructuredBrickParams params;
+    // Every cell a tetrahedron (mesh::tsfsl::everyCellIsTetrahedron): rays walk on by
+    // walkTetrahedron after a layer's first cell.
+    bool tetrahedra = false;
 };
+
+// The view of a brick's arrays with `values` (per cell or point, as `sampling` needs) and the
+// parameters of `sampling`.
+UnstructuredBrickView brickView(const mesh::bricks::Brick& brick, std::span<const VertexValue> values,
+                                const UnstructuredSampling& sampling);
 
 // One cell's segment along a ray, for tests and diagnostics.
 struct CellSegment {
@@ -112,6 +123,27 @@ struct CellCrossing {
 CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray, const ShearedRay& sheared,
                        mesh::tsfsl::FaceRef cell, float tCurrent, float tolerance, const RecentFaces& recent,
                        bool findEntry);
+
+// A step through a tetrahedron of a brick of tetrahedra, after a layer's first cell (which
+// crossCell crosses). The ray entered `cell` through its triangle `entry` (a, b, c: vertex
+// indices in the order the walk keeps them), inside it or on its boundary by the signs of the
+// sheared edge functions. It leaves through one of the three faces through the fourth vertex
+// d: a face (x, y, d) holds the ray where e(d, x) lies on the side of the orientation of
+// (a, b, c) (the sign of e(a, b) + e(b, c) + e(c, a)) and e(d, y) on the other, zero counting
+// as either (edgeFunction; e(x, y) is the entry's and holds already). Of the faces that hold
+// it the walk takes one the ray is strictly inside, else one it lies on the boundary of, else
+// one seen edge-on (a ray running inside a face), the first of (a, b, d), (b, c, d), (c, a, d)
+// among equals. Three edge functions decide where crossCell makes four triangle tests, and
+// the exit's own three give t and the barycentric value, with no tolerance: the signs are
+// exact and the exit holds the ray by the same signs, so the next step starts inside its
+// entry. exitEntry is the exit (x, y, d), the next cell's entry in the order the walk keeps.
+struct TetrahedronStep {
+    CellCrossing crossing;
+    VertexValue exitValue{0.0f};  // point values only (not with constant sampling)
+    glm::uvec3 exitEntry{0u};
+};
+TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const ShearedRay& sheared, mesh::tsfsl::FaceRef cell,
+                                const glm::uvec3& entry, float tCurrent);
 
 inline uint32_t faceReference(uint32_t address, bool cellInFront) {
     return address | (cellInFront ? (1u << 30) : 0u);

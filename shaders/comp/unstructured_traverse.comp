@@ -377,6 +377,7 @@ struct CellCrossing {
     FaceHit entry;
     uint cell;
     bool closed;
+    vec2 exitValue;  // the value where the ray leaves (not with constant sampling)
 };
 
 // One triangle of a face, its sheared vertices (apex, q1, q2) wound with the normal out of the
@@ -412,7 +413,7 @@ void loadTetrahedronEntryFace(FaceRef cell, ShearedRay sheared) {
 // fetches and shears one vertex, the one of the second face not on the first (the host sets
 // brickTetrahedra only where every cell has four triangles on four distinct vertices).
 CellCrossing crossTetrahedron(FaceRef cell, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
-    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false);
+    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0));
     FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
     FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
     FaceRef face = cell;
@@ -447,7 +448,7 @@ CellCrossing crossTetrahedron(FaceRef cell, ShearedRay sheared, float tCur, floa
 
 CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
     if (brickTetrahedra) return crossTetrahedron(cell, sheared, tCur, tolerance, findEntry);
-    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false);
+    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0));
     FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
     FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
     uint faces = 0u;
@@ -491,9 +492,100 @@ CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, fl
     return crossing;
 }
 
+// How well the face (x, y, d) of walkTetrahedron holds the ray, from e(d, x), e(d, y) and
+// e(x, y): 3 strictly inside, 2 on its boundary, 1 on the boundary of a face seen edge-on, 0
+// outside.
+uint faceHoldsRay(bool positive, float edx, float edy, float exy) {
+    const bool closed = positive ? edx >= 0.0 && edy <= 0.0 : edx <= 0.0 && edy >= 0.0;
+    const bool strict = positive ? edx > 0.0 && edy < 0.0 : edx < 0.0 && edy > 0.0;
+    precise float sum = -edy + edx + exy;
+    return !closed ? 0u : sum == 0.0 ? 1u : strict ? 3u : 2u;
+}
+
+// The face a ray walking tetrahedra entered its cell through: its vertices in the order the
+// walk keeps them and their corners.
+struct TetrahedronEntry {
+    uvec3 vertices;
+    TetrahedronCorner c0, c1, c2;
+};
+TetrahedronEntry walkEntry;
+
+// The walk enters the next cell through the face v of the cell crossTetrahedron crossed.
+void enterThrough(uvec3 v) {
+    walkEntry = TetrahedronEntry(v, tetrahedronCorner(v.x), tetrahedronCorner(v.y), tetrahedronCorner(v.z));
+}
+
+// walkTetrahedron of the reference (unstructured_traversal.h), the same operations in the same
+// order: three edge functions from the fourth vertex d decide the exit where crossTetrahedron
+// makes four triangle tests, the exit's own edge functions give t and the barycentric value,
+// and the exit (x, y, d) is the next cell's entry (walkEntry), its corners already sheared.
+// `tetrahedron` holds the cell's corners afterwards, for the mean value sums.
+CellCrossing walkTetrahedron(FaceRef cell, ShearedRay sheared, float tCur) {
+    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0));
+    const uvec3 entry = walkEntry.vertices;
+    const FaceRef f1 = nextFace(cell, TSFSL_WORD(cell.address), crossing.cell);
+    const uint h1 = TSFSL_WORD(f1.address);
+    const FaceRef f2 = nextFace(f1, h1, crossing.cell);
+    const uint h2 = TSFSL_WORD(f2.address);
+    const FaceRef f3 = nextFace(f2, h2, crossing.cell);
+    crossing.closed = nextFace(f3, TSFSL_WORD(f3.address), crossing.cell).address == cell.address;
+    const uvec3 v1 = triangleFaceVertices(f1.address), v2 = triangleFaceVertices(f2.address);
+    const uint fourth = all(notEqual(uvec3(v1.x), entry)) ? v1.x : all(notEqual(uvec3(v1.y), entry)) ? v1.y : v1.z;
+    const TetrahedronCorner a = walkEntry.c0, b = walkEntry.c1, c = walkEntry.c2;
+    const TetrahedronCorner d = loadTetrahedronCorner(sheared, fourth);
+    tetrahedron = ShearedTetrahedron(entry, fourth, a, b, c, d);
+    work += 8u;  // what crossCell counts: one triangle and one face, four times
+
+    const float eab = edgeFunction(a.position, b.position), ebc = edgeFunction(b.position, c.position),
+                eca = edgeFunction(c.position, a.position);
+    precise float orientation = eab + ebc + eca;
+    const bool positive = orientation >= 0.0;
+    const float eda = edgeFunction(d.position, a.position), edb = edgeFunction(d.position, b.position),
+                edc = edgeFunction(d.position, c.position);
+    const uint holdsC = faceHoldsRay(positive, eda, edb, eab), holdsA = faceHoldsRay(positive, edb, edc, ebc),
+               holdsB = faceHoldsRay(positive, edc, eda, eca);
+    // The entry corner the exit leaves out (0 a, 1 b, 2 c): the face that holds the ray best,
+    // the first of (a, b, d), (b, c, d), (c, a, d) among equals.
+    const uint left = holdsC >= holdsA && holdsC >= holdsB ? 2u : holdsA >= holdsB ? 0u : 1u;
+    const TetrahedronCorner x = left == 2u ? a : left == 0u ? b : c;
+    const TetrahedronCorner y = left == 2u ? b : left == 0u ? c : a;
+    const float exy = left == 2u ? eab : left == 0u ? ebc : eca;
+    const float edx = left == 2u ? eda : left == 0u ? edb : edc;
+    const float edy = left == 2u ? edb : left == 0u ? edc : eda;
+    const uint exitSum = entry.x + entry.y + entry.z + fourth - entry[left];
+    const FaceRef exitFace = v1.x + v1.y + v1.z == exitSum ? f1 : v2.x + v2.y + v2.z == exitSum ? f2 : f3;
+
+    // Barycentric weights of (x, y, d): e(y, d) = -e(d, y), e(d, x), e(x, y).
+    precise float wx = -edy;
+    precise float wy = edx;
+    precise float sum = wx + wy + exy;
+    float t = tCur;
+    vec3 weights = vec3(1.0 / 3.0);
+    if (sum != 0.0) {
+        precise float tScaled = wx * x.position.z + wy * y.position.z + exy * d.position.z;
+        t = tScaled / sum;
+        precise float inverse = 1.0 / sum;
+        precise vec3 w = vec3(wx * inverse, wy * inverse, exy * inverse);
+        weights = w;
+    }
+    crossing.exit = FaceHit(t, exitFace.address | (exitFace.cellInFront ? TSFSL_FLAG_BIT : 0u), 0u);
+    crossing.exitValue = weights.x * x.value + weights.y * y.value + weights.z * d.value;
+    walkEntry = TetrahedronEntry(uvec3(entry[(left + 1u) % 3u], entry[(left + 2u) % 3u], fourth), x, y, d);
+    return crossing;
+}
+
+// The crossing of a cell after a layer's first: walkTetrahedron in bricks of tetrahedra,
+// crossCell and the value at its exit hit elsewhere.
+CellCrossing nextCrossing(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, float tolerance) {
+    if (brickTetrahedra) return walkTetrahedron(cell, sheared, tCur);
+    CellCrossing crossing = crossCell(cell, ray, sheared, tCur, tolerance, false);
+    if (samplingMode != SAMPLING_CONSTANT) crossing.exitValue = hitValue(sheared, crossing.exit);
+    return crossing;
+}
+
 // The resume buffer (traversal_resume_pass.h): kResumeRecordWords and kResumeStateWords.
 const uint RESUME_RECORD_WORDS = 4u;
-const uint RESUME_STATE_WORDS = 17u;
+const uint RESUME_STATE_WORDS = 20u;
 uint resumeRecord(uint dispatchIndex) {
     return RESUME_RECORD_WORDS * (brick.slot_dispatch.x * brick.slot_dispatch.z + dispatchIndex);
 }
@@ -532,6 +624,9 @@ void suspendRay(uvec2 pixel, FaceRef cell, float tCur, vec2 s0, uint steps, vec4
     resume[state + 14u] = a.y;
     resume[state + 15u] = a.z;
     resume[state + 16u] = a.w;
+    resume[state + 17u] = walkEntry.vertices.x;
+    resume[state + 18u] = walkEntry.vertices.y;
+    resume[state + 19u] = walkEntry.vertices.z;
     const uint record = resumeRecord(brick.slot_dispatch.y);
     const uint i = atomicAdd(resume[record + 3u], 1u);
     resume[resumeList(brick.slot_dispatch.y) + i] = pixelIndex(pixel);
@@ -588,6 +683,7 @@ void main() {
     bool first = true;
     uint steps = 0u;
     vec4 layerAccumulation = accumulation;
+    uvec3 resumedEntry = uvec3(0u);
     if (dispatchIndex == 0u) {
         addRecent(cell.address);
     } else {
@@ -601,19 +697,31 @@ void main() {
         recentOlder = uvec4(resume[state + 9u], resume[state + 10u], resume[state + 11u], resume[state + 12u]);
         layerAccumulation = uintBitsToFloat(uvec4(resume[state + 13u], resume[state + 14u], resume[state + 15u],
                                                   resume[state + 16u]));
+        resumedEntry = uvec3(resume[state + 17u], resume[state + 18u], resume[state + 19u]);
         first = false;
     }
-    // The first cell of the layer (dispatch 0), before the loop so that the loop compiles
-    // without it: the entry hit, where the first segment starts and its value there, and the
-    // mesh boundary where the ray enters it inside this brick's box (after the checks the
-    // loop's first step makes of the same cell, as the reference orders them).
+    // The crossing of the cell the ray starts in, before the loop: each iteration crosses the
+    // next cell at its end, so that the loop compiles without the first cell's extra work. In
+    // the layer's first cell (dispatch 0) that is the entry hit too, where the sampling or the
+    // boundary needs it: where the first segment starts and its value there, and the mesh
+    // boundary where the ray enters it inside this brick's box (after the checks the loop's
+    // first step makes of the same cell, as the reference orders them). A ray that waited in a
+    // brick of tetrahedra walks on from the cell it waited in.
+    const bool findEntry = mode != SAMPLING_CONSTANT || boundary;
     if (brickTetrahedra) loadTetrahedronEntryFace(cell, sheared);
+    CellCrossing crossing = crossCell(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal), findEntry);
+    if (mode != SAMPLING_CONSTANT) crossing.exitValue = hitValue(sheared, crossing.exit);
+    if (brickTetrahedra) enterThrough(triangleFaceVertices(hitAddress(crossing.exit)));
+    if (brickTetrahedra && !first) {
+        walkEntry = TetrahedronEntry(resumedEntry, loadTetrahedronCorner(sheared, resumedEntry.x),
+                                     loadTetrahedronCorner(sheared, resumedEntry.y),
+                                     loadTetrahedronCorner(sheared, resumedEntry.z));
+        crossing = walkTetrahedron(cell, sheared, tCur);
+    }
     FaceHit entryHit = FaceHit(-FAR_AWAY, 0u, 0u);
     float firstSegmentStart = tCur;
     bool entryBoundaryTerminated = false;
-    if (first && (mode != SAMPLING_CONSTANT || boundary)) {
-        const CellCrossing crossing =
-            crossCell(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal), true);
+    if (first && findEntry) {
         entryHit = crossing.entry;
         if (mode != SAMPLING_CONSTANT && hitFound(entryHit)) {
             firstSegmentStart = min(entryHit.t, tCur);
@@ -635,9 +743,6 @@ void main() {
             ended = true;
             break;
         }
-        // Inner loop: every face of the cell.
-        const CellCrossing crossing =
-            crossCell(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal), false);
         const uint cellIndex = crossing.cell;
         const FaceHit exitHit = crossing.exit;
         if (!crossing.closed) {
@@ -661,7 +766,7 @@ void main() {
             s.s0 = storedValue(cellIndex);
             s.s1 = s.s0;
         } else {
-            s.s1 = hitValue(sheared, exitHit);
+            s.s1 = crossing.exitValue;
             if (first) s.t0 = firstSegmentStart;
             s.s0 = first && !hitFound(entryHit) ? s.s1 : s0;
             s.meanValue = mode == SAMPLING_MEAN_VALUE || (mode == SAMPLING_ADAPTIVE && s.t1 - s.t0 > brick.box_min.w);
@@ -695,6 +800,7 @@ void main() {
             ended = true;
             break;
         }
+        crossing = nextCrossing(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal));
     }
     if (loopCut || !ended) {
         exitDepth = LOOP_CUT;

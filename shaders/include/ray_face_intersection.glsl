@@ -35,6 +35,10 @@ float differenceOfProducts(float a, float b, float c, float d) {
     return r;
 }
 
+// p.x q.y - p.y q.x for two vertices in the ray's sheared frame: positive where the ray passes
+// to the left of p -> q (seen along the ray), with its exact sign.
+float edgeFunction(vec3 p, vec3 q) { return differenceOfProducts(p.x, q.y, p.y, q.x); }
+
 // The triangle in the ray's sheared frame: the edge functions (u, v, w), for the hit test and
 // the barycentric weights, and the sheared depths of the vertices.
 struct ShearedTriangle {

@@ -24,17 +24,20 @@ struct Traced {
     std::vector<volume::CellSegment> segments;
 };
 
-// One ray through the whole-mesh brick from its brute-force entry, constant mode, no opacity.
+// One ray through the whole-mesh brick from its brute-force entry, constant mode, no opacity;
+// in a brick of tetrahedra walked by walkTetrahedron unless told otherwise.
 Traced trace(const mesh::bricks::Brick& brick, const scene::Ray& ray,
-             const volume::UnstructuredBrickParams& params) {
+             const volume::UnstructuredBrickParams& params, bool walkTetrahedra = true) {
     static const scene::Camera camera;
     const FrameSetup setup = makeFrame(camera, rampTransfer(0.0f, 1.0f), 0.05f, volume::MarchMode::EmissionAbsorption, 4);
     const std::vector<volume::VertexValue> values(brick.globalCells.size(), volume::VertexValue(0.5f, 1.0f));
     const Entry entry = bruteForceEntry(brick, ray);
     Traced traced;
+    const bool tetrahedra =
+        walkTetrahedra && mesh::tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress);
     traced.result = volume::traverseRay(setup.frame, setup.table,
-                                        {brick.tsfsl.words, brick.tsfsl.vertices, values, params}, ray, entry.face,
-                                        entry.depth, glm::vec4(0.0f), volume::kWholeRay, &traced.segments);
+                                        {brick.tsfsl.words, brick.tsfsl.vertices, values, params, tetrahedra}, ray,
+                                        entry.face, entry.depth, glm::vec4(0.0f), volume::kWholeRay, &traced.segments);
     return traced;
 }
 
@@ -92,6 +95,41 @@ TEST(CellCrossing, RaysThroughSharedEdgesAndVerticesNeverFallThrough) {
         const auto chord = boxInterval(mesh::Bounds{{0, 0, 0}, {2, 2, 2}}, ray);
         ASSERT_TRUE(chord);
         EXPECT_NEAR(clippedLength(traced.segments, 0.0, 1e30), chord->y - chord->x, 1e-5) << s;
+    }
+}
+
+// walkTetrahedron against crossCell's four triangle tests: on a regular split (rays through
+// its vertices, edges and faces along the lattice's axes and diagonals) and a jittered one,
+// the walk crosses the same cells over the same lengths and leaves where crossCell leaves.
+TEST(CellCrossing, TetrahedronWalkCrossesWhatTheTriangleTestsCross) {
+    for (const double jitter : {0.0, 0.3}) {
+        const mesh::Mesh tets = tsfsl_test::tetBlock(4, 4, 4, jitter, 5);
+        const mesh::bricks::Brick brick = ray_setup_test::wholeMeshBrick(tets);
+        ASSERT_TRUE(mesh::tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress));
+        const volume::UnstructuredBrickParams params =
+            volume::makeUnstructuredBrickParams(brick, {SamplingMode::Constant, 0.0f});
+        size_t rays = 0, walked = 0;
+        for (const glm::vec3 direction : {glm::vec3(0, 0, 1), glm::vec3(1, 1, 1), glm::vec3(1, 2, 3), glm::vec3(-1, 1, 2),
+                                          glm::vec3(1, 1, 0.01f), glm::vec3(0, 1, 1)})
+            for (float u = 0.0f; u <= 4.0f; u += 0.5f)
+                for (float v = 0.0f; v <= 4.0f; v += 0.5f) {
+                    const glm::vec3 d = glm::normalize(direction);
+                    const scene::Ray ray{glm::vec3(u, v, 0.0f) - 6.0f * d, d};
+                    if (bruteForceEntry(brick, ray).face == volume::kNoFace) continue;
+                    ++rays;
+                    const Traced walk = trace(brick, ray, params);
+                    const Traced tested = trace(brick, ray, params, false);
+                    const std::string where = std::to_string(jitter) + ": " + std::to_string(u) + ", " + std::to_string(v);
+                    ASSERT_FALSE(volume::isTraversalFailure(walk.result.exitDepth)) << where;
+                    ASSERT_FALSE(volume::isTraversalFailure(tested.result.exitDepth)) << where;
+                    EXPECT_NEAR(std::bit_cast<float>(walk.result.exitDepth), std::bit_cast<float>(tested.result.exitDepth),
+                                1e-5f) << where;
+                    EXPECT_NEAR(clippedLength(walk.segments, 0.0, 1e30), clippedLength(tested.segments, 0.0, 1e30), 1e-5)
+                        << where;
+                    walked += walk.segments.size() > 1;
+                }
+        EXPECT_GT(rays, 300u);
+        EXPECT_GT(walked, rays / 2) << "most rays should cross more than one cell";
     }
 }
 

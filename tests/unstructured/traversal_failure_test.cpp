@@ -86,7 +86,7 @@ Block block(uint32_t size) {
 
 volume::UnstructuredBrickView viewOf(const Block& b) {
     const mesh::bricks::Brick& brick = b.bricked.bricks[0];
-    return {brick.tsfsl.words, brick.tsfsl.vertices, b.values, volume::makeUnstructuredBrickParams(brick, b.sampling)};
+    return volume::brickView(brick, b.values, b.sampling);
 }
 
 // The pixels, row-major, whose rays cross only the cell opposite cell 0 (x, y in (1, 2)).
@@ -221,8 +221,7 @@ TEST_F(TraversalFailureRecord, AFailureAfterResumedDispatchesReplaysExactly) {
     const Entry entry = bruteForceEntry(brick, ray);
     ASSERT_NE(entry.face, volume::kNoFace);
     const glm::vec4 accumulation(0.0625f, 0.125f, 0.25f, 0.125f);
-    const volume::UnstructuredBrickView view{brick.tsfsl.words, brick.tsfsl.vertices, values,
-                                             volume::makeUnstructuredBrickParams(brick, sampling)};
+    const volume::UnstructuredBrickView view = volume::brickView(brick, values, sampling);
     const volume::LayerRayResult reference = volume::traverseRay(singleRayFrame(setup.frame, ray), setup.table, view,
                                                                  ray, entry.face, entry.depth, accumulation,
                                                                  volume::kWholeRay);
@@ -260,8 +259,7 @@ TEST_F(TraversalFailureRecord, LoopsTheDriverCutsShortAreReportedNotDrawn) {
     const scene::Ray ray{{0.5f, 0.5f, -1.0f}, {0.0f, 0.0f, 1.0f}};
     const Entry entry = bruteForceEntry(brick, ray);
     ASSERT_NE(entry.face, volume::kNoFace);
-    const volume::UnstructuredBrickView view{brick.tsfsl.words, brick.tsfsl.vertices, values,
-                                             volume::makeUnstructuredBrickParams(brick, sampling)};
+    const volume::UnstructuredBrickView view = volume::brickView(brick, values, sampling);
     const volume::LayerRayResult reference =
         volume::traverseRay(singleRayFrame(setup.frame, ray), setup.table, view, ray, entry.face, entry.depth,
                             glm::vec4(0.0f), volume::kWholeRay);

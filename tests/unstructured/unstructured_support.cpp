@@ -61,7 +61,7 @@ std::optional<glm::dvec2> boxInterval(const mesh::Bounds& box, const scene::Ray&
 
 volume::UnstructuredBrickView viewOf(const mesh::bricks::Brick& brick, const std::vector<volume::VertexValue>& values,
                                      const volume::UnstructuredSampling& sampling) {
-    return {brick.tsfsl.words, brick.tsfsl.vertices, values, volume::makeUnstructuredBrickParams(brick, sampling)};
+    return volume::brickView(brick, values, sampling);
 }
 
 Entry bruteForceEntry(const mesh::bricks::Brick& brick, const scene::Ray& ray, float tMin) {
