@@ -248,7 +248,10 @@ TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const Sheare
     const tsfsl::FaceRef f1 = nextFace(words, cell, crossing.cell);
     const tsfsl::FaceRef f2 = nextFace(words, f1, crossing.cell);
     const tsfsl::FaceRef f3 = nextFace(words, f2, crossing.cell);
-    crossing.closed = nextFace(words, f3, crossing.cell).address == cell.address;
+    // For the cell index: the cycle closes after four faces, as everyCellIsTetrahedron checked
+    // of every cell.
+    nextFace(words, f3, crossing.cell);
+    crossing.closed = true;
     const glm::uvec3 v1 = triangleVertices(words, f1.address), v2 = triangleVertices(words, f2.address);
     auto known = [&](uint32_t v) { return v == entry.x || v == entry.y || v == entry.z; };
     const uint32_t fourth = !known(v1.x) ? v1.x : !known(v1.y) ? v1.y : v1.z;

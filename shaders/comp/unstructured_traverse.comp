@@ -378,6 +378,7 @@ struct CellCrossing {
     uint cell;
     bool closed;
     vec2 exitValue;  // the value where the ray leaves (not with constant sampling)
+    uint exitHeader; // the exit face's header word
 };
 
 // One triangle of a face, its sheared vertices (apex, q1, q2) wound with the normal out of the
@@ -413,7 +414,7 @@ void loadTetrahedronEntryFace(FaceRef cell, ShearedRay sheared) {
 // fetches and shears one vertex, the one of the second face not on the first (the host sets
 // brickTetrahedra only where every cell has four triangles on four distinct vertices).
 CellCrossing crossTetrahedron(FaceRef cell, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
-    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0));
+    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0), 0u);
     FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
     FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
     FaceRef face = cell;
@@ -448,7 +449,7 @@ CellCrossing crossTetrahedron(FaceRef cell, ShearedRay sheared, float tCur, floa
 
 CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
     if (brickTetrahedra) return crossTetrahedron(cell, sheared, tCur, tolerance, findEntry);
-    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0));
+    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0), 0u);
     FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
     FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
     uint faces = 0u;
@@ -521,14 +522,18 @@ void enterThrough(uvec3 v) {
 // and the exit (x, y, d) is the next cell's entry (walkEntry), its corners already sheared.
 // `tetrahedron` holds the cell's corners afterwards, for the mean value sums.
 CellCrossing walkTetrahedron(FaceRef cell, ShearedRay sheared, float tCur) {
-    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0));
+    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0), 0u);
     const uvec3 entry = walkEntry.vertices;
     const FaceRef f1 = nextFace(cell, TSFSL_WORD(cell.address), crossing.cell);
     const uint h1 = TSFSL_WORD(f1.address);
     const FaceRef f2 = nextFace(f1, h1, crossing.cell);
     const uint h2 = TSFSL_WORD(f2.address);
     const FaceRef f3 = nextFace(f2, h2, crossing.cell);
-    crossing.closed = nextFace(f3, TSFSL_WORD(f3.address), crossing.cell).address == cell.address;
+    const uint h3 = TSFSL_WORD(f3.address);
+    // Only for the cell index where the sampling needs it: the cycle closes after four faces,
+    // as everyCellIsTetrahedron checked of every cell.
+    nextFace(f3, h3, crossing.cell);
+    crossing.closed = true;
     const uvec3 v1 = triangleFaceVertices(f1.address), v2 = triangleFaceVertices(f2.address);
     const uint fourth = all(notEqual(uvec3(v1.x), entry)) ? v1.x : all(notEqual(uvec3(v1.y), entry)) ? v1.y : v1.z;
     const TetrahedronCorner a = walkEntry.c0, b = walkEntry.c1, c = walkEntry.c2;
@@ -553,7 +558,9 @@ CellCrossing walkTetrahedron(FaceRef cell, ShearedRay sheared, float tCur) {
     const float edx = left == 2u ? eda : left == 0u ? edb : edc;
     const float edy = left == 2u ? edb : left == 0u ? edc : eda;
     const uint exitSum = entry.x + entry.y + entry.z + fourth - entry[left];
-    const FaceRef exitFace = v1.x + v1.y + v1.z == exitSum ? f1 : v2.x + v2.y + v2.z == exitSum ? f2 : f3;
+    const bool exitF1 = v1.x + v1.y + v1.z == exitSum, exitF2 = v2.x + v2.y + v2.z == exitSum;
+    const FaceRef exitFace = exitF1 ? f1 : exitF2 ? f2 : f3;
+    crossing.exitHeader = exitF1 ? h1 : exitF2 ? h2 : h3;
 
     // Barycentric weights of (x, y, d): e(y, d) = -e(d, y), e(d, x), e(x, y).
     precise float wx = -edy;
@@ -580,6 +587,7 @@ CellCrossing nextCrossing(FaceRef cell, Ray ray, ShearedRay sheared, float tCur,
     if (brickTetrahedra) return walkTetrahedron(cell, sheared, tCur);
     CellCrossing crossing = crossCell(cell, ray, sheared, tCur, tolerance, false);
     if (samplingMode != SAMPLING_CONSTANT) crossing.exitValue = hitValue(sheared, crossing.exit);
+    crossing.exitHeader = TSFSL_WORD(hitAddress(crossing.exit));
     return crossing;
 }
 
@@ -711,6 +719,7 @@ void main() {
     if (brickTetrahedra) loadTetrahedronEntryFace(cell, sheared);
     CellCrossing crossing = crossCell(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal), findEntry);
     if (mode != SAMPLING_CONSTANT) crossing.exitValue = hitValue(sheared, crossing.exit);
+    crossing.exitHeader = TSFSL_WORD(hitAddress(crossing.exit));
     if (brickTetrahedra) enterThrough(triangleFaceVertices(hitAddress(crossing.exit)));
     if (brickTetrahedra && !first) {
         walkEntry = TetrahedronEntry(resumedEntry, loadTetrahedronCorner(sheared, resumedEntry.x),
@@ -783,7 +792,7 @@ void main() {
             ended = true;
             break;
         }
-        if (hitCellInFront(exitHit) && (TSFSL_WORD(hitAddress(exitHit)) & TSFSL_LINK_MASK) == TSFSL_NO_LINK) {
+        if (hitCellInFront(exitHit) && (crossing.exitHeader & TSFSL_LINK_MASK) == TSFSL_NO_LINK) {
             // Faces without a cell behind them inside the box lie on the mesh boundary.
             if (boundary && s.t1 >= tb0) compositeBoundary(color, transmittance, sampled, ray, exitHit, false);
             exitDepth = floatBitsToUint(s.t1);
