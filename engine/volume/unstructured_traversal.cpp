@@ -389,7 +389,9 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
                 s0 = entryHit.found ? hitValue(brick, sheared, entryHit) : s.s1;
             }
             s.s0 = s0;
-            s.meanValue = mode == SamplingMode::MeanValue || (mode == SamplingMode::Adaptive && s.t1 - s.t0 > p.box_min.w);
+            // A tetrahedron's mean value interpolant is the linear one: no mean value sample.
+            s.meanValue = !brick.tetrahedra && (mode == SamplingMode::MeanValue ||
+                                                (mode == SamplingMode::Adaptive && s.t1 - s.t0 > p.box_min.w));
             if (s.meanValue) {
                 const float tMid = 0.5f * (s.t0 + s.t1);
                 s.sMid = meanValueAt(brick, cell, ray.origin + tMid * ray.direction,

@@ -34,6 +34,9 @@
 //              value sample at the center of each ray segment"), piecewise linear
 //              t0 -> midpoint -> t1; computed in a second enumeration of the cell's faces
 //   Adaptive   MeanValue where t1 - t0 exceeds the threshold, Linear elsewhere
+// In a brick of tetrahedra MeanValue and Adaptive sample as Linear: the mean value interpolant
+// of a tetrahedron is its barycentric one (Ju, Schaefer and Warren), linear along the segment,
+// so the midpoint sample would be the mean of s0 and s1.
 // In the first cell t0 and s0 come from the cell's entry-side hit nearest before t_entry
 // (the ray-setup face itself for a boundary entry); without one the segment is constant s1.
 // Compositing is the structured marcher's: front to back (I += T alpha c, T *= 1 - alpha,

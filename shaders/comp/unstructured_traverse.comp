@@ -203,12 +203,11 @@ TetrahedronCorner loadTetrahedronCorner(ShearedRay sheared, uint v) {
                              samplingMode == SAMPLING_CONSTANT ? vec2(0.0) : storedValue(v));
 }
 
-// The four corners of the tetrahedron crossTetrahedron crossed last: known holds the indices
-// of c0, c1 and c2, fourth the index of c3. hitValue and meanValueInTetrahedron read a cell's
-// corners from here instead of fetching them again.
+// The four corners of the tetrahedron crossTetrahedron crossed: known holds the indices of c0,
+// c1 and c2, c3 is the fourth. hitValue and enterThrough read the cell's corners from here
+// instead of fetching them again.
 struct ShearedTetrahedron {
     uvec3 known;
-    uint fourth;
     TetrahedronCorner c0, c1, c2, c3;
 };
 ShearedTetrahedron tetrahedron;
@@ -247,32 +246,7 @@ vec2 hitValue(ShearedRay sheared, FaceHit hit) {
            w.z * vertexValue(address, header, tri.z);
 }
 
-// meanValueAt in the tetrahedron crossTetrahedron crossed last: the same triangles in the same
-// order, each of the four corners seen from x once. All four faces are added: once the sums
-// are exact, addMeanValueTriangle leaves them so.
-vec2 meanValueInTetrahedron(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
-    MeanValueSums sums = MeanValueSums(vec2(0.0), 0.0, false, vec2(0.0));
-    const uvec3 known = tetrahedron.known;
-    const MeanValueVertex m0 = meanValueVertex(x, vertexPosition(known.x), tetrahedron.c0.value);
-    const MeanValueVertex m1 = meanValueVertex(x, vertexPosition(known.y), tetrahedron.c1.value);
-    const MeanValueVertex m2 = meanValueVertex(x, vertexPosition(known.z), tetrahedron.c2.value);
-    const MeanValueVertex m3 = meanValueVertex(x, vertexPosition(tetrahedron.fourth), tetrahedron.c3.value);
-    uint unusedCell = 0u;
-    FaceRef face = start;
-    for (uint k = 0u; k < 4u; ++k) {
-        const uint header = TSFSL_WORD(face.address);
-        const uvec3 v = triangleFaceVertices(face.address);
-        MeanValueVertex corner[3];
-        for (uint j = 0u; j < 3u; ++j) corner[j] = v[j] == known.x ? m0 : v[j] == known.y ? m1 : v[j] == known.z ? m2 : m3;
-        addMeanValueTriangle(sums, corner[0], corner[1], corner[2], face.cellInFront ? 1.0 : -1.0, vertexEpsilon);
-        face = nextFace(face, header, unusedCell);
-    }
-    work += 8u;  // what meanValueAt counts: one triangle and one face, four times
-    return meanValueResult(sums, fallback);
-}
-
 vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
-    if (brickTetrahedra) return meanValueInTetrahedron(start, x, vertexEpsilon, fallback);
     MeanValueSums sums = MeanValueSums(vec2(0.0), 0.0, false, vec2(0.0));
     uint unusedCell = 0u;
     FaceRef face = start;
@@ -399,20 +373,20 @@ void testTriangle(inout CellCrossing crossing, inout FaceHit behind, inout FaceH
     }
 }
 
-// Where a ray's walk through a brick of tetrahedra starts (or resumes): the vertices of the
-// cell's first face, the face it enters through, fetched and sheared.
+// Where a ray's layer in a brick of tetrahedra starts: the vertices of the cell's first face,
+// the face it enters through, fetched and sheared.
 void loadTetrahedronEntryFace(FaceRef cell, ShearedRay sheared) {
     const uvec3 v = triangleFaceVertices(cell.address);
     const TetrahedronCorner none = TetrahedronCorner(vec3(0.0), vec2(0.0));
-    tetrahedron = ShearedTetrahedron(v, 0u, loadTetrahedronCorner(sheared, v.x), loadTetrahedronCorner(sheared, v.y),
+    tetrahedron = ShearedTetrahedron(v, loadTetrahedronCorner(sheared, v.x), loadTetrahedronCorner(sheared, v.y),
                                      loadTetrahedronCorner(sheared, v.z), none);
 }
 
-// crossCell in a brick of tetrahedra only (brickTetrahedra): the same tests in the same order
-// on the same sheared vertices, but a tetrahedron has four vertices where its faces name
-// twelve, and the face a ray enters through is one of the tetrahedron before: each step
-// fetches and shears one vertex, the one of the second face not on the first (the host sets
-// brickTetrahedra only where every cell has four triangles on four distinct vertices).
+// crossCell in a brick of tetrahedra only (brickTetrahedra), for a layer's first cell after
+// loadTetrahedronEntryFace: the same tests in the same order on the same sheared vertices, but
+// a tetrahedron has four vertices where its faces name twelve: the one of the second face not
+// on the first is fetched and sheared, the others were (the host sets brickTetrahedra only where
+// every cell has four triangles on four distinct vertices).
 CellCrossing crossTetrahedron(FaceRef cell, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
     CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0), 0u);
     FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
@@ -423,15 +397,9 @@ CellCrossing crossTetrahedron(FaceRef cell, ShearedRay sheared, float tCur, floa
     for (uint k = 0u; k < 4u; ++k) {
         const uint header = TSFSL_WORD(face.address);
         const uvec3 v = triangleFaceVertices(face.address);
-        if (k == 0u) {
-            // The face the ray came in through: a face of the tetrahedron crossed before, or
-            // the one loadTetrahedronEntryFace fetched.
-            tetrahedron = ShearedTetrahedron(v, tetrahedron.fourth, tetrahedronCorner(v.x), tetrahedronCorner(v.y),
-                                             tetrahedronCorner(v.z), tetrahedron.c3);
-        } else if (k == 1u) {
+        if (k == 1u) {
             const uvec3 known = tetrahedron.known;
             const uint fourth = all(notEqual(uvec3(v.x), known)) ? v.x : all(notEqual(uvec3(v.y), known)) ? v.y : v.z;
-            tetrahedron.fourth = fourth;
             tetrahedron.c3 = loadTetrahedronCorner(sheared, fourth);
         }
         const vec3 apex = tetrahedronCorner(v.x).position;
@@ -520,7 +488,6 @@ void enterThrough(uvec3 v) {
 // order: three edge functions from the fourth vertex d decide the exit where crossTetrahedron
 // makes four triangle tests, the exit's own edge functions give t and the barycentric value,
 // and the exit (x, y, d) is the next cell's entry (walkEntry), its corners already sheared.
-// `tetrahedron` holds the cell's corners afterwards, for the mean value sums.
 CellCrossing walkTetrahedron(FaceRef cell, ShearedRay sheared, float tCur) {
     CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0), 0u);
     const uvec3 entry = walkEntry.vertices;
@@ -538,7 +505,6 @@ CellCrossing walkTetrahedron(FaceRef cell, ShearedRay sheared, float tCur) {
     const uint fourth = all(notEqual(uvec3(v1.x), entry)) ? v1.x : all(notEqual(uvec3(v1.y), entry)) ? v1.y : v1.z;
     const TetrahedronCorner a = walkEntry.c0, b = walkEntry.c1, c = walkEntry.c2;
     const TetrahedronCorner d = loadTetrahedronCorner(sheared, fourth);
-    tetrahedron = ShearedTetrahedron(entry, fourth, a, b, c, d);
     work += 8u;  // what crossCell counts: one triangle and one face, four times
 
     const float eab = edgeFunction(a.position, b.position), ebc = edgeFunction(b.position, c.position),
@@ -778,7 +744,9 @@ void main() {
             s.s1 = crossing.exitValue;
             if (first) s.t0 = firstSegmentStart;
             s.s0 = first && !hitFound(entryHit) ? s.s1 : s0;
-            s.meanValue = mode == SAMPLING_MEAN_VALUE || (mode == SAMPLING_ADAPTIVE && s.t1 - s.t0 > brick.box_min.w);
+            // A tetrahedron's mean value interpolant is the linear one: no mean value sample.
+            s.meanValue = !brickTetrahedra && (mode == SAMPLING_MEAN_VALUE ||
+                                               (mode == SAMPLING_ADAPTIVE && s.t1 - s.t0 > brick.box_min.w));
             if (s.meanValue) {
                 const float tMid = 0.5 * (s.t0 + s.t1);
                 s.sMid = meanValueAt(cell, ray.origin + tMid * ray.direction,

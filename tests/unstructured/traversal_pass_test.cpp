@@ -356,9 +356,11 @@ TEST_F(TraversalPass, TetrahedraWithBoundaryStylesMatchTheReference) {
     }
 }
 
-// On a tetrahedron the mean value interpolant is the linear one, so the mean value image must
-// be the linear image, the shader's and the reference's alike: an exact answer near faces and
-// edges too, where the shader's asin and sin once put it 1.8e-3 off.
+// On a tetrahedron the mean value interpolant is the linear one, so bricks of tetrahedra take
+// no mean value sample and the mean value image is the linear image, the shader's and the
+// reference's alike (the sums' own accuracy on tetrahedra: MeanValue.IsTheLinearInterpolantIn
+// ATetrahedronUpToItsFacesAndEdges; in the shader, before it skipped them, asin and sin put
+// them 1.8e-3 off near faces).
 TEST_F(TraversalPass, MeanValueOnTetrahedraIsTheLinearImage) {
     const WavyMesh wavy = wavyMesh(tsfsl_test::tetBlock(9, 8, 7, 0.25, 3), 800);
     const Scene s = wavy.scene();
