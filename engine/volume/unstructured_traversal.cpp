@@ -226,14 +226,6 @@ CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray
     return crossing;
 }
 
-namespace {
-
-glm::uvec3 triangleVertices(std::span<const uint32_t> words, uint32_t address) {
-    return {words[address + 1u], words[address + 2u], words[address + 3u]};
-}
-
-}  // namespace
-
 UnstructuredBrickView brickView(const mesh::bricks::Brick& brick, std::span<const VertexValue> values,
                                 const UnstructuredSampling& sampling) {
     return {brick.tsfsl.words, brick.tsfsl.vertices, values, makeUnstructuredBrickParams(brick, sampling),
@@ -252,7 +244,8 @@ TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const Sheare
     // of every cell.
     nextFace(words, f3, crossing.cell);
     crossing.closed = true;
-    const glm::uvec3 v1 = triangleVertices(words, f1.address), v2 = triangleVertices(words, f2.address);
+    const glm::uvec3 v1 = faceTriangle(words, f1.address, words[f1.address], 0u),
+                     v2 = faceTriangle(words, f2.address, words[f2.address], 0u);
     auto known = [&](uint32_t v) { return v == entry.x || v == entry.y || v == entry.z; };
     const uint32_t fourth = !known(v1.x) ? v1.x : !known(v1.y) ? v1.y : v1.z;
 
@@ -358,7 +351,8 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
         } else {
             crossing = crossCell(brick, ray, sheared, cell, tCur, p.box_max.w * (std::abs(tCur) + diagonal), recent, first);
             if (mode != SamplingMode::Constant && crossing.exit.found) exitValue = hitValue(brick, sheared, crossing.exit);
-            if (brick.tetrahedra && crossing.exit.found) walkEntry = triangleVertices(brick.words, crossing.exit.address);
+            if (brick.tetrahedra && crossing.exit.found)
+                walkEntry = faceTriangle(brick.words, crossing.exit.address, brick.words[crossing.exit.address], 0u);
         }
         if (!crossing.closed) {
             result.exitDepth = kStepLimitExceeded;

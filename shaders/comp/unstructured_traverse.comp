@@ -547,14 +547,19 @@ CellCrossing walkTetrahedron(FaceRef cell, ShearedRay sheared, float tCur) {
     return crossing;
 }
 
-// The crossing of a cell after a layer's first: walkTetrahedron in bricks of tetrahedra,
-// crossCell and the value at its exit hit elsewhere.
-CellCrossing nextCrossing(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, float tolerance) {
-    if (brickTetrahedra) return walkTetrahedron(cell, sheared, tCur);
-    CellCrossing crossing = crossCell(cell, ray, sheared, tCur, tolerance, false);
+// crossCell with the value and the header word where the ray leaves.
+CellCrossing crossCellToExit(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
+    CellCrossing crossing = crossCell(cell, ray, sheared, tCur, tolerance, findEntry);
     if (samplingMode != SAMPLING_CONSTANT) crossing.exitValue = hitValue(sheared, crossing.exit);
     crossing.exitHeader = TSFSL_WORD(hitAddress(crossing.exit));
     return crossing;
+}
+
+// The crossing of a cell after a layer's first: walkTetrahedron in bricks of tetrahedra,
+// crossCellToExit elsewhere.
+CellCrossing nextCrossing(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, float tolerance) {
+    if (brickTetrahedra) return walkTetrahedron(cell, sheared, tCur);
+    return crossCellToExit(cell, ray, sheared, tCur, tolerance, false);
 }
 
 // The resume buffer (traversal_resume_pass.h): kResumeRecordWords and kResumeStateWords.
@@ -683,9 +688,8 @@ void main() {
     // brick of tetrahedra walks on from the cell it waited in.
     const bool findEntry = mode != SAMPLING_CONSTANT || boundary;
     if (brickTetrahedra) loadTetrahedronEntryFace(cell, sheared);
-    CellCrossing crossing = crossCell(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal), findEntry);
-    if (mode != SAMPLING_CONSTANT) crossing.exitValue = hitValue(sheared, crossing.exit);
-    crossing.exitHeader = TSFSL_WORD(hitAddress(crossing.exit));
+    CellCrossing crossing =
+        crossCellToExit(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal), findEntry);
     if (brickTetrahedra) enterThrough(triangleFaceVertices(hitAddress(crossing.exit)));
     if (brickTetrahedra && !first) {
         walkEntry = TetrahedronEntry(resumedEntry, loadTetrahedronCorner(sheared, resumedEntry.x),
