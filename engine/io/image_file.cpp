@@ -129,7 +129,7 @@ RgbaImage readImage(const std::filesystem::path& path) {
 
 void writeExrChannels(const std::filesystem::path& path, uint32_t width, uint32_t height, uint32_t channels,
                       const float* values) {
-    if (channels != 1 && channels != 4) throw std::invalid_argument("EXR dumps take 1 or 4 channels");
+    if (channels != 1 && channels != 2 && channels != 4) throw std::invalid_argument("EXR dumps take 1, 2 or 4 channels");
     writeAtomically(path, [&](const std::filesystem::path& temporary) { writeExr(temporary, width, height, channels, values); });
 }
 

@@ -31,8 +31,8 @@ uint8_t quantise(float v);
 void writeImage(const std::filesystem::path& path, const RgbaImage& image);
 RgbaImage readImage(const std::filesystem::path& path);
 
-// One channel of float data (a dump of an R32 image, say) as an EXR with one channel "Y"
-// or four channels R, G, B, A; channels: 1 or 4.
+// Float data (a dump of an R32 image, say) as an EXR with one channel "Y", two channels
+// R, G or four channels R, G, B, A; channels: 1, 2 or 4.
 void writeExrChannels(const std::filesystem::path& path, uint32_t width, uint32_t height, uint32_t channels,
                       const float* values);
 

@@ -59,6 +59,19 @@ TEST_F(CommandLineTest, RenderWritesTheImageAndReport) {
     EXPECT_TRUE(std::filesystem::exists(dir_ / "dump" / "finish_composite.color.exr"));
 }
 
+// A mesh's frame graph holds two-channel (ray interval) and unsigned (entry face) images.
+TEST_F(CommandLineTest, DumpWritesEveryImageOfAMeshFrame) {
+    auto scene = writeScene(R"({"data": {"path": "gen:hexbox?nx=3&ny=3&nz=3"}, "render": {"size": [12, 10]}})");
+    CommandResult run = runFacetray("render " + scene + " -o " + (dir_ / "out.exr").string() + " --dump " +
+                                    (dir_ / "dump").string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    const auto interval = facetray::io::readImage(dir_ / "dump" / "ray_interval_clear.ray_interval.exr");
+    EXPECT_EQ(interval.width, 12u);
+    EXPECT_EQ(interval.height, 10u);
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "dump" / "ray_setup_face.entry_face.exr"));
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "dump" / "tsfsl_traverse.accumulation.exr"));
+}
+
 TEST_F(CommandLineTest, SizeOverrideIsApplied) {
     auto scene = writeScene(std::string("{") + kGoodData + "}");
     CommandResult run = runFacetray("render " + scene + " -o " + (dir_ / "o.png").string() + " --size 20x10");

@@ -24,33 +24,26 @@ struct RenderOptions {
     job::SceneOverrides overrides;
 };
 
-// One dumped image as floats: RGBA images keep four channels, single-channel ones one.
+// One dumped image as floats: each keeps its channels (four, two or one); unsigned words
+// become floats (face IDs stay exact up to 2^24).
 void writeDump(const std::filesystem::path& file, const graph::DumpedImage& dump) {
     const size_t texels = size_t(dump.width) * dump.height;
-    std::vector<float> values;
-    uint32_t channels = 4;
+    uint32_t channels = 0;
+    bool words = false;
     switch (dump.format) {
-        case VK_FORMAT_R32G32B32A32_SFLOAT:
-            values.resize(texels * 4);
-            std::memcpy(values.data(), dump.texels.data(), values.size() * sizeof(float));
-            break;
-        case VK_FORMAT_R32_SFLOAT:
-            channels = 1;
-            values.resize(texels);
-            std::memcpy(values.data(), dump.texels.data(), values.size() * sizeof(float));
-            break;
-        case VK_FORMAT_R32_UINT: {
-            channels = 1;
-            const auto* words = reinterpret_cast<const uint32_t*>(dump.texels.data());
-            values.assign(words, words + texels);  // face IDs stay exact up to 2^24
-            break;
-        }
-        case VK_FORMAT_R32G32B32A32_UINT: {
-            const auto* words = reinterpret_cast<const uint32_t*>(dump.texels.data());
-            values.assign(words, words + texels * 4);
-            break;
-        }
+        case VK_FORMAT_R32G32B32A32_SFLOAT: channels = 4; break;
+        case VK_FORMAT_R32G32_SFLOAT: channels = 2; break;
+        case VK_FORMAT_R32_SFLOAT: channels = 1; break;
+        case VK_FORMAT_R32G32B32A32_UINT: channels = 4, words = true; break;
+        case VK_FORMAT_R32_UINT: channels = 1, words = true; break;
         default: throw std::runtime_error("cannot dump image '" + dump.resource + "': unsupported format");
+    }
+    std::vector<float> values(texels * channels);
+    if (words) {
+        const auto* word = reinterpret_cast<const uint32_t*>(dump.texels.data());
+        values.assign(word, word + values.size());
+    } else {
+        std::memcpy(values.data(), dump.texels.data(), values.size() * sizeof(float));
     }
     io::writeExrChannels(file, dump.width, dump.height, channels, values.data());
 }
