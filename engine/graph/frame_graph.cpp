@@ -373,7 +373,9 @@ const gpu::Image& ResourcePool::image(uint32_t slot, const ImageDesc& desc) {
 const gpu::Buffer& ResourcePool::buffer(uint32_t slot, const BufferDesc& desc) {
     if (buffers_.size() <= slot) buffers_.resize(slot + 1);
     auto& entry = buffers_[slot];
-    if (!entry || entry->size() != desc.size) entry = std::make_unique<gpu::Buffer>(context_, desc.size);
+    // Any transient may hold a dispatch's arguments (vkCmdDispatchIndirect).
+    if (!entry || entry->size() != desc.size)
+        entry = std::make_unique<gpu::Buffer>(context_, desc.size, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     return *entry;
 }
 

@@ -254,7 +254,7 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
         if (rect.empty()) continue;  // behind the eye or off screen
         const volume::RaySetupView view{frame_.camera, width_, height_, rect, 0,
                                         volume::largestFacePixels(bricked_.bricks[b], frame_.camera)};
-        graph::ResourceHandle previousExit, previousTiles;  // none: the first layer starts at the eye
+        graph::ResourceHandle previousExit, previousTiles, previousRays;  // none: the first layer starts at the eye
         const volume::BrickKind kind = bricks_.kind(b);
         for (uint32_t layer = 0; layer < maxLayers_; ++layer) {
             if (kind != volume::BrickKind::Unstructured) {
@@ -268,7 +268,8 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
             }
             const volume::UnstructuredVolume& volume = bricks_.unstructured();
             const volume::RaySetupImages entry =
-                volume::addRaySetup(graph, setupPipelines_, volume.raySetupBrick(b), view, previousExit, previousTiles);
+                volume::addRaySetup(graph, setupPipelines_, volume.raySetupBrick(b), view, previousExit, previousTiles,
+                                    previousRays);
             const uint32_t slot = b * maxLayers_ + layer;
             const volume::TraversalImages out =
                 volume::addUnstructuredTraversal(graph, traversalPipelines_, frameResources_, volume, b, entry.entryFace,
@@ -282,6 +283,7 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
                 graph, checkPipeline_, out.exitDepth, out.failures, slot, rect, width_, height_);
             traversal.failures = checked.failures;
             previousTiles = checked.nextLayerTiles;
+            previousRays = checked.nextLayerRays;
         }
     }
     return accumulation;

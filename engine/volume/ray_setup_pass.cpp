@@ -23,26 +23,48 @@ struct ResolvePush {
     glm::ivec4 rect;
 };
 
+// ray_setup_arguments.comp's parameters: the groups it passes on where rays go on.
+struct ArgumentsPush {
+    glm::uvec4 rasterise;
+    glm::uvec4 resolve;
+};
+// Where its dispatch arguments lie in the buffer it writes (bytes).
+constexpr VkDeviceSize kRasteriseArguments = 0, kResolveArguments = 4 * sizeof(uint32_t);
+constexpr VkDeviceSize kArgumentsBytes = 8 * sizeof(uint32_t);
+
 // One brick and layer's images, as its passes hand them on.
 struct SetupImages {
     ResourceHandle entryFace, entryDepth;
     ResourceHandle enteredBeforeBox, leftBeforeBox;  // the last crossings before the box (ray_setup_depth.comp)
     ResourceHandle startDepth;
     ResourceHandle startTiles;  // invalid: none (the shaders then read none, push rows.y 0)
+    ResourceHandle arguments;   // the indirect dispatches' (a later layer's); invalid: direct
     // What the shaders' binding of the start tiles gets: the start depth where there are none.
     ResourceHandle tilesBinding() const { return startTiles.valid() ? startTiles : startDepth; }
     void readStart(PassBuilder& b) const {
         b.read(startDepth);
         if (startTiles.valid()) b.read(startTiles);
+        if (arguments.valid()) b.read(arguments);
     }
 };
 
 struct SetupDispatch {
     RaySetupPush push;
-    glm::uvec2 groups;   // face groups, row slices
-    glm::ivec4 clipped;  // the pixels set up, inside the image: x0, y0, x1, y1
-    bool idle;           // nothing to rasterise: the cleared images are the answer
+    glm::uvec2 groups;         // face groups, row slices
+    glm::uvec2 resolveGroups;  // over the clipped pixels
+    glm::ivec4 clipped;        // the pixels set up, inside the image: x0, y0, x1, y1
+    bool idle;                 // nothing to rasterise: the cleared images are the answer
 };
+
+// Records `pipeline`'s dispatch of `groups`, or of the groups at `offset` in the arguments
+// buffer where the images have one.
+void dispatchSetup(PassContext& ctx, const gpu::ComputePipeline& pipeline, std::span<const gpu::BoundResource> resources,
+                   const void* push, const SetupImages& images, glm::uvec2 groups, VkDeviceSize offset) {
+    if (images.arguments.valid())
+        pipeline.dispatchIndirect(ctx.commandBuffer(), resources, push, ctx.buffer(images.arguments), offset);
+    else
+        pipeline.dispatch(ctx.commandBuffer(), resources, push, groups.x, groups.y);
+}
 
 SetupDispatch setupDispatch(const RaySetupPipelines& pipelines, const RaySetupBrick& brick, const RaySetupView& view,
                             bool tiles) {
@@ -63,6 +85,8 @@ SetupDispatch setupDispatch(const RaySetupPipelines& pipelines, const RaySetupBr
              glm::uvec4(slices, tiles ? 1u : 0u, 0u, 0u), glm::vec4(box.lo, brick.walkTo ? 1.0f : 0.0f),
              glm::vec4(box.hi, 0.0f)},
             {gpu::groupCount(brick.boundaryFaceCount, kFaceGroupSize), slices},
+            {gpu::groupCount(uint32_t(std::max(clipped.z - clipped.x + 1, 0)), kPixelGroupSize),
+             gpu::groupCount(uint32_t(std::max(clipped.w - clipped.y + 1, 0)), kPixelGroupSize)},
             clipped,
             idle};
 }
@@ -78,7 +102,23 @@ void dispatchRasteriser(PassContext& ctx, const gpu::ComputePipeline& pipeline, 
                                       ctx.image(images.startDepth),
                                       ctx.image(images.tilesBinding()),
                                       ctx.image(own)...};
-    pipeline.dispatch(ctx.commandBuffer(), resources, &dispatch.push, dispatch.groups.x, dispatch.groups.y);
+    dispatchSetup(ctx, pipeline, resources, &dispatch.push, images, dispatch.groups, kRasteriseArguments);
+}
+
+void addArguments(FrameGraph& graph, const RaySetupPipelines& pipelines, const SetupDispatch& dispatch,
+                  ResourceHandle raysGoOn, SetupImages& images) {
+    images.arguments = graph.createBuffer("ray_setup_arguments", {kArgumentsBytes});
+    graph.addPass(
+        "ray_setup_arguments",
+        [&](PassBuilder& b) {
+            b.read(raysGoOn);
+            images.arguments = b.write(images.arguments);
+        },
+        [&pipelines, raysGoOn, arguments = images.arguments, dispatch](PassContext& ctx) {
+            gpu::BoundResource resources[] = {ctx.buffer(raysGoOn), ctx.buffer(arguments)};
+            const ArgumentsPush push{glm::uvec4(dispatch.groups, 0u, 0u), glm::uvec4(dispatch.resolveGroups, 0u, 0u)};
+            pipelines.arguments().dispatch(ctx.commandBuffer(), resources, &push, 1, 1);
+        });
 }
 
 void addClear(FrameGraph& graph, SetupImages& images, bool firstLayer) {
@@ -128,15 +168,15 @@ void addResolve(FrameGraph& graph, const RaySetupPipelines& pipelines, const Set
         [&](PassBuilder& b) {
             b.read(images.enteredBeforeBox);
             b.read(images.leftBeforeBox);
+            if (images.arguments.valid()) b.read(images.arguments);
             images.entryDepth = b.modify(images.entryDepth);
         },
-        [&pipelines, images, clipped = dispatch.clipped](PassContext& ctx) {
+        [&pipelines, images, dispatch](PassContext& ctx) {
             gpu::BoundResource resources[] = {ctx.image(images.entryDepth), ctx.image(images.enteredBeforeBox),
                                               ctx.image(images.leftBeforeBox)};
-            const ResolvePush push{clipped};
-            pipelines.resolve().dispatch(ctx.commandBuffer(), resources, &push,
-                                         gpu::groupCount(uint32_t(clipped.z - clipped.x + 1), kPixelGroupSize),
-                                         gpu::groupCount(uint32_t(clipped.w - clipped.y + 1), kPixelGroupSize));
+            const ResolvePush push{dispatch.clipped};
+            dispatchSetup(ctx, pipelines.resolve(), resources, &push, images, dispatch.resolveGroups,
+                          kResolveArguments);
         });
 }
 
@@ -173,7 +213,10 @@ RaySetupPipelines::RaySetupPipelines(gpu::Context& context)
       resolve_(context, {"ray_setup_resolve.comp",
                          {gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                           gpu::BindingType::StorageImage},
-                         sizeof(ResolvePush)}) {}
+                         sizeof(ResolvePush)}),
+      arguments_(context, {"ray_setup_arguments.comp",
+                           {gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
+                           sizeof(ArgumentsPush)}) {}
 
 uint32_t largestFaceTriangleCount(std::span<const uint32_t> words, std::span<const uint32_t> faceReferences) {
     uint32_t largest = 0;
@@ -183,7 +226,8 @@ uint32_t largestFaceTriangleCount(std::span<const uint32_t> words, std::span<con
 }
 
 RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines, const RaySetupBrick& brick,
-                           const RaySetupView& view, ResourceHandle previousExitDepth, ResourceHandle startTiles) {
+                           const RaySetupView& view, ResourceHandle previousExitDepth, ResourceHandle startTiles,
+                           ResourceHandle startRays) {
     const graph::ImageDesc desc{view.width, view.height, VK_FORMAT_R32_UINT};
     // Layer 0 starts every pixel at t = 0: an image of zeros stands in for an exit depth.
     const bool firstLayer = !previousExitDepth.valid();
@@ -192,9 +236,11 @@ RaySetupImages addRaySetup(FrameGraph& graph, const RaySetupPipelines& pipelines
                        graph.createImage("entered_before_box", desc),
                        graph.createImage("left_before_box", desc),
                        firstLayer ? graph.createImage("ray_setup_start_depth", desc) : previousExitDepth,
-                       startTiles};
+                       startTiles,
+                       {}};
     const SetupDispatch dispatch = setupDispatch(pipelines, brick, view, startTiles.valid());
     addClear(graph, images, firstLayer);
+    if (startRays.valid() && !dispatch.idle) addArguments(graph, pipelines, dispatch, startRays, images);
     addDepth(graph, pipelines, brick, dispatch, images);
     if (brick.walkTo && !dispatch.idle) addResolve(graph, pipelines, dispatch, images);
     addFace(graph, pipelines, brick, dispatch, images);

@@ -43,6 +43,7 @@ public:
     const gpu::ComputePipeline& depth() const { return depth_; }
     const gpu::ComputePipeline& face() const { return face_; }
     const gpu::ComputePipeline& resolve() const { return resolve_; }
+    const gpu::ComputePipeline& arguments() const { return arguments_; }
     // The lanes that share each triangle's pixels (sharedRowSlices).
     uint32_t subgroupSize() const { return subgroupSize_; }
 
@@ -51,6 +52,7 @@ private:
     gpu::ComputePipeline depth_;
     gpu::ComputePipeline face_;
     gpu::ComputePipeline resolve_;
+    gpu::ComputePipeline arguments_;
 };
 
 // A brick's device arrays (docs/tsfsl-layout.md), owned by the caller.
@@ -83,15 +85,17 @@ struct RaySetupImages {
     graph::ResourceHandle entryDepth;
 };
 
-// Adds "ray_setup_clear", "ray_setup_depth", "ray_setup_resolve" (bricks with walkTo) and
-// "ray_setup_face" for one brick and layer.
+// Adds "ray_setup_clear", "ray_setup_arguments" (with startRays), "ray_setup_depth",
+// "ray_setup_resolve" (bricks with walkTo) and "ray_setup_face" for one brick and layer.
 // previousExitDepth: the exit_depth image of the previous layer's traversal; an invalid
 // handle for layer 0 (every pixel then starts at t = 0). startTiles: the previous layer's
 // next_layer_tiles (traversal_check_pass.h), where the rays that go on lie; invalid: look
-// everywhere. Returns the two new images (transients of the graph: mark them as outputs or
-// read them in a later pass).
+// everywhere. startRays: the previous layer's next_layer_rays; where it is 0 no ray goes on
+// and the layer dispatches nothing (the cleared images are its answer); invalid: dispatch.
+// Returns the two new images (transients of the graph: mark them as outputs or read them in
+// a later pass).
 RaySetupImages addRaySetup(graph::FrameGraph& graph, const RaySetupPipelines& pipelines, const RaySetupBrick& brick,
                            const RaySetupView& view, graph::ResourceHandle previousExitDepth,
-                           graph::ResourceHandle startTiles = {});
+                           graph::ResourceHandle startTiles = {}, graph::ResourceHandle startRays = {});
 
 }  // namespace facetray::volume

@@ -21,7 +21,7 @@ struct CheckPush {
 TraversalCheckPipeline::TraversalCheckPipeline(gpu::Context& context)
     : pipeline_(context, {"traversal_check.comp",
                           {gpu::BindingType::StorageImage, gpu::BindingType::StorageBuffer,
-                           gpu::BindingType::StorageImage},
+                           gpu::BindingType::StorageImage, gpu::BindingType::StorageBuffer},
                           sizeof(CheckPush)}) {}
 
 graph::ResourceHandle addClearTraversalFailures(graph::FrameGraph& graph, graph::ResourceHandle failures) {
@@ -39,12 +39,18 @@ TraversalCheckImages addTraversalCheck(graph::FrameGraph& graph, const Traversal
     TraversalCheckImages out{failures,
                              graph.createImage("next_layer_tiles", {gpu::groupCount(width, kLayerTileSize),
                                                                     gpu::groupCount(height, kLayerTileSize),
-                                                                    VK_FORMAT_R32_UINT})};
+                                                                    VK_FORMAT_R32_UINT}),
+                             graph.createBuffer("next_layer_rays", {sizeof(uint32_t)})};
     graph.addPass(
-        "clear_next_layer_tiles", [&](graph::PassBuilder& b) { out.nextLayerTiles = b.write(out.nextLayerTiles); },
-        [tiles = out.nextLayerTiles](graph::PassContext& ctx) {
+        "clear_next_layer_tiles",
+        [&](graph::PassBuilder& b) {
+            out.nextLayerTiles = b.write(out.nextLayerTiles);
+            out.nextLayerRays = b.write(out.nextLayerRays);
+        },
+        [tiles = out.nextLayerTiles, rays = out.nextLayerRays](graph::PassContext& ctx) {
             const uint32_t none[4] = {0u, 0u, 0u, 0u};
             ctx.image(tiles).recordClear(ctx.commandBuffer(), none);
+            vkCmdFillBuffer(ctx.commandBuffer(), ctx.buffer(rays).handle(), 0, VK_WHOLE_SIZE, 0);
         });
     graph.addPass(
         "check_traversal",
@@ -52,10 +58,11 @@ TraversalCheckImages addTraversalCheck(graph::FrameGraph& graph, const Traversal
             b.read(exitDepth);
             out.failures = b.modify(out.failures);
             out.nextLayerTiles = b.modify(out.nextLayerTiles);
+            out.nextLayerRays = b.modify(out.nextLayerRays);
         },
         [&pipeline, exitDepth, out, slot, rect](graph::PassContext& ctx) {
             gpu::BoundResource resources[] = {ctx.image(exitDepth), ctx.buffer(out.failures),
-                                              ctx.image(out.nextLayerTiles)};
+                                              ctx.image(out.nextLayerTiles), ctx.buffer(out.nextLayerRays)};
             const CheckPush push{glm::ivec4(rect.x0, rect.y0, rect.x1, rect.y1), slot};
             pipeline.pipeline().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
                                          gpu::groupCount(rect.height(), 8));

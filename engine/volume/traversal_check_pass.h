@@ -2,7 +2,8 @@
 // markers of unstructured_params.h in exit_depth), into a small buffer the host reads after
 // the frame: a corrupt array or a traversal fault is reported with its brick, not drawn.
 // It also marks the tiles of the rays that go on to the next layer (a finite exit depth),
-// where that layer's ray setup looks (ray_setup.glsl).
+// where that layer's ray setup looks (ray_setup.glsl), and flags whether any does, so that
+// the ray setup of a layer no ray reaches dispatches nothing (ray_setup_arguments.comp).
 #pragma once
 
 #include <cstdint>
@@ -45,11 +46,13 @@ struct TraversalCheckImages {
     // r32ui, ceil(width / kLayerTileSize) x ceil(height / kLayerTileSize): nonzero where a
     // pixel of the tile has a finite exit depth (a transient of the graph).
     graph::ResourceHandle nextLayerTiles;
+    // One uint32 (a transient buffer): nonzero where any pixel has a finite exit depth.
+    graph::ResourceHandle nextLayerRays;
 };
 
 // "clear_next_layer_tiles" and "check_traversal": adds the failed rays of one exit_depth
 // image of width x height, within the rectangle its traversal dispatched, to the words of
-// `slot`, and marks the tiles of the rays that go on.
+// `slot`, marks the tiles of the rays that go on and flags whether any does.
 TraversalCheckImages addTraversalCheck(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
                                        graph::ResourceHandle exitDepth, graph::ResourceHandle failures, uint32_t slot,
                                        const PixelRect& rect, uint32_t width, uint32_t height);
