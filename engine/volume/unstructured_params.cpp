@@ -24,6 +24,8 @@ UnstructuredBrickParams makeUnstructuredBrickParams(const mesh::bricks::Brick& b
     params.box_min = glm::vec4(glm::vec3(brick.box.lo), sampling.adaptiveThreshold);
     params.box_max = glm::vec4(glm::vec3(brick.box.hi), kDefaultTTolerance);
     params.mode_counts = glm::uvec4(uint32_t(sampling.mode), packed.pointCount, 4u * cells + 64u, maxFaces);
+    params.cells_min = glm::vec4(glm::vec3(brick.cellBounds.lo), 0.0f);
+    params.cells_max = glm::vec4(glm::vec3(brick.cellBounds.hi), 0.0f);
     return params;
 }
 

@@ -13,7 +13,7 @@
 //   binding 7  storage image   rgba32f accumulation           read and written
 //   binding 8  storage image   r32ui exit_depth               written for every pixel
 //   (bindings 9 to 11 and the parameters' tail: unstructured_traverse.comp)
-//   binding 12 storage buffer  UnstructuredBrickParams (std430, 64 bytes), then the traversal-check
+//   binding 12 storage buffer  UnstructuredBrickParams (std430, 96 bytes), then the traversal-check
 //                              slot, dispatch and resume layout (the dispatch's parameters)
 // Local size 8x8; dispatch ceil(rect width / 8) x ceil(rect height / 8) over pixel_rect.
 #pragma once
@@ -65,8 +65,12 @@ struct UnstructuredBrickParams {
     // dispatch (rays outside it miss the box, so the reference, which traverses every pixel,
     // gives the same image).
     glm::ivec4 pixel_rect;
+    // xyz: the bounds of the brick's cells, where every face a later depth layer could enter
+    // through lies (a ray that leaves the mesh past them goes on to no further layer); w: 0
+    glm::vec4 cells_min;
+    glm::vec4 cells_max;
 };
-static_assert(sizeof(UnstructuredBrickParams) == 64);
+static_assert(sizeof(UnstructuredBrickParams) == 96);
 
 // Relative tolerance of ray parameters: neighbouring triangles' hits at one shared edge
 // differ by rounding, so exits up to tolerance * (|t| + box diagonal) before the current t

@@ -300,6 +300,22 @@ TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const Sheare
     return step;
 }
 
+namespace {
+
+// Whether a ray that leaves the mesh at t is still inside the brick's cell bounds more than
+// `tolerance` beyond: every face a later depth layer could enter through lies in them, so a
+// ray past them is done with the brick (a box-shaped mesh's rays, say, which leave it on its
+// bounds). What lies within the tolerance is shorter than the traversal resolves.
+bool mayMeetCellsAgain(const scene::Ray& ray, const UnstructuredBrickParams& p, float t, float tolerance) {
+    MarchBrick cells{};
+    cells.bounds_min = p.cells_min;
+    cells.bounds_max = p.cells_max;
+    float t0, t1;
+    return intersectBrick(ray, cells, t0, t1) && t1 - t > tolerance;
+}
+
+}  // namespace
+
 LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
                            const scene::Ray& ray, uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation,
                            glm::vec2 interval, std::vector<CellSegment>* segments) {
@@ -401,7 +417,8 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
             // Faces without a cell behind them inside the box lie on the mesh boundary (the
             // faces towards other bricks' cells lie outside it).
             if (boundary && s.t1 >= tb0) compositeBoundary(state, frame, brick, ray, exitHit, false);
-            result.exitDepth = std::bit_cast<uint32_t>(s.t1);
+            if (mayMeetCellsAgain(ray, p, s.t1, p.box_max.w * (std::abs(s.t1) + diagonal)))
+                result.exitDepth = std::bit_cast<uint32_t>(s.t1);
             break;
         }
         cell = {exitHit.address, !exitHit.cellInFront};

@@ -25,7 +25,7 @@ struct TraversalPush {
     glm::uvec4 slotDispatch;
     glm::uvec4 resumeLayout;
 };
-static_assert(sizeof(TraversalPush) == 96);
+static_assert(sizeof(TraversalPush) == 128);
 
 // `values` in a texel buffer of `format`, `components` of them to a texel.
 template <typename T>

@@ -23,7 +23,7 @@
 //                                                   writes its state (traversal_failure.h)
 //   binding 11 storage buffer  uint resume[]        rays waiting for the next dispatch
 //                                                   (traversal_resume_pass.h)
-//   binding 12 storage buffer  the dispatch's parameters: UnstructuredBrickParams (std430, 64
+//   binding 12 storage buffer  the dispatch's parameters: UnstructuredBrickParams (std430, 96
 //                              bytes), then uvec4 slot_dispatch, uvec4 resume_layout (TraversalPush
 //                              of unstructured_traversal_pass.cpp).
 // Local size 8x8x1. The first dispatch of a brick and layer: ceil(rect width / 8) x
@@ -80,6 +80,8 @@ DISPATCH_PARAMETERS(12) UnstructuredBrickParams {
     vec4 box_max;      // xyz: brick box; w: relative t tolerance
     uvec4 mode_counts; // sampling mode (read as samplingMode), pointCount, step limit, face limit
     ivec4 pixel_rect;  // the pixels dispatched: x0, y0, x1, y1 inclusive
+    vec4 cells_min;    // xyz: the bounds of the brick's cells
+    vec4 cells_max;
     uvec4 slot_dispatch; // x: the traversal-check slot of this brick and layer, y: dispatch (0 the
                          // first), z: records per slot, w: loop runs per ray (0: no budget)
     uvec4 resume_layout; // x: list word, y: list capacity, z: state word
@@ -294,6 +296,14 @@ vec3 hitNormal(FaceHit hit) {
     const uvec3 tri = faceTriangle(address, TSFSL_WORD(address), hit.triangle);
     const vec3 p0 = vertexPosition(tri.x);
     return cross(vertexPosition(tri.y) - p0, vertexPosition(tri.z) - p0);
+}
+
+// mayMeetCellsAgain of the reference: whether a ray that leaves the mesh at t is still inside
+// the brick's cell bounds more than the t tolerance beyond, so that a later depth layer may
+// find it an entry.
+bool mayMeetCellsAgain(Ray ray, float t, float tolerance) {
+    float t0, t1;
+    return intersectBox(ray, brick.cells_min.xyz, brick.cells_max.xyz, t0, t1) && t1 - t > tolerance;
 }
 
 // Composites the boundary sample of a hit where the ray enters (frontFace) or leaves the
@@ -767,7 +777,8 @@ void main() {
         if (hitCellInFront(exitHit) && (crossing.exitHeader & TSFSL_LINK_MASK) == TSFSL_NO_LINK) {
             // Faces without a cell behind them inside the box lie on the mesh boundary.
             if (boundary && s.t1 >= tb0) compositeBoundary(color, transmittance, sampled, ray, exitHit, false);
-            exitDepth = floatBitsToUint(s.t1);
+            if (mayMeetCellsAgain(ray, s.t1, brick.box_max.w * (abs(s.t1) + diagonal)))
+                exitDepth = floatBitsToUint(s.t1);
             ended = true;
             break;
         }

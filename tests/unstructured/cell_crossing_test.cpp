@@ -71,6 +71,24 @@ TEST(CellCrossing, TetrahedronExitsThroughTheFarFaceNotTheEntryFace) {
     EXPECT_EQ(c.entry.address, bruteForceEntry(brick, ray).face & 0xFFFFFFu);
 }
 
+TEST(CellCrossing, RaysThatLeaveTheMeshGoOnOnlyInsideTheCellBounds) {
+    // Two tetrahedra, the second 3 units above the first along z: one brick.
+    const mesh::Mesh pair = tsfsl_test::meshFromTets(
+        {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, 0, 3}, {1, 0, 3}, {0, 1, 3}, {0, 0, 4}},
+        {{{0, 1, 2, 3}}, {{4, 5, 6, 7}}});
+    const mesh::bricks::Brick brick = ray_setup_test::wholeMeshBrick(pair);
+    // Up z it leaves the first through x + y + z = 1 (t = 1.6) with the second ahead.
+    const Traced up = trace(brick, {{0.2f, 0.2f, -1.0f}, {0.0f, 0.0f, 1.0f}});
+    ASSERT_FALSE(up.segments.empty());
+    EXPECT_NEAR(up.segments.back().t1, 1.6f, 1e-6f);
+    EXPECT_EQ(up.result.exitDepth, std::bit_cast<uint32_t>(up.segments.back().t1));
+    // Down -x it leaves the first through x = 0 (t = 2), where it leaves the cell bounds too.
+    const Traced across = trace(brick, {{2.0f, 0.2f, 0.2f}, {-1.0f, 0.0f, 0.0f}});
+    ASSERT_FALSE(across.segments.empty());
+    EXPECT_NEAR(across.segments.back().t1, 2.0f, 1e-6f);
+    EXPECT_EQ(across.result.exitDepth, volume::kNoFurtherLayer);
+}
+
 TEST(CellCrossing, RaysThroughSharedEdgesAndVerticesNeverFallThrough) {
     // Axis-aligned rays exactly along grid lines run through vertices, edges and edge-on
     // faces of many cells at once.
@@ -82,8 +100,10 @@ TEST(CellCrossing, RaysThroughSharedEdgesAndVerticesNeverFallThrough) {
             ASSERT_FALSE(traced.segments.empty()) << x << ", " << y;
             EXPECT_FALSE(volume::isTraversalFailure(traced.result.exitDepth)) << x << ", " << y;
             EXPECT_NEAR(clippedLength(traced.segments, 0.0, 1e30), 3.0, 1e-5) << x << ", " << y;
-            // It leaves the mesh at its far side, z = 3, two units from the origin.
-            EXPECT_NEAR(std::bit_cast<float>(traced.result.exitDepth), 5.0f, 1e-5f) << x << ", " << y;
+            // It leaves the mesh at its far side, z = 3, five units from the origin, on the
+            // bounds of the brick's cells: no later layer could find it an entry.
+            EXPECT_NEAR(traced.segments.back().t1, 5.0f, 1e-5f) << x << ", " << y;
+            EXPECT_EQ(traced.result.exitDepth, volume::kNoFurtherLayer) << x << ", " << y;
         }
     // Diagonal rays through the interior vertices and edges of the tetrahedral split.
     const mesh::bricks::Brick tets = ray_setup_test::wholeMeshBrick(tsfsl_test::tetBlock(2, 2, 2));
@@ -122,8 +142,9 @@ TEST(CellCrossing, TetrahedronWalkCrossesWhatTheTriangleTestsCross) {
                     const std::string where = std::to_string(jitter) + ": " + std::to_string(u) + ", " + std::to_string(v);
                     ASSERT_FALSE(volume::isTraversalFailure(walk.result.exitDepth)) << where;
                     ASSERT_FALSE(volume::isTraversalFailure(tested.result.exitDepth)) << where;
-                    EXPECT_NEAR(std::bit_cast<float>(walk.result.exitDepth), std::bit_cast<float>(tested.result.exitDepth),
-                                1e-5f) << where;
+                    EXPECT_NEAR(walk.segments.back().t1, tested.segments.back().t1, 1e-5f) << where;
+                    EXPECT_EQ(walk.result.exitDepth == volume::kNoFurtherLayer,
+                              tested.result.exitDepth == volume::kNoFurtherLayer) << where;
                     EXPECT_NEAR(clippedLength(walk.segments, 0.0, 1e30), clippedLength(tested.segments, 0.0, 1e30), 1e-5)
                         << where;
                     walked += walk.segments.size() > 1;
