@@ -121,6 +121,18 @@ void addTimings(FrameReport& total, const FrameReport& part) {
     total.passes.insert(total.passes.end(), part.passes.begin(), part.passes.end());
 }
 
+std::string depthLayerWarning(const FrameReport& frame, const scene::Scene& scene) {
+    if (frame.raysPastLastLayer == 0) return {};
+    const bool low = scene.render.quality == scene::Quality::Low;
+    const uint32_t layers = low ? 1u : scene.render.depth_layers;
+    const std::string limit = low ? "the one depth layer of render.quality low"
+                              : layers == 1 ? "the one depth layer of render.depth_layers"
+                                            : "the last of " + std::to_string(layers) + " depth layers (render.depth_layers)";
+    return "warning: " + std::to_string(frame.raysPastLastLayer) + " rays met the mesh again after " + limit +
+           ": their pixels miss what lies behind; raise render.depth_layers (at most 64)" +
+           (low ? " and use render.quality high" : "");
+}
+
 void copyOptics(const scene::Scene& from, scene::Scene& to) {
     to.transfer = from.transfer;
     to.transferRangeGiven = from.transferRangeGiven;

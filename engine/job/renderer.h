@@ -28,11 +28,18 @@ struct FrameReport {
     double frameMs = 0.0;                    // host clock, submission to completion
     std::vector<graph::PassTiming> passes;   // timestamp queries, in execution order
     std::vector<graph::DumpedImage> dumps;   // with dumpImages: every image every pass wrote
+    // Rays that met a brick's mesh again after its last depth layer (render.depth_layers):
+    // their pixels miss what lies behind.
+    uint32_t raysPastLastLayer = 0;
 };
 
 // Adds `part`'s host time and pass timings to `total`: one frame rendered in several
 // submissions (batches, or again with more traversal dispatches). The dumps stay apart.
 void addTimings(FrameReport& total, const FrameReport& part);
+
+// What to tell the user of a frame whose rays met the mesh again after the last of the
+// scene's depth layers (empty where none did).
+std::string depthLayerWarning(const FrameReport& frame, const scene::Scene& scene);
 
 // How the bricks are held (thesis §2.3.1): their original cells, resampled voxels, or nothing
 // (DOI 0 everywhere: only the mesh boundary can show).

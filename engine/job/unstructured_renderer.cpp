@@ -138,6 +138,7 @@ UnstructuredRenderer::UnstructuredRenderer(gpu::Context& context, const scene::S
       // Slots for the high-quality depth layers, so that setQuality keeps the buffer.
       traversalFailures_(context, VkDeviceSize(bricked_.bricks.size()) * sceneLayers_ * volume::kTraversalCheckWords *
                                               sizeof(uint32_t)),
+      raysPastLastLayer_(context, VkDeviceSize(bricked_.bricks.size()) * sizeof(uint32_t)),
       // For the full output size, so that setQuality keeps it too.
       traversalResume_(context, outWidth_, outHeight_, uint32_t(bricked_.bricks.size()) * sceneLayers_,
                        volume::deviceRayBudget(context)),
@@ -237,10 +238,12 @@ uint32_t UnstructuredRenderer::surfaceLayerCount() const {
 UnstructuredRenderer::TraversalBuffers UnstructuredRenderer::importTraversalBuffers(graph::FrameGraph& graph,
                                                                                   bool clear) const {
     TraversalBuffers buffers{graph.importBuffer("traversal_failures", traversalFailures_),
-                             graph.importBuffer("traversal_resume", traversalResume_.buffer())};
+                             graph.importBuffer("traversal_resume", traversalResume_.buffer()),
+                             graph.importBuffer("rays_past_last_layer", raysPastLastLayer_)};
     if (clear) {
         buffers.failures = volume::addClearTraversalFailures(graph, buffers.failures);
         buffers.resume = volume::addClearTraversalResume(graph, buffers.resume, traversalResume_);
+        buffers.raysPastLastLayer = volume::addClearDepthLayerProbes(graph, buffers.raysPastLastLayer);
     }
     return buffers;
 }
@@ -285,6 +288,15 @@ graph::ResourceHandle UnstructuredRenderer::addBricks(graph::FrameGraph& graph, 
             previousTiles = checked.nextLayerTiles;
             previousRays = checked.nextLayerRays;
         }
+        if (kind != volume::BrickKind::Unstructured) continue;
+        // One more layer's ray setup, which dispatches nothing unless rays went on: the rays it
+        // would start are counted, so that a frame can say what the layer limit cut short.
+        const volume::UnstructuredVolume& volume = bricks_.unstructured();
+        const volume::RaySetupImages beyond = volume::addRaySetup(graph, setupPipelines_, volume.raySetupBrick(b), view,
+                                                                  previousExit, previousTiles, previousRays);
+        traversal.raysPastLastLayer = volume::addDepthLayerProbe(
+            graph, checkPipeline_, beyond.entryFace, beyond.entryDepth, interval, traversal.raysPastLastLayer, b,
+            volume::walkToBox(volume.params(b)), frame_.camera, rect);
     }
     return accumulation;
 }
@@ -348,7 +360,14 @@ FrameReport UnstructuredRenderer::renderBatches(io::RgbaImage& image, bool dumpI
         total.dumps = std::move(attempt.dumps);  // those of the frame that counts
     } while (growTraversalDispatches());
     volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
+    total.raysPastLastLayer = raysPastLastLayer();
     return total;
+}
+
+uint32_t UnstructuredRenderer::raysPastLastLayer() const {
+    uint32_t rays = 0;
+    for (uint32_t brickRays : raysPastLastLayer_.download<uint32_t>()) rays += brickRays;
+    return rays;
 }
 
 bool UnstructuredRenderer::growTraversalDispatches() {
@@ -376,6 +395,7 @@ FrameReport UnstructuredRenderer::renderAccumulation(io::RgbaImage& accumulation
         addTimings(report, runFrameGraph(graph, context_, pool_, accumulation_, false, accumulation));
     } while (growTraversalDispatches());
     volume::reportTraversalFailures(traversalFailures_.download<uint32_t>(), maxLayers_);
+    report.raysPastLastLayer = raysPastLastLayer();
     return report;
 }
 

@@ -72,9 +72,9 @@ public:
 private:
     // The traversal's failure counters and waiting rays as the frame graph versions them.
     struct TraversalBuffers {
-        graph::ResourceHandle failures, resume;
+        graph::ResourceHandle failures, resume, raysPastLastLayer;
     };
-    // Both imported into `graph`, cleared when `clear` (a frame's first batch).
+    // All imported into `graph`, cleared when `clear` (a frame's first batch).
     TraversalBuffers importTraversalBuffers(graph::FrameGraph& graph, bool clear) const;
     // Adds the layers of bricks order_[first, last) to the graph, each ray limited to `interval`
     // (building the traversal variants they need).
@@ -95,6 +95,8 @@ private:
     // After a frame: more dispatches for the bricks and layers whose rays were left waiting
     // after their last (traversal_resume_pass.h); true when the frame must be rendered again.
     bool growTraversalDispatches();
+    // After a frame: the rays past the bricks' last depth layers (FrameReport).
+    uint32_t raysPastLastLayer() const;
     void enlarge(const io::RgbaImage& rendered, io::RgbaImage& image) const;
     // Per-brick sampling for field_: its brick values, re-classification and brick order (the
     // cell means, which no camera changes, stay).
@@ -140,6 +142,7 @@ private:
     gpu::Image accumulation_;  // kept between the batches of a progressive frame
     gpu::Image color_;
     gpu::Buffer traversalFailures_;  // per brick and depth layer volume::kTraversalCheckWords words
+    gpu::Buffer raysPastLastLayer_;  // per brick: rays a layer after its last would have started
     volume::TraversalResumeBuffer traversalResume_;
     volume::TraversalDispatches dispatches_;  // per brick and depth layer, learnt from the frames so far
     graph::ResourcePool pool_;

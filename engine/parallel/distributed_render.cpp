@@ -163,6 +163,8 @@ DistributedFrame renderDistributed(const MpiSession& session, const std::functio
     io::RgbaImage image;
     job::FrameReport frame;
     runOnEveryRank(world, [&] { frame = renderer->renderAccumulation(image); });
+    if (const std::string warning = job::depthLayerWarning(frame, scene); !warning.empty())
+        std::cerr << "facetray: rank " << rank << ": " << warning << "\n";
     MPI_Barrier(world);  // compositing time without the wait for the slowest rank
     const Clock::time_point compositeStart = Clock::now();
     const std::vector<uint32_t> order = volume::brickOrder(rankTree, renderer->camera());

@@ -16,21 +16,45 @@ struct CheckPush {
     uint32_t slot;
 };
 
+// depth_layer_probe.comp's parameters.
+struct ProbePush {
+    scene::PackedCamera camera;
+    glm::vec4 boxMin, boxMax;
+    glm::ivec4 rect;
+    glm::uvec4 brick;
+};
+
 }  // namespace
 
 TraversalCheckPipeline::TraversalCheckPipeline(gpu::Context& context)
     : pipeline_(context, {"traversal_check.comp",
                           {gpu::BindingType::StorageImage, gpu::BindingType::StorageBuffer,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageBuffer},
-                          sizeof(CheckPush)}) {}
+                          sizeof(CheckPush)}),
+      probe_(context, {"depth_layer_probe.comp",
+                       {gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
+                        gpu::BindingType::StorageImage, gpu::BindingType::StorageBuffer},
+                       sizeof(ProbePush)}) {}
+
+namespace {
+
+graph::ResourceHandle addZeroFill(graph::FrameGraph& graph, const char* name, graph::ResourceHandle buffer) {
+    graph.addPass(
+        name, [&](graph::PassBuilder& b) { buffer = b.write(buffer); },
+        [buffer](graph::PassContext& ctx) {
+            vkCmdFillBuffer(ctx.commandBuffer(), ctx.buffer(buffer).handle(), 0, VK_WHOLE_SIZE, 0);
+        });
+    return buffer;
+}
+
+}  // namespace
 
 graph::ResourceHandle addClearTraversalFailures(graph::FrameGraph& graph, graph::ResourceHandle failures) {
-    graph.addPass(
-        "clear_traversal_failures", [&](graph::PassBuilder& b) { failures = b.write(failures); },
-        [failures](graph::PassContext& ctx) {
-            vkCmdFillBuffer(ctx.commandBuffer(), ctx.buffer(failures).handle(), 0, VK_WHOLE_SIZE, 0);
-        });
-    return failures;
+    return addZeroFill(graph, "clear_traversal_failures", failures);
+}
+
+graph::ResourceHandle addClearDepthLayerProbes(graph::FrameGraph& graph, graph::ResourceHandle raysPastLastLayer) {
+    return addZeroFill(graph, "clear_depth_layer_probes", raysPastLastLayer);
 }
 
 TraversalCheckImages addTraversalCheck(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
@@ -68,6 +92,30 @@ TraversalCheckImages addTraversalCheck(graph::FrameGraph& graph, const Traversal
                                          gpu::groupCount(rect.height(), 8));
         });
     return out;
+}
+
+graph::ResourceHandle addDepthLayerProbe(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
+                                         graph::ResourceHandle entryFace, graph::ResourceHandle entryDepth,
+                                         graph::ResourceHandle interval, graph::ResourceHandle raysPastLastLayer,
+                                         uint32_t brick, const SetupBox& box, const scene::PackedCamera& camera,
+                                         const PixelRect& rect) {
+    graph.addPass(
+        "depth_layer_probe",
+        [&](graph::PassBuilder& b) {
+            b.read(entryFace);
+            b.read(entryDepth);
+            b.read(interval);
+            raysPastLastLayer = b.modify(raysPastLastLayer);
+        },
+        [&pipeline, entryFace, entryDepth, interval, raysPastLastLayer, brick, box, camera, rect](graph::PassContext& ctx) {
+            gpu::BoundResource resources[] = {ctx.image(entryFace), ctx.image(entryDepth), ctx.image(interval),
+                                              ctx.buffer(raysPastLastLayer)};
+            const ProbePush push{camera, glm::vec4(box.lo, 0.0f), glm::vec4(box.hi, 0.0f),
+                                 glm::ivec4(rect.x0, rect.y0, rect.x1, rect.y1), glm::uvec4(brick, 0u, 0u, 0u)};
+            pipeline.probe().dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
+                                      gpu::groupCount(rect.height(), 8));
+        });
+    return raysPastLastLayer;
 }
 
 void reportTraversalFailures(std::span<const uint32_t> counters, uint32_t layers) {

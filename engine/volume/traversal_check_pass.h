@@ -11,6 +11,7 @@
 
 #include "gpu/compute_pipeline.h"
 #include "graph/frame_graph.h"
+#include "scene/camera.h"
 #include "volume/ray_setup_reference.h"
 #include "volume/traversal_failure.h"
 
@@ -30,9 +31,11 @@ class TraversalCheckPipeline {
 public:
     explicit TraversalCheckPipeline(gpu::Context& context);
     const gpu::ComputePipeline& pipeline() const { return pipeline_; }
+    const gpu::ComputePipeline& probe() const { return probe_; }
 
 private:
     gpu::ComputePipeline pipeline_;
+    gpu::ComputePipeline probe_;
 };
 
 // "clear_traversal_failures": zeroes the counters; returns the cleared handle.
@@ -56,6 +59,19 @@ struct TraversalCheckImages {
 TraversalCheckImages addTraversalCheck(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
                                        graph::ResourceHandle exitDepth, graph::ResourceHandle failures, uint32_t slot,
                                        const PixelRect& rect, uint32_t width, uint32_t height);
+
+// "clear_depth_layer_probes": zeroes the per-brick counts of addDepthLayerProbe.
+graph::ResourceHandle addClearDepthLayerProbes(graph::FrameGraph& graph, graph::ResourceHandle raysPastLastLayer);
+
+// "depth_layer_probe": after a brick's last depth layer, adds the rays that the ray setup
+// of one more (entryFace, entryDepth) would start to word `brick` of raysPastLastLayer (one
+// uint32 per brick, cleared by addClearDepthLayerProbes): startsLayer of unstructured_traversal.h, with the
+// brick's box and the far end of each pixel's ray interval. Returns the new handle.
+graph::ResourceHandle addDepthLayerProbe(graph::FrameGraph& graph, const TraversalCheckPipeline& pipeline,
+                                         graph::ResourceHandle entryFace, graph::ResourceHandle entryDepth,
+                                         graph::ResourceHandle interval, graph::ResourceHandle raysPastLastLayer,
+                                         uint32_t brick, const SetupBox& box, const scene::PackedCamera& camera,
+                                         const PixelRect& rect);
 
 // Throws TraversalError naming the first brick and layer with failed rays, and a pixel of
 // one, with its recorded state (describe) when the traversal recorded one, and counting the

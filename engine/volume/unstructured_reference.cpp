@@ -52,11 +52,32 @@ void checkExitDepths(std::span<const uint32_t> exitDepth, uint32_t width, uint32
     }
 }
 
-uint32_t renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint32_t index, const BrickValues& values,
-                                         const UnstructuredSampling& sampling, const MarchFrame& frame,
-                                         std::span<const glm::vec4> table, uint32_t maxLayers,
-                                         AccumulationImage& accumulation, unsigned threads,
-                                         std::span<const glm::vec2> intervals) {
+namespace {
+
+// The rays of the pixels that a depth layer set up from tMin would start.
+uint32_t raysStartingLayer(const mesh::bricks::Brick& brick, const UnstructuredBrickParams& params,
+                           const MarchFrame& frame, std::span<const float> tMin, std::span<const glm::vec2> intervals) {
+    const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
+    const RaySetupLayer setup = referenceRaySetup(brick, frame.camera, width, height, tMin, walkToBox(params));
+    uint32_t rays = 0;
+    for (uint32_t y = 0; y < height; ++y)
+        for (uint32_t x = 0; x < width; ++x) {
+            const size_t i = size_t(y) * width + x;
+            float tb0, tb1;
+            rays += startsLayer(params, scene::packedCameraRay(frame.camera, x, y), setup.entryFace[i],
+                                std::bit_cast<uint32_t>(setup.entryT[i]), intervals.empty() ? kWholeRay : intervals[i],
+                                tb0, tb1);
+        }
+    return rays;
+}
+
+}  // namespace
+
+BrickReferenceLayers renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint32_t index,
+                                                      const BrickValues& values, const UnstructuredSampling& sampling,
+                                                      const MarchFrame& frame, std::span<const glm::vec4> table,
+                                                      uint32_t maxLayers, AccumulationImage& accumulation,
+                                                      unsigned threads, std::span<const glm::vec2> intervals) {
     const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
     const size_t pixels = size_t(width) * height;
     const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
@@ -75,7 +96,8 @@ uint32_t renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint
                       ? std::numeric_limits<float>::infinity()
                       : 0.0f;
     uint32_t layers = 0;
-    for (uint32_t layer = 0; layer < maxLayers; ++layer) {
+    bool more = true;
+    for (uint32_t layer = 0; layer < maxLayers && more; ++layer) {
         const RaySetupLayer setup =
             referenceRaySetup(brick, frame.camera, width, height, tMin, walkToBox(view.params));
         for (size_t i = 0; i < pixels; ++i) entryDepth[i] = std::bit_cast<uint32_t>(setup.entryT[i]);
@@ -85,15 +107,14 @@ uint32_t renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint
         if (failure)
             throw TraversalError("the traversal of brick " + std::to_string(index) + ", depth layer " +
                                  std::to_string(layer) + " failed at " + describe(*failure));
-        bool more = false;
+        more = false;
         for (size_t i = 0; i < pixels; ++i) {
             const bool next = exitDepth[i] != kNoFurtherLayer;
             tMin[i] = next ? std::bit_cast<float>(exitDepth[i]) : std::numeric_limits<float>::infinity();
             more = more || next;
         }
-        if (!more) break;
     }
-    return layers;
+    return {layers, more ? raysStartingLayer(brick, view.params, frame, tMin, intervals) : 0u};
 }
 
 UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::BrickedMesh& bricked,
@@ -118,14 +139,18 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
                                     std::to_string(brickValues.size()) + " and " + std::to_string(sampling.size()));
     const uint32_t width = frame.mode_table_size.z, height = frame.mode_table_size.w;
     const size_t pixels = size_t(width) * height;
-    UnstructuredReferenceResult result{AccumulationImage(width, height), {}, 0};
+    UnstructuredReferenceResult result{AccumulationImage(width, height), {}, 0, 0};
     // The volume in front of each surface layer, that layer, and the volume behind the last.
     for (size_t segment = 0; segment <= surfaces.size(); ++segment) {
         const std::vector<glm::vec2> intervals =
             surfaces.empty() ? std::vector<glm::vec2>{} : rayIntervals(surfaces, segment, pixels);
-        for (uint32_t b : brickOrder(bricked.tree, frame.camera))
-            result.layers += renderUnstructuredBrickReference(bricked.bricks[b], b, brickValues[b], sampling[b], frame,
-                                                              table, maxLayers, result.accumulation, threads, intervals);
+        for (uint32_t b : brickOrder(bricked.tree, frame.camera)) {
+            const BrickReferenceLayers ran = renderUnstructuredBrickReference(
+                bricked.bricks[b], b, brickValues[b], sampling[b], frame, table, maxLayers, result.accumulation, threads,
+                intervals);
+            result.layers += ran.layers;
+            result.raysPastLastLayer += ran.raysPastLastLayer;
+        }
         if (segment < surfaces.size()) compositeSurfaceLayer(result.accumulation, surfaces[segment]);
     }
     result.image = finishImage(frame, table, result.accumulation);

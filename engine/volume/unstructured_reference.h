@@ -48,6 +48,15 @@ struct UnstructuredReferenceResult {
     AccumulationImage accumulation;
     std::vector<glm::vec4> image;  // finishPixel of every pixel, rows top to bottom
     uint32_t layers = 0;           // depth layers run, summed over bricks
+    // Rays that met a brick's mesh again after its last depth layer (maxLayers), summed over
+    // bricks: their pixels miss what lies behind.
+    uint32_t raysPastLastLayer = 0;
+};
+
+// What renderUnstructuredBrickReference ran of one brick.
+struct BrickReferenceLayers {
+    uint32_t layers = 0;             // depth layers
+    uint32_t raysPastLastLayer = 0;  // rays one more layer would have started
 };
 
 // Renders every brick front to back, at most maxLayers depth layers per brick. brickValues
@@ -70,11 +79,13 @@ UnstructuredReferenceResult renderUnstructuredReference(const mesh::bricks::Bric
 
 // One brick (mesh brick `index`, for errors) of renderUnstructuredReference, composited into
 // `accumulation`, each ray limited to its interval (empty: the whole ray); returns the depth
-// layers run. The hybrid renderer's reference mixes these with renderResampledBrickReference.
-uint32_t renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint32_t index, const BrickValues& values,
-                                         const UnstructuredSampling& sampling, const MarchFrame& frame,
-                                         std::span<const glm::vec4> table, uint32_t maxLayers,
-                                         AccumulationImage& accumulation, unsigned threads = 1,
-                                         std::span<const glm::vec2> intervals = {});
+// layers run and the rays a layer after the last would have started (the ray setup of one
+// more found them an entry: startsLayer). The hybrid renderer's reference mixes these with
+// renderResampledBrickReference.
+BrickReferenceLayers renderUnstructuredBrickReference(const mesh::bricks::Brick& brick, uint32_t index,
+                                                      const BrickValues& values, const UnstructuredSampling& sampling,
+                                                      const MarchFrame& frame, std::span<const glm::vec4> table,
+                                                      uint32_t maxLayers, AccumulationImage& accumulation,
+                                                      unsigned threads = 1, std::span<const glm::vec2> intervals = {});
 
 }  // namespace facetray::volume

@@ -316,22 +316,28 @@ bool mayMeetCellsAgain(const scene::Ray& ray, const UnstructuredBrickParams& p, 
 
 }  // namespace
 
+bool startsLayer(const UnstructuredBrickParams& params, const scene::Ray& ray, uint32_t entryFace, uint32_t entryDepth,
+                 glm::vec2 interval, float& tb0, float& tb1) {
+    if (entryFace == kNoFace) return false;
+    const float tEntry = std::bit_cast<float>(entryDepth);
+    if (!std::isfinite(tEntry)) return false;
+    MarchBrick box{};
+    box.bounds_min = params.box_min;
+    box.bounds_max = params.box_max;
+    if (!intersectBrick(ray, box, tb0, tb1)) return false;
+    tb0 = std::max(tb0, interval.x);
+    tb1 = std::min(tb1, interval.y);
+    return tEntry < tb1;
+}
+
 LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> table, const UnstructuredBrickView& brick,
                            const scene::Ray& ray, uint32_t entryFace, uint32_t entryDepth, glm::vec4 accumulation,
                            glm::vec2 interval, std::vector<CellSegment>* segments) {
     LayerRayResult result{accumulation, kNoFurtherLayer};
-    if (entryFace == kNoFace) return result;
-    const float tEntry = std::bit_cast<float>(entryDepth);
-    if (!std::isfinite(tEntry)) return result;
     const UnstructuredBrickParams& p = brick.params;
-    MarchBrick box{};
-    box.bounds_min = p.box_min;
-    box.bounds_max = p.box_max;
     float tb0, tb1;
-    if (!intersectBrick(ray, box, tb0, tb1)) return result;
-    tb0 = std::max(tb0, interval.x);
-    tb1 = std::min(tb1, interval.y);
-    if (tEntry >= tb1) return result;
+    if (!startsLayer(p, ray, entryFace, entryDepth, interval, tb0, tb1)) return result;
+    const float tEntry = std::bit_cast<float>(entryDepth);
 
     const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
     Compositing state{glm::vec3(accumulation), 1.0f - accumulation.a, accumulation.r, false};

@@ -154,6 +154,13 @@ inline uint32_t faceReference(uint32_t address, bool cellInFront) {
 
 inline constexpr glm::vec2 kWholeRay{0.0f, std::numeric_limits<float>::infinity()};
 
+// Whether a ray the ray setup gave (entryFace, entryDepth) starts a depth layer in the brick
+// of `params`: it has an entry, at a finite t before the ray leaves the brick's box and
+// `interval`; tb0 and tb1 are then the box clipped to the interval (traverseRay's start,
+// and the count of rays past a brick's last layer).
+bool startsLayer(const UnstructuredBrickParams& params, const scene::Ray& ray, uint32_t entryFace, uint32_t entryDepth,
+                 glm::vec2 interval, float& tb0, float& tb1);
+
 // One ray through one depth layer of one brick, continuing from `accumulation`. entryDepth
 // is floatBitsToUint(t_entry). Samples and boundary only inside `interval` (near, far): the
 // volume between two surface layers (surface_layers.h). When `segments` is given, every cell

@@ -2,6 +2,12 @@
 // the automatic switch to constant sampling where cells project to a pixel or less.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
 #include "job/renderer.h"
 #include "support/gpu_test.h"
 #include "support/image_compare.h"
@@ -79,6 +85,72 @@ TEST_F(UnstructuredRendererTest, FacesCoveringMostOfTheImageMatchTheReference) {
     // Up to 1/255 where early termination (at transparency 1/255) falls on one side on the GPU
     // and on the other on the host (a pixel or two of this view); a cut ray setup misses half the cube.
     testing::expectImagesMatch("hexahedron_close_up", image, reference, 5e-3, 1e-5);
+}
+
+// Five unit cubes one above the other, a unit apart, seen from above (orthographic, 32x32
+// over [-0.5, 1.5]^2): the 16 x 16 pixels inside their footprint cross all five, each a depth
+// layer of its own, and no pixel centre lies near an edge.
+class StackedCubesTest : public testing::GpuTest {
+protected:
+    static constexpr uint32_t kCubes = 5;
+    static constexpr uint32_t kPixelsThroughAll = 16 * 16;
+
+    void SetUp() override {
+        testing::GpuTest::SetUp();
+        dir_ = std::filesystem::temp_directory_path() / ("facetray_stacked_cubes_" + std::to_string(::getpid()));
+        std::filesystem::create_directories(dir_);
+        std::ofstream vtk(dir_ / "cubes.vtk");
+        vtk << "# vtk DataFile Version 3.0\ncubes\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS " << 8 * kCubes << " float\n";
+        for (uint32_t c = 0; c < kCubes; ++c)
+            for (int corner : {0, 1, 3, 2, 4, 5, 7, 6})  // VTK's hexahedron order
+                vtk << (corner & 1) << " " << ((corner >> 1) & 1) << " " << 2 * c + ((corner >> 2) & 1) << "\n";
+        vtk << "CELLS " << kCubes << " " << 9 * kCubes << "\n";
+        for (uint32_t c = 0; c < kCubes; ++c) {
+            vtk << 8;
+            for (uint32_t k = 0; k < 8; ++k) vtk << " " << 8 * c + k;
+            vtk << "\n";
+        }
+        vtk << "CELL_TYPES " << kCubes << "\n";
+        for (uint32_t c = 0; c < kCubes; ++c) vtk << "12\n";
+        vtk << "POINT_DATA " << 8 * kCubes << "\nSCALARS f float 1\nLOOKUP_TABLE default\n";
+        for (uint32_t p = 0; p < 8 * kCubes; ++p) vtk << 0.5 << "\n";
+        vtk.close();
+        std::ofstream scene(dir_ / "cubes.json");
+        scene << R"({"data": {"path": "cubes.vtk", "field": "f"},
+                     "camera": {"position": [0.5, 0.5, 20], "focal_point": [0.5, 0.5, 0], "up": [0, 1, 0],
+                                "projection": "orthographic", "parallel_scale": 1},
+                     "transfer_function": {"range": [0, 1], "opacity": [[0, 0.1], [1, 0.1]], "unit_distance": 1},
+                     "render": {"size": [32, 32]}})";
+    }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+
+    scene::Scene scene(uint32_t layers) const {
+        scene::Scene s = scene::loadScene(dir_ / "cubes.json");
+        s.render.depth_layers = layers;
+        return s;
+    }
+    FrameReport render(uint32_t layers, io::RgbaImage& image) {
+        scene::Scene s = scene(layers);
+        return makeRenderer(context(), s)->renderFrame(image, false);
+    }
+
+    std::filesystem::path dir_;
+};
+
+TEST_F(StackedCubesTest, FramesCountTheRaysTheLayerLimitCutShort) {
+    io::RgbaImage two, all;
+    // After two layers the rays through the footprint meet the third cube.
+    const FrameReport cut = render(2, two);
+    EXPECT_EQ(cut.raysPastLastLayer, kPixelsThroughAll);
+    const std::string warning = depthLayerWarning(cut, scene(2));
+    EXPECT_NE(warning.find("256 rays met the mesh again after the last of 2 depth layers"), std::string::npos) << warning;
+    const FrameReport whole = render(kCubes, all);
+    EXPECT_EQ(whole.raysPastLastLayer, 0u);
+    EXPECT_EQ(depthLayerWarning(whole, scene(kCubes)), "");
+    // What the limit cut off: the three cubes behind, in each of those pixels.
+    size_t darker = 0;
+    for (size_t i = 3; i < all.pixels.size(); i += 4) darker += all.pixels[i] > two.pixels[i] + 0.05f;
+    EXPECT_EQ(darker, kPixelsThroughAll);
 }
 
 }  // namespace

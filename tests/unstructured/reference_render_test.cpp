@@ -2,6 +2,7 @@
 // leaves, segment lengths add up to the chord of the (box-shaped) domain, constant fields
 // give 1 - (1 - a)^(L / u), and a linear point field on convex cells gives the closed-form
 // emission-absorption integral in every point-data mode.
+#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -115,6 +116,49 @@ TEST(ReferenceRenderer, ConstantFieldGivesTheClosedFormOverBricksAndLayers) {
             EXPECT_LT(worst, 1e-4) << m.name;
         }
     }
+}
+
+// Five tetrahedra one above the other, a unit apart, seen from above: a ray through their
+// common footprint (x, y > 0, x + y < 1) crosses each in a depth layer of its own, so that
+// two layers leave it to meet the third, and five leave nothing.
+TEST(ReferenceRenderer, CountsTheRaysTheLayerLimitCutShort) {
+    std::vector<glm::dvec3> points;
+    std::vector<std::array<uint32_t, 4>> tets;
+    for (uint32_t c = 0; c < 5; ++c) {
+        const double z = 2.0 * c;
+        for (const glm::dvec3& p : {glm::dvec3(0, 0, z), glm::dvec3(1, 0, z), glm::dvec3(0, 1, z), glm::dvec3(0, 0, z + 1)})
+            points.push_back(p);
+        tets.push_back({4 * c, 4 * c + 1, 4 * c + 2, 4 * c + 3});
+    }
+    const mesh::Mesh stack = tsfsl_test::meshFromTets(points, tets);
+    const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(stack);
+    const auto values = volume::gatherBrickValues(bricked, std::vector<float>(stack.cellCount, 0.5f),
+                                                  mesh::FieldLocation::Cell);
+    scene::Camera camera;
+    camera.position = {0.4f, 0.4f, 20.0f};
+    camera.focal_point = {0.4f, 0.4f, 0.0f};
+    camera.projection = scene::Projection::Orthographic;
+    camera.parallel_scale = 0.7f;
+    const FrameSetup setup = makeFrame(camera, rampTransfer(0.05f, 1.0f), 0.05f, volume::MarchMode::EmissionAbsorption, kSize);
+    // The pixels whose rays lie inside the footprint, counted with and without a margin.
+    uint32_t inside = 0, nearEdges = 0;
+    for (uint32_t y = 0; y < kSize; ++y)
+        for (uint32_t x = 0; x < kSize; ++x) {
+            const glm::vec3 o = scene::packedCameraRay(setup.frame.camera, x, y).origin;
+            const float margin = std::min({o.x, o.y, 1.0f - o.x - o.y});
+            inside += margin > 1e-3f;
+            nearEdges += std::abs(margin) <= 1e-3f;
+        }
+    ASSERT_GT(inside, kSize * kSize / 8) << "the footprint must cover pixels";
+    const auto past = [&](uint32_t layers) {
+        return volume::renderUnstructuredReference(bricked, values, setup.frame, setup.table,
+                                                   {SamplingMode::Constant, 0.0f}, layers, 2)
+            .raysPastLastLayer;
+    };
+    const uint32_t afterTwo = past(2);
+    EXPECT_GE(afterTwo, inside);
+    EXPECT_LE(afterTwo, inside + nearEdges);
+    EXPECT_EQ(past(5), 0u);
 }
 
 // A linear point field s(p) = s0 + grad . p on convex cells, colour = s, constant opacity:

@@ -55,6 +55,8 @@ void runBench(const BenchOptions& options) {
         std::cerr << "\rframe " << (i + 1) << "/" << options.frames << std::flush;
     }
     std::cerr << "\n";
+    if (const std::string warning = job::depthLayerWarning(frames.back(), scene); !warning.empty())
+        std::cerr << "facetray: " << warning << "\n";
     nlohmann::json report = job::timingReport(context.deviceName(), image.width, image.height, frames, renderer->memory());
     if (options.reference) addReferenceTiming(*renderer, image, report);
     if (!options.json.empty()) writeJsonFile(options.json, report);

@@ -72,6 +72,8 @@ void renderInOneProcess(const RenderOptions& options) {
     auto renderer = job::makeRenderer(context, scene);
     io::RgbaImage image;
     job::FrameReport frame = renderer->renderFrame(image, !options.dump.empty());
+    if (const std::string warning = job::depthLayerWarning(frame, scene); !warning.empty())
+        std::cerr << "facetray: " << warning << "\n";
     io::writeImage(options.output, image);
     if (!options.timing.empty())
         writeJsonFile(options.timing, job::timingReport(context.deviceName(), image.width, image.height, {frame},
