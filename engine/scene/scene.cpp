@@ -259,8 +259,10 @@ RenderSettings readRender(ObjectReader render) {
     }
     if (render.has("max_cells_per_brick")) {
         const double cells = render.number("max_cells_per_brick");
-        if (cells < 16 || cells > 1048576 || cells != std::floor(cells))
-            render.fail("must be a whole number from 16 to 1048576", "max_cells_per_brick");
+        if (cells < kMinCellsPerBrick || cells > kMaxCellsPerBrick || cells != std::floor(cells))
+            render.fail("must be a whole number from " + std::to_string(kMinCellsPerBrick) + " to " +
+                            std::to_string(kMaxCellsPerBrick),
+                        "max_cells_per_brick");
         r.max_cells_per_brick = uint32_t(cells);
     }
     if (render.has("surface_layers")) {

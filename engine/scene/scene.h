@@ -60,6 +60,9 @@ struct DataSpec {
     bool isGenerator() const { return path.rfind("gen:", 0) == 0; }
 };
 
+// The range render.max_cells_per_brick (and info's --max-cells-per-brick) accepts.
+inline constexpr uint32_t kMinCellsPerBrick = 16, kMaxCellsPerBrick = 1048576;
+
 struct RenderSettings {
     uint32_t width = 512;
     uint32_t height = 512;
@@ -77,7 +80,8 @@ struct RenderSettings {
     float termination_transparency = 1.0f / 255.0f;
     // Unstructured bricks: how often a ray may leave and re-enter a non-convex mesh per brick.
     uint32_t depth_layers = 4;
-    // Meshes: the most cells a kD-tree brick owns (thesis §2.3.1.1: 64K keeps indices small).
+    // Meshes: the most cells a kD-tree brick owns (thesis §2.3.1.1: 64K keeps indices small),
+    // kMinCellsPerBrick to kMaxCellsPerBrick.
     uint32_t max_cells_per_brick = 65536;
     // Meshes: device memory for brick data in MiB; 0: no budget (thesis §2.3.1.2). Bricks
     // beyond it are resampled into structured bricks.

@@ -87,7 +87,7 @@ Command addInfoCommand(CLI::App& app) {
     info->add_flag("--json", options->json, "Print JSON (the keys DESIGN.md lists)");
     info->add_option("--max-cells-per-brick", options->maxCellsPerBrick, "kD-tree brick size limit")
         ->capture_default_str()
-        ->check(CLI::Range(64u, 1u << 22));
+        ->check(CLI::Range(scene::kMinCellsPerBrick, scene::kMaxCellsPerBrick));
     return [options] { runInfo(*options); };
 }
 
