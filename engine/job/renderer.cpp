@@ -128,9 +128,13 @@ std::string depthLayerWarning(const FrameReport& frame, const scene::Scene& scen
     const std::string limit = low ? "the one depth layer of render.quality low"
                               : layers == 1 ? "the one depth layer of render.depth_layers"
                                             : "the last of " + std::to_string(layers) + " depth layers (render.depth_layers)";
+    std::string remedy;  // none where render.depth_layers is at its most
+    if (low)
+        remedy = "; raise render.depth_layers and use render.quality high";
+    else if (layers < scene::kMaxDepthLayers)
+        remedy = "; raise render.depth_layers (at most " + std::to_string(scene::kMaxDepthLayers) + ")";
     return "warning: " + std::to_string(frame.raysPastLastLayer) + " rays met the mesh again after " + limit +
-           ": their pixels miss what lies behind; raise render.depth_layers (at most 64)" +
-           (low ? " and use render.quality high" : "");
+           ": their pixels miss what lies behind" + remedy;
 }
 
 void copyOptics(const scene::Scene& from, scene::Scene& to) {

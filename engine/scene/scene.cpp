@@ -253,8 +253,8 @@ RenderSettings readRender(ObjectReader render) {
     }
     if (render.has("depth_layers")) {
         const double layers = render.number("depth_layers");
-        if (layers < 1 || layers > 64 || layers != std::floor(layers))
-            render.fail("must be a whole number from 1 to 64", "depth_layers");
+        if (layers < 1 || layers > kMaxDepthLayers || layers != std::floor(layers))
+            render.fail("must be a whole number from 1 to " + std::to_string(kMaxDepthLayers), "depth_layers");
         r.depth_layers = uint32_t(layers);
     }
     if (render.has("max_cells_per_brick")) {

@@ -62,6 +62,8 @@ struct DataSpec {
 
 // The range render.max_cells_per_brick (and info's --max-cells-per-brick) accepts.
 inline constexpr uint32_t kMinCellsPerBrick = 16, kMaxCellsPerBrick = 1048576;
+// The most render.depth_layers.
+inline constexpr uint32_t kMaxDepthLayers = 64;
 
 struct RenderSettings {
     uint32_t width = 512;

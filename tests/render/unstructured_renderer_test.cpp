@@ -147,6 +147,13 @@ TEST_F(StackedCubesTest, FramesCountTheRaysTheLayerLimitCutShort) {
     const FrameReport whole = render(kCubes, all);
     EXPECT_EQ(whole.raysPastLastLayer, 0u);
     EXPECT_EQ(depthLayerWarning(whole, scene(kCubes)), "");
+    // Low quality: half the resolution (8 x 8 pixels in the footprint) and one layer.
+    scene::Scene low = scene(kCubes);
+    low.render.quality = scene::Quality::Low;
+    io::RgbaImage image;
+    const FrameReport quick = makeRenderer(context(), low)->renderFrame(image, false);
+    EXPECT_EQ(quick.raysPastLastLayer, kPixelsThroughAll / 4);
+    EXPECT_NE(depthLayerWarning(quick, low).find("after the one depth layer of render.quality low"), std::string::npos);
     // What the limit cut off: the three cubes behind, in each of those pixels.
     size_t darker = 0;
     for (size_t i = 3; i < all.pixels.size(); i += 4) darker += all.pixels[i] > two.pixels[i] + 0.05f;
