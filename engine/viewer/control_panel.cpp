@@ -23,8 +23,9 @@ bool comboOf(const char* label, Enum& value, const std::vector<const char*>& nam
     return true;
 }
 
-// Passes of one name (one per brick and layer) summed: the time each kind of work took.
-void drawTimings(const job::FrameReport& frame) {
+// Passes of one name (one per brick and layer) summed: the time each kind of work took; and
+// the warning of a frame whose depth layers cut rays short (job::depthLayerWarning).
+void drawTimings(const job::FrameReport& frame, const std::string& warning) {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos(ImVec2(display.x - 10.0f, display.y - 10.0f), ImGuiCond_FirstUseEver, ImVec2(1.0f, 1.0f));
     ImGui::SetNextWindowBgAlpha(0.6f);
@@ -37,6 +38,11 @@ void drawTimings(const job::FrameReport& frame) {
         ++count;
     }
     for (const auto& [name, total] : byName) ImGui::Text("%-22s %7.2f ms  x%d", name.c_str(), total.first, total.second);
+    if (!warning.empty()) {
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+        ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "%s", warning.c_str());
+        ImGui::PopTextWrapPos();
+    }
     ImGui::End();
 }
 
@@ -115,7 +121,8 @@ void drawProgress(const std::string& step, double seconds) {
     ImGui::End();
 }
 
-PanelEdit ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, const job::FrameReport& lastFrame) {
+PanelEdit ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, const job::FrameReport& lastFrame,
+                             bool lastFrameAtSceneQuality) {
     PanelEdit edit;
     ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(300.0f, 0.0f), ImGuiCond_FirstUseEver);
@@ -150,7 +157,7 @@ PanelEdit ControlPanel::draw(scene::Scene& scene, const PanelChoices& choices, c
     drawBindings();
     ImGui::PopItemWidth();
     ImGui::End();
-    drawTimings(lastFrame);
+    drawTimings(lastFrame, lastFrameAtSceneQuality ? job::depthLayerWarning(lastFrame, scene) : std::string());
     return edit;
 }
 

@@ -34,7 +34,10 @@ class ControlPanel {
 public:
     // Draws the widgets between UiOverlay::beginFrame and endFrame. A change is written into the
     // scene once no widget is held (a drag or a colour picker let go).
-    PanelEdit draw(scene::Scene& scene, const PanelChoices& choices, const job::FrameReport& lastFrame);
+    // lastFrameAtSceneQuality: the frame was not one of the low-quality ones drawn while the
+    // camera moves (its depth layer warning would then be the moving frames' one layer's).
+    PanelEdit draw(scene::Scene& scene, const PanelChoices& choices, const job::FrameReport& lastFrame,
+                   bool lastFrameAtSceneQuality);
 
 private:
     void drawTransferFunction(const scene::Scene& scene);

@@ -125,7 +125,7 @@ public:
             Swapchain::Overlay overlay;
             if (ui_) {
                 ui_->beginFrame();
-                takeEdit(panel_.draw(scene_, choices_ ? *choices_ : PanelChoices{}, lastFrame_));
+                takeEdit(panel_.draw(scene_, choices_ ? *choices_ : PanelChoices{}, lastFrame_, !lastFrameMoving_));
                 overlay = ui_->endFrame();
                 lastOverlay_ = overlay;
             }
@@ -173,6 +173,7 @@ private:
         if (cameraStale_) renderer_->setCamera(scene_.camera);
         cameraStale_ = false;
         renderer_->setQuality(moving_ ? scene::Quality::Low : scene_.render.quality);
+        lastFrameMoving_ = moving_;
         if (moving_ || options_.frames > 0 || scripted()) {
             lastFrame_ = renderer_->renderFrame(picture_, false);
             return;
@@ -486,6 +487,7 @@ private:
     Swapchain::Overlay lastOverlay_;  // the widgets as last drawn, over progressive pictures
     io::RgbaImage picture_;
     job::FrameReport lastFrame_;
+    bool lastFrameMoving_ = false;  // lastFrame_ was drawn at low quality while the camera moved
     std::unique_ptr<UiOverlay> ui_;  // after the swapchain: gone before it
     ControlPanel panel_;
     std::optional<PanelChoices> choices_;
