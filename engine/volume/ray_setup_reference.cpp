@@ -183,18 +183,14 @@ RaySetupLayer referenceRaySetup(const mesh::bricks::Brick& brick, const scene::P
     std::vector<uint32_t> lastEnteringFace(pixels, kNoFaceReference);
     std::vector<ShearedRay> rays;
     rays.reserve(pixels);
-    MarchBrick box{};
-    if (walkTo) {
-        box.bounds_min = glm::vec4(walkTo->lo, 0.0f);
-        box.bounds_max = glm::vec4(walkTo->hi, 0.0f);
-    }
     for (uint32_t y = 0; y < height; ++y)
         for (uint32_t x = 0; x < width; ++x) {
             const scene::Ray ray = scene::packedCameraRay(camera, x, y);
             rays.push_back(shearRay(ray.origin, ray.direction));
             if (!walkTo) continue;
             float tExit;
-            if (!intersectBrick(ray, box, tBox[size_t(y) * width + x], tExit)) tBox[size_t(y) * width + x] = kNone;
+            if (!intersectBox(ray, walkTo->lo, walkTo->hi, tBox[size_t(y) * width + x], tExit))
+                tBox[size_t(y) * width + x] = kNone;
         }
     // Rasterise: each boundary triangle visits the pixels its projection may cover.
     for (const BoundaryTriangle& tri : boundaryTriangles(brick)) {

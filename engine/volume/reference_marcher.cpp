@@ -28,22 +28,26 @@ float lerp(float a, float b, float f) { return a + (b - a) * f; }
 
 }  // namespace
 
-bool intersectBrick(const scene::Ray& ray, const MarchBrick& brick, float& t_enter, float& t_exit) {
+bool intersectBox(const scene::Ray& ray, const glm::vec3& lo, const glm::vec3& hi, float& t_enter, float& t_exit) {
     t_enter = 0.0f;
     t_exit = kFarAway;
     for (int a = 0; a < 3; ++a) {
         const float o = ray.origin[a], d = ray.direction[a];
         if (d == 0.0f) {
-            if (o < brick.bounds_min[a] || o > brick.bounds_max[a]) return false;
+            if (o < lo[a] || o > hi[a]) return false;
             continue;
         }
         const float inverse = 1.0f / d;
-        const float t0 = (brick.bounds_min[a] - o) * inverse;
-        const float t1 = (brick.bounds_max[a] - o) * inverse;
+        const float t0 = (lo[a] - o) * inverse;
+        const float t1 = (hi[a] - o) * inverse;
         t_enter = std::max(t_enter, std::min(t0, t1));
         t_exit = std::min(t_exit, std::max(t0, t1));
     }
     return t_enter < t_exit;
+}
+
+bool intersectBrick(const scene::Ray& ray, const MarchBrick& brick, float& t_enter, float& t_exit) {
+    return intersectBox(ray, glm::vec3(brick.bounds_min), glm::vec3(brick.bounds_max), t_enter, t_exit);
 }
 
 float sampleBrick(const MarchBrick& brick, std::span<const float> voxels, const glm::vec3& p) {

@@ -43,7 +43,10 @@ struct AccumulationImage {
     const glm::vec4& at(uint32_t x, uint32_t y) const { return pixels[size_t(y) * width + x]; }
 };
 
-// The ray parameters [t_enter, t_exit) of the ray (t >= 0) inside the box; false if none.
+// The ray parameters [t_enter, t_exit) of the ray (t >= 0) inside the box [lo, hi]; false if
+// none (ray_box.glsl's intersectBox).
+bool intersectBox(const scene::Ray& ray, const glm::vec3& lo, const glm::vec3& hi, float& t_enter, float& t_exit);
+// The same for the brick's bounds.
 bool intersectBrick(const scene::Ray& ray, const MarchBrick& brick, float& t_enter, float& t_exit);
 
 // The trilinearly interpolated voxel value at world position p (clamped to the brick).

@@ -111,9 +111,6 @@ uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<con
     const float infinity = std::numeric_limits<float>::infinity();
     const bool boundary = drawsBoundary(frame);
     const bool hasVoxels = params.boundsMin.w != 0.0f && !voxels.empty();
-    MarchBrick box{};
-    box.bounds_min = params.boundsMin;
-    box.bounds_max = params.boundsMax;
     const std::unordered_map<uint32_t, glm::vec3> normals = faceNormals(shell.entry);
     auto normalOf = [&](uint32_t reference) { return normals.at(reference & kFaceReferenceAddressMask); };
     std::vector<float> tMin(pixels);
@@ -133,7 +130,7 @@ uint32_t renderResampledBrickReference(const BoundaryShell& shell, std::span<con
             if (entry.entryFace[i] == kNoFaceReference || !std::isfinite(tEntry)) continue;
             const scene::Ray ray = scene::packedCameraRay(frame.camera, uint32_t(i % width), uint32_t(i / width));
             float tb0, tb1;
-            if (!intersectBrick(ray, box, tb0, tb1)) continue;
+            if (!intersectBox(ray, glm::vec3(params.boundsMin), glm::vec3(params.boundsMax), tb0, tb1)) continue;
             // Only the part of the ray before the next surface layer and behind the last one.
             const glm::vec2 interval = intervals.empty() ? kWholeRay : intervals[i];
             tb0 = std::max(tb0, interval.x);

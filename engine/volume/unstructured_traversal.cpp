@@ -307,11 +307,8 @@ namespace {
 // ray past them is done with the brick (a box-shaped mesh's rays, say, which leave it on its
 // bounds). What lies within the tolerance is shorter than the traversal resolves.
 bool mayMeetCellsAgain(const scene::Ray& ray, const UnstructuredBrickParams& p, float t, float tolerance) {
-    MarchBrick cells{};
-    cells.bounds_min = p.cells_min;
-    cells.bounds_max = p.cells_max;
     float t0, t1;
-    return intersectBrick(ray, cells, t0, t1) && t1 - t > tolerance;
+    return intersectBox(ray, glm::vec3(p.cells_min), glm::vec3(p.cells_max), t0, t1) && t1 - t > tolerance;
 }
 
 }  // namespace
@@ -321,10 +318,7 @@ bool startsLayer(const UnstructuredBrickParams& params, const scene::Ray& ray, u
     if (entryFace == kNoFace) return false;
     const float tEntry = std::bit_cast<float>(entryDepth);
     if (!std::isfinite(tEntry)) return false;
-    MarchBrick box{};
-    box.bounds_min = params.box_min;
-    box.bounds_max = params.box_max;
-    if (!intersectBrick(ray, box, tb0, tb1)) return false;
+    if (!intersectBox(ray, glm::vec3(params.box_min), glm::vec3(params.box_max), tb0, tb1)) return false;
     tb0 = std::max(tb0, interval.x);
     tb1 = std::min(tb1, interval.y);
     return tEntry < tb1;
