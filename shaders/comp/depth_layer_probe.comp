@@ -1,8 +1,8 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // After a brick's last depth layer, the ray setup of one more: counts the rays it would
-// start (startsLayer of engine/volume/unstructured_traversal.h: an entry at a finite t before
-// the ray leaves the brick's box and its interval), so that the host can say how many
+// start (startsLayer, layer_start.glsl: an entry at a finite t before the ray leaves the
+// brick's box and its interval), so that the host can say how many
 // pixels render.depth_layers cut short instead of leaving them silently incomplete.
 //   binding 0  storage image   r32ui entry_face   (the probe layer's ray setup)
 //   binding 1  storage image   r32ui entry_depth
@@ -12,6 +12,7 @@
 #include "camera.glsl"
 #include "dispatch_parameters.glsl"
 #include "ray_box.glsl"
+#include "layer_start.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
@@ -35,8 +36,8 @@ void main() {
     if (any(greaterThan(pixel, params.rect.zw))) return;
     if (imageLoad(entry_face_image, pixel).r == NO_FACE) return;
     const float tEntry = uintBitsToFloat(imageLoad(entry_depth_image, pixel).r);
-    if (isnan(tEntry) || isinf(tEntry)) return;
     float tb0, tb1;
-    if (!intersectBox(cameraRay(params.camera, uvec2(pixel)), params.box_min.xyz, params.box_max.xyz, tb0, tb1)) return;
-    if (tEntry < min(tb1, imageLoad(ray_interval_image, pixel).y)) atomicAdd(raysPastLastLayer[params.brick.x], 1u);
+    if (startsLayer(cameraRay(params.camera, uvec2(pixel)), params.box_min.xyz, params.box_max.xyz, tEntry,
+                    imageLoad(ray_interval_image, pixel).xy, tb0, tb1))
+        atomicAdd(raysPastLastLayer[params.brick.x], 1u);
 }

@@ -91,6 +91,7 @@ DISPATCH_PARAMETERS(12) UnstructuredBrickParams {
 #include "unstructured_face_geometry.glsl"
 #include "unstructured_mean_value.glsl"
 #include "ray_box.glsl"
+#include "layer_start.glsl"
 
 const uint SAMPLING_CONSTANT = 0u;
 const uint SAMPLING_MEAN_VALUE = 2u;
@@ -642,15 +643,11 @@ void main() {
     const uint entryFace = imageLoad(entry_face_image, texel).r;
     if (entryFace == NO_FACE) return;
     const float tEntry = uintBitsToFloat(imageLoad(entry_depth_image, texel).r);
-    if (isnan(tEntry) || isinf(tEntry)) return;
     const Ray ray = cameraRay(frame.camera, pixel);
-    float tb0, tb1;
-    if (!intersectBox(ray, brick.box_min.xyz, brick.box_max.xyz, tb0, tb1)) return;
     // Only the part of the ray before the next surface layer and behind the last one.
     const vec2 interval = imageLoad(ray_interval_image, texel).xy;
-    tb0 = max(tb0, interval.x);
-    tb1 = min(tb1, interval.y);
-    if (tEntry >= tb1) return;
+    float tb0, tb1;
+    if (!startsLayer(ray, brick.box_min.xyz, brick.box_max.xyz, tEntry, interval, tb0, tb1)) return;
 
     const vec4 accumulation = imageLoad(accumulation_image, texel);
     const bool mip = COMPOSITING_MODE == MARCH_MODE_MAXIMUM_INTENSITY;
