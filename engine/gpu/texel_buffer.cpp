@@ -9,7 +9,7 @@
 
 namespace facetray::gpu {
 
-TexelBuffer::TexelBuffer(Context& context, VkFormat format, uint64_t elements) : context_(&context) {
+TexelBuffer::TexelBuffer(Context& context, VkFormat format, uint64_t elements) : context_(&context), format_(format) {
     VkFormatProperties properties;
     vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &properties);
     if (!(properties.bufferFeatures & VK_FORMAT_FEATURE_UNIFORM_TEXEL_BUFFER_BIT))
@@ -39,6 +39,7 @@ TexelBuffer& TexelBuffer::operator=(TexelBuffer&& other) noexcept {
         context_ = std::exchange(other.context_, nullptr);
         buffer_ = std::move(other.buffer_);
         view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+        format_ = std::exchange(other.format_, VK_FORMAT_UNDEFINED);
     }
     return *this;
 }

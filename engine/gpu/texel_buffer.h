@@ -27,6 +27,7 @@ public:
     Buffer& buffer() { return buffer_; }
     const Buffer& buffer() const { return buffer_; }
     VkBufferView view() const { return view_; }
+    VkFormat format() const { return format_; }
     explicit operator bool() const { return view_ != VK_NULL_HANDLE; }
 
 private:
@@ -35,6 +36,7 @@ private:
     Context* context_ = nullptr;
     Buffer buffer_;
     VkBufferView view_ = VK_NULL_HANDLE;
+    VkFormat format_ = VK_FORMAT_UNDEFINED;
 };
 
 }  // namespace facetray::gpu

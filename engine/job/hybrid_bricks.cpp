@@ -5,6 +5,7 @@
 
 #include "volume/boundary_shell.h"
 #include "volume/brick_importance.h"
+#include "volume/device_vertices.h"
 #include "volume/empty_space.h"
 
 namespace facetray::job {
@@ -54,10 +55,7 @@ std::vector<volume::BrickDemand> HybridBricks::demand(const BrickInputs& inputs)
                      std::any_of(inputs.values[b].begin(), inputs.values[b].end(),
                                  [](const glm::vec2& v) { return v.y > 0.0f; });
         d.importance = volume::brickImportance(cells, inputs.scalarRange).value();
-        d.unstructuredBytes = volume::bufferBytes(brick.tsfsl.words.size(), sizeof(uint32_t)) +
-                              volume::bufferBytes(brick.tsfsl.vertices.size(), sizeof(float)) +
-                              volume::bufferBytes(brick.boundaryFaces.size(), sizeof(uint32_t)) +
-                              volume::bufferBytes(inputs.values[b].size(), sizeof(glm::vec2));
+        d.unstructuredBytes = volume::unstructuredDeviceBytes(brick, inputs.sampling[b].mode);
         d.shellBytes = shellBytes_[b];
         d.resolution = std::max(settings_.resampleScale, 1u) * volume::resampleResolution(uint32_t(brick.globalCells.size()), brick.box.extent());
         d.cells = uint32_t(brick.globalCells.size());
@@ -96,7 +94,7 @@ void HybridBricks::classify(const BrickInputs& inputs) {
     }
     plan_ = std::move(next);
     unstructured_.setResident(bricked_, resident);
-    unstructured_.update(inputs.values, inputs.sampling);
+    unstructured_.update(bricked_, inputs.values, inputs.sampling);
     notePeak();
 
     std::vector<uint32_t> toSample;

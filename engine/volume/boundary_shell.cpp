@@ -32,7 +32,7 @@ bool isVertexWord(size_t i, bool fan) { return !(fan && i == 1); }
 
 uint64_t shellBytes(uint64_t words, uint64_t faces, uint64_t vertices) {
     return bufferBytes(words, sizeof(uint32_t)) + 2 * bufferBytes(faces, sizeof(uint32_t)) +
-           bufferBytes(3 * vertices, sizeof(float));
+           bufferBytes(vertices, sizeof(glm::vec4));  // device_vertices.h
 }
 
 BoundaryShell makeBoundaryShell(const mesh::bricks::Brick& brick) {

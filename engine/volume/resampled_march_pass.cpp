@@ -1,5 +1,7 @@
 #include "volume/resampled_march_pass.h"
 
+#include "volume/device_vertices.h"
+
 namespace facetray::volume {
 
 using graph::PassBuilder;
@@ -8,7 +10,7 @@ using graph::ResourceHandle;
 
 ShellBuffers::ShellBuffers(gpu::Context& context, const BoundaryShell& shell)
     : words(gpu::deviceArray(context, shell.entry.tsfsl.words)),
-      vertices(gpu::deviceArray(context, shell.entry.tsfsl.vertices)),
+      vertices(gpu::deviceArray(context, deviceVertices(shell.entry.tsfsl.vertices, {}))),
       entryFaces(gpu::deviceArray(context, shell.entry.boundaryFaces)),
       exitFaces(gpu::deviceArray(context, shell.exit.boundaryFaces)),
       faceCount(uint32_t(shell.entry.boundaryFaces.size())),

@@ -8,6 +8,7 @@
 
 #include "mesh/tsfsl/layout.h"
 #include "mesh/tsfsl/traversal.h"
+#include "volume/device_vertices.h"
 #include "volume/ray_face_intersection.h"
 #include "volume/unstructured_face_geometry.h"
 #include "volume/optical_model.h"
@@ -50,13 +51,11 @@ tsfsl::FaceRef nextFace(std::span<const uint32_t> words, tsfsl::FaceRef face, ui
     return {tsfsl::linkOf(terminator), tsfsl::flagOf(terminator)};
 }
 
-// A vertex's value: its point value, or for a fan centroid the mean of the fan's ring.
-VertexValue vertexValue(const UnstructuredBrickView& brick, uint32_t address, uint32_t header, uint32_t v) {
+// Vertex v's value on the face at `address`: its point value, or for the fan centroid the
+// mean of the fan's ring (which the device holds in the centroid's texel: device_vertices.h).
+VertexValue vertexValue(const UnstructuredBrickView& brick, uint32_t address, uint32_t v) {
     if (v < brick.params.mode_counts.y) return brick.values[v];
-    const uint32_t ring = tsfsl::sizeOf(header) - tsfsl::kFanExtraWords;
-    VertexValue sum(0.0f);
-    for (uint32_t i = 0; i < ring; ++i) sum += brick.values[brick.words[faceRingWord(address, true) + i]];
-    return sum / float(ring);
+    return fanCentroidValue(brick.words, address, brick.values);
 }
 
 // The barycentric value on the hit triangle.
@@ -66,9 +65,9 @@ VertexValue hitValue(const UnstructuredBrickView& brick, const ShearedRay& ray, 
     const glm::vec3 weights = triangleWeights(ray, vertexPosition(brick.vertices, tri.x),
                                               vertexPosition(brick.vertices, tri.y),
                                               vertexPosition(brick.vertices, tri.z));
-    return weights.x * vertexValue(brick, hit.address, header, tri.x) +
-           weights.y * vertexValue(brick, hit.address, header, tri.y) +
-           weights.z * vertexValue(brick, hit.address, header, tri.z);
+    return weights.x * vertexValue(brick, hit.address, tri.x) +
+           weights.y * vertexValue(brick, hit.address, tri.y) +
+           weights.z * vertexValue(brick, hit.address, tri.z);
 }
 
 // Mean value interpolation at x over every triangle of the cell `start` refers to.
@@ -86,9 +85,7 @@ VertexValue meanValueAt(const UnstructuredBrickView& brick, tsfsl::FaceRef start
         // Each vertex is seen from x once per face (faceRingWord).
         const uint32_t apexIndex = brick.words[face.address + 1u];
         const MeanValueVertex apex =
-            meanValueVertex(x, vertexPosition(brick.vertices, apexIndex),
-                            fan ? vertexValue(brick, face.address, header, brick.params.mode_counts.y)
-                                : brick.values[apexIndex]);
+            meanValueVertex(x, vertexPosition(brick.vertices, apexIndex), vertexValue(brick, face.address, apexIndex));
         const uint32_t ring = faceRingWord(face.address, fan);
         const auto ringVertex = [&](uint32_t k) {
             const uint32_t v = brick.words[ring + k];

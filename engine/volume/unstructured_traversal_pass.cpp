@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mesh/tsfsl/traversal.h"
+#include "volume/device_vertices.h"
 
 namespace facetray::volume {
 
@@ -35,8 +36,13 @@ gpu::TexelBuffer texelArray(gpu::Context& context, VkFormat format, uint32_t com
     return texels;
 }
 
-gpu::TexelBuffer valueTexels(gpu::Context& context, const BrickValues& values) {
-    return texelArray(context, VK_FORMAT_R32G32_SFLOAT, 1, std::span<const VertexValue>(values));
+// Writes `values` into `texels`, which is made anew where its format or size differs.
+template <typename T>
+void replaceTexels(gpu::Context& context, gpu::TexelBuffer& texels, VkFormat format, std::span<const T> values) {
+    if (texels.format() != format || texels.buffer().size() != std::max<size_t>(values.size(), 1) * sizeof(T))
+        texels = texelArray(context, format, 1, values);
+    else if (!values.empty())
+        texels.buffer().upload(values.data(), values.size() * sizeof(T));
 }
 
 }  // namespace
@@ -51,14 +57,14 @@ UnstructuredVolume::UnstructuredVolume(gpu::Context& context, const mesh::bricks
                                        const std::vector<UnstructuredSampling>& sampling)
     : context_(context) {
     for (const mesh::bricks::Brick& brick : bricked.bricks) bricks_.push_back(upload(context, brick));
-    update(brickValues, sampling);
+    update(bricked, brickValues, sampling);
 }
 
 UnstructuredVolume::UnstructuredVolume(gpu::Context& context, uint32_t brickCount)
     : context_(context), bricks_(brickCount) {}
 
 UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context, const mesh::bricks::Brick& brick) {
-    // The sampling fields of the parameters are set by update().
+    // The sampling fields of the parameters and the vertex texels are written by update().
     return {makeUnstructuredBrickParams(brick, {}),
             uint32_t(brick.globalCells.size()),
             brick.tsfsl.pointCount,
@@ -67,7 +73,7 @@ UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context
             brick.tsfsl.centroidCount > 0,
             mesh::tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress),
             texelArray(context, VK_FORMAT_R32_UINT, 1, std::span<const uint32_t>(brick.tsfsl.words)),
-            texelArray(context, VK_FORMAT_R32_SFLOAT, 1, std::span<const float>(brick.tsfsl.vertices)),
+            gpu::TexelBuffer(context, VK_FORMAT_R32G32B32A32_SFLOAT, brick.tsfsl.vertexCount()),
             gpu::deviceArray(context, brick.boundaryFaces),
             {}};
 }
@@ -83,16 +89,20 @@ void UnstructuredVolume::setResident(const mesh::bricks::BrickedMesh& bricked, c
         if (resident[b] && !bricks_[b].words) bricks_[b] = upload(context_, bricked.bricks[b]);
 }
 
-void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues, const UnstructuredSampling& sampling) {
-    update(brickValues, std::vector<UnstructuredSampling>(bricks_.size(), sampling));
+void UnstructuredVolume::update(const mesh::bricks::BrickedMesh& bricked, const std::vector<BrickValues>& brickValues,
+                                const UnstructuredSampling& sampling) {
+    update(bricked, brickValues, std::vector<UnstructuredSampling>(bricks_.size(), sampling));
 }
 
-void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues,
+void UnstructuredVolume::update(const mesh::bricks::BrickedMesh& bricked, const std::vector<BrickValues>& brickValues,
                                 const std::vector<UnstructuredSampling>& sampling) {
-    if (brickValues.size() != bricks_.size() || sampling.size() != bricks_.size())
-        throw std::invalid_argument("UnstructuredVolume needs one value array and sampling per brick (" +
-                                    std::to_string(bricks_.size()) + "), got " + std::to_string(brickValues.size()) +
-                                    " and " + std::to_string(sampling.size()));
+    if (bricked.bricks.size() != bricks_.size() || brickValues.size() != bricks_.size() ||
+        sampling.size() != bricks_.size())
+        throw std::invalid_argument("UnstructuredVolume needs its mesh's bricks, one value array and sampling per "
+                                    "brick (" + std::to_string(bricks_.size()) + "), got " +
+                                    std::to_string(bricked.bricks.size()) + " bricks, " +
+                                    std::to_string(brickValues.size()) + " value arrays and " +
+                                    std::to_string(sampling.size()) + " samplings");
     for (size_t b = 0; b < bricks_.size(); ++b) {
         if (!(sampling[b].adaptiveThreshold >= 0.0f))
             throw std::invalid_argument("brick " + std::to_string(b) + ": adaptive sampling threshold " +
@@ -105,10 +115,19 @@ void UnstructuredVolume::update(const std::vector<BrickValues>& brickValues,
             throw std::invalid_argument("brick " + std::to_string(b) + " has " + std::to_string(brickValues[b].size()) +
                                         " values, its " + (constant ? "cells" : "points") + " need " +
                                         std::to_string(expected));
-        if (brick.values.buffer().size() != std::max<size_t>(expected, 1) * sizeof(VertexValue))
-            brick.values = valueTexels(context_, brickValues[b]);
-        else if (expected > 0)
-            brick.values.buffer().upload(brickValues[b].data(), expected * sizeof(VertexValue));
+        if (constant) {
+            // (scalar, DOI) per cell; the vertex texels keep w at 0.
+            brick.vertices.buffer().upload<glm::vec4>(deviceVertices(bricked.bricks[b].tsfsl.vertices, {}));
+            replaceTexels(context_, brick.values, VK_FORMAT_R32G32_SFLOAT, std::span<const VertexValue>(brickValues[b]));
+        } else {
+            // The scalar in each vertex texel's w, the DOI per vertex (device_vertices.h).
+            const mesh::tsfsl::PackedTsfsl& tsfsl = bricked.bricks[b].tsfsl;
+            const std::vector<VertexValue> values = vertexValues(tsfsl, brickValues[b]);
+            brick.vertices.buffer().upload<glm::vec4>(deviceVertices(tsfsl.vertices, values));
+            std::vector<float> interest(values.size());
+            for (size_t v = 0; v < values.size(); ++v) interest[v] = values[v].y;
+            replaceTexels(context_, brick.values, VK_FORMAT_R32_SFLOAT, std::span<const float>(interest));
+        }
         brick.params.box_min.w = sampling[b].adaptiveThreshold;
         brick.params.mode_counts.x = uint32_t(sampling[b].mode);
     }

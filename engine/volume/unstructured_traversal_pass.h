@@ -1,6 +1,6 @@
 // The Vulkan side of polyhedral rendering: a bricked mesh resident on the GPU (per brick its
-// TSFSL words, vertices, boundary entries and field values, one buffer each so every one
-// stays below the device's storage-buffer range) and the frame-graph pass that traverses one
+// TSFSL words, vertex texels (device_vertices.h), boundary entries and field values, one
+// buffer each so every one stays below the device's storage-buffer range) and the frame-graph pass that traverses one
 // depth layer of one brick (shaders/comp/unstructured_traverse.comp). The mathematics is the
 // C++ reference in unstructured_traversal.h.
 //
@@ -52,13 +52,18 @@ public:
     uint32_t brickCount() const { return uint32_t(bricks_.size()); }
     // Holds device data for exactly the marked bricks (the memory manager's unstructured ones):
     // bricks leaving free their buffers first, bricks staying keep theirs, new ones upload
-    // their TSFSL arrays. Their values come with the next update(), which skips the others.
+    // their TSFSL words and boundary entries. Their vertex texels and values come with the
+    // next update(), which skips the others.
     void setResident(const mesh::bricks::BrickedMesh& bricked, const std::vector<bool>& resident);
     bool resident(uint32_t brick) const { return bool(bricks_[brick].words); }
     // New values (another field or time step, or cell data for the constant mode) and sampling.
-    void update(const std::vector<BrickValues>& brickValues, const UnstructuredSampling& sampling);
+    // `bricked` is the mesh the bricks were uploaded from: its vertices share their device
+    // texels with the values (device_vertices.h).
+    void update(const mesh::bricks::BrickedMesh& bricked, const std::vector<BrickValues>& brickValues,
+                const UnstructuredSampling& sampling);
     // The same with a sampling per brick (projectedCellPixels <= 1: Constant with cell values).
-    void update(const std::vector<BrickValues>& brickValues, const std::vector<UnstructuredSampling>& sampling);
+    void update(const mesh::bricks::BrickedMesh& bricked, const std::vector<BrickValues>& brickValues,
+                const std::vector<UnstructuredSampling>& sampling);
 
     const UnstructuredBrickParams& params(uint32_t brick) const { return bricks_[brick].params; }
     // Whether the brick has faces of more than four vertices (centroid fans).
@@ -66,7 +71,8 @@ public:
     // Whether every cell of the brick is a tetrahedron (mesh::tsfsl::everyCellIsTetrahedron).
     bool hasOnlyTetrahedra(uint32_t brick) const { return bricks_[brick].tetrahedra; }
     // The traversal reads words, vertices and values through texel buffers, the ray setup
-    // the same words and vertices as storage buffers.
+    // the same words and vertices as storage buffers. values: the DOI per vertex (r32f) with
+    // point values, (scalar, DOI) per cell (rg32f) with cell values.
     const gpu::TexelBuffer& words(uint32_t brick) const { return bricks_[brick].words; }
     const gpu::TexelBuffer& vertices(uint32_t brick) const { return bricks_[brick].vertices; }
     const gpu::Buffer& boundaryFaces(uint32_t brick) const { return bricks_[brick].boundaryFaces; }

@@ -18,7 +18,7 @@
 //   binding 1   storage buffer  vec2 voxels[] (scalar, DOI), x fastest (unused for empty bricks)
 //   binding 2   uniform texel buffer  rgba32f transfer_table
 //   binding 3   storage buffer  uint words[]      the entry shell (exit faces share its addresses)
-//   binding 4   storage buffer  float vertices[]  the shell's vertices
+//   binding 4   storage buffer  vec4 vertices[]   the shell's vertices (device_vertices.h, w 0)
 //   binding 5   storage image   r32ui entry_face  ray setup on the entry shell
 //   binding 6   storage image   r32ui entry_depth
 //   binding 7   storage image   r32ui exit_face   ray setup on the exit shell, from entry_depth
@@ -42,7 +42,7 @@ layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
 layout(std430, set = 0, binding = 1) readonly buffer Voxels { vec2 voxels[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Words { uint words[]; };
-layout(std430, set = 0, binding = 4) readonly buffer Vertices { float vertices[]; };
+layout(std430, set = 0, binding = 4) readonly buffer Vertices { vec4 vertices[]; };
 layout(set = 0, binding = 5, r32ui) uniform readonly uimage2D entry_face_image;
 layout(set = 0, binding = 6, r32ui) uniform readonly uimage2D entry_depth_image;
 layout(set = 0, binding = 7, r32ui) uniform readonly uimage2D exit_face_image;

@@ -10,8 +10,11 @@
 // Descriptor set 0 (mirrored in engine/volume/unstructured_params.h):
 //   binding 0  storage buffer  MarchFrame (160 bytes)
 //   binding 1  uniform texel buffer  r32ui    the brick's TSFSL array
-//   binding 2  uniform texel buffer  r32f     x, y, z of vertex v at texels 3v, 3v + 1, 3v + 2
-//   binding 3  uniform texel buffer  rg32f    (scalar, DOI) per local cell (constant) or point
+//   binding 2  uniform texel buffer  rgba32f  vertex v: x, y, z and its scalar (point values; 0 in
+//                                             the constant mode), fan centroids included
+//                                             (engine/volume/device_vertices.h)
+//   binding 3  uniform texel buffer  rg32f    (scalar, DOI) per local cell (constant), or r32f: the
+//                                             DOI per vertex (point values)
 //   binding 4  uniform texel buffer  rgba32f transfer_table
 //   binding 5  storage image   r32ui entry_face     (readonly)
 //   binding 6  storage image   r32ui entry_depth    (readonly)
@@ -58,15 +61,14 @@ layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 
 // Texel buffers rather than storage buffers: on llvmpipe a storage-buffer load at an address
 // that differs per lane is a loop over the lanes, a texel fetch one gather. The vertices are
-// single floats, three fetches a vertex: llvmpipe gathers a one-component texel, where it
-// loads a three-component one lane by lane (hotRoomDual's traversal 1532 -> 1446 ms).
+// 16-byte texels: llvmpipe loads a four-component texel with one load a lane, where it
+// loads a three-component one component by component (hotRoomDual's traversal 1450 -> 1232
+// ms against three one-component fetches). The vertex's scalar rides in w.
 layout(set = 0, binding = 1) uniform usamplerBuffer wordTexels;
 layout(set = 0, binding = 2) uniform samplerBuffer vertexTexels;
 layout(set = 0, binding = 3) uniform samplerBuffer valueTexels;
 #define TSFSL_WORD(i) texelFetch(wordTexels, int(i)).r
-#define TSFSL_VERTEX(v) \
-    vec3(texelFetch(vertexTexels, 3 * int(v)).r, texelFetch(vertexTexels, 3 * int(v) + 1).r, \
-         texelFetch(vertexTexels, 3 * int(v) + 2).r)
+#define TSFSL_VERTEX(v) texelFetch(vertexTexels, int(v)).xyz
 layout(set = 0, binding = 5, r32ui) uniform readonly uimage2D entry_face_image;
 layout(set = 0, binding = 6, r32ui) uniform readonly uimage2D entry_depth_image;
 layout(set = 0, binding = 7, rgba32f) uniform image2D accumulation_image;
@@ -187,7 +189,11 @@ void recordFailure(uvec2 pixel, uint marker, uint steps, uint entryFace, uint en
     failures[r + 26u] = a.w;
 }
 
-vec2 storedValue(uint i) { return texelFetch(valueTexels, int(i)).xy; }
+// (scalar, DOI) of cell i (the constant mode) or of vertex i (fan centroids included).
+vec2 storedValue(uint i) {
+    if (samplingMode == SAMPLING_CONSTANT) return texelFetch(valueTexels, int(i)).xy;
+    return vec2(texelFetch(vertexTexels, int(i)).w, texelFetch(valueTexels, int(i)).r);
+}
 
 // A vertex of the tetrahedron a ray is in: its position in the ray's sheared frame and, where
 // the brick holds point values, its value.
@@ -222,17 +228,6 @@ TetrahedronCorner tetrahedronCorner(uint i) {
                                     : tetrahedron.c3;
 }
 
-vec2 vertexValue(uint address, uint header, uint v) {
-    if (!brickHasFans || v < brick.mode_counts.y) return storedValue(v);
-    const uint ring = tsfslSize(header) - TSFSL_FAN_EXTRA_WORDS;
-    vec2 sum = vec2(0.0);
-    uint i = 0u;
-    for (; i < ring; ++i) sum += storedValue(TSFSL_WORD(faceRingWord(address, true) + i));
-    loopCut = loopCut || i < ring;
-    work += i;
-    return sum / float(ring);
-}
-
 vec2 hitValue(ShearedRay sheared, FaceHit hit) {
     const uint address = hitAddress(hit);
     if (brickTetrahedra) {
@@ -245,8 +240,7 @@ vec2 hitValue(ShearedRay sheared, FaceHit hit) {
     const uint header = TSFSL_WORD(address);
     const uvec3 tri = faceTriangle(address, header, hit.triangle);
     const vec3 w = triangleWeights(sheared, vertexPosition(tri.x), vertexPosition(tri.y), vertexPosition(tri.z));
-    return w.x * vertexValue(address, header, tri.x) + w.y * vertexValue(address, header, tri.y) +
-           w.z * vertexValue(address, header, tri.z);
+    return w.x * storedValue(tri.x) + w.y * storedValue(tri.y) + w.z * storedValue(tri.z);
 }
 
 vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
@@ -261,8 +255,7 @@ vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
         const bool fan = brickHasFans && triangles > 2u;
         // Each vertex is seen from x once per face (faceRingWord).
         const uint apexIndex = TSFSL_WORD(face.address + 1u);
-        const MeanValueVertex apex = meanValueVertex(
-            x, vertexPosition(apexIndex), fan ? vertexValue(face.address, header, brick.mode_counts.y) : storedValue(apexIndex));
+        const MeanValueVertex apex = meanValueVertex(x, vertexPosition(apexIndex), storedValue(apexIndex));
         const uint ring = faceRingWord(face.address, fan);
         uint v = TSFSL_WORD(ring);
         MeanValueVertex b = meanValueVertex(x, vertexPosition(v), storedValue(v));

@@ -15,7 +15,8 @@
 //
 // Descriptor set 0, shared by ray_setup_depth.comp and ray_setup_face.comp:
 //   binding 0  storage buffer  uint words[]          the brick's TSFSL array
-//   binding 1  storage buffer  float vertices[]      x, y, z per vertex, tightly packed
+//   binding 1  storage buffer  vec4 vertices[]       x, y, z per vertex (w: its scalar, unread;
+//                                                    engine/volume/device_vertices.h)
 //   binding 2  storage buffer  uint boundaryFaces[]  the brick's boundary entries (faces marked
 //                                                    turned around are rasterised reversed)
 //   binding 3  storage image   r32ui start depth     floatBitsToUint(tMin); not finite (0xFFFFFFFF): skip
@@ -54,7 +55,7 @@ DISPATCH_PARAMETERS(RAY_SETUP_PARAMETERS_BINDING) RaySetupPush {
 } setup;
 
 layout(std430, set = 0, binding = 0) readonly buffer Words { uint words[]; };
-layout(std430, set = 0, binding = 1) readonly buffer Vertices { float vertices[]; };
+layout(std430, set = 0, binding = 1) readonly buffer Vertices { vec4 vertices[]; };
 layout(std430, set = 0, binding = 2) readonly buffer BoundaryFaces { uint boundaryFaces[]; };
 layout(set = 0, binding = 3, r32ui) uniform readonly uimage2D startDepth;
 layout(set = 0, binding = 4, r32ui) uniform readonly uimage2D startTiles;

@@ -1,8 +1,9 @@
 // Reading a brick's packed TSFSL array (docs/tsfsl-layout.md) in GLSL: the same operations
 // as engine/mesh/tsfsl/layout.h, engine/volume/unstructured_face_geometry.cpp and the
 // nextFace step of engine/volume/unstructured_traversal.cpp. The including shader declares
-// `uint words[]` and `float vertices[]` (x, y, z per vertex, tightly packed) first, or
-// defines TSFSL_WORD(i) and TSFSL_VERTEX(v) to read them another way (texel buffers).
+// `uint words[]` and `vec4 vertices[]` (x, y, z per vertex and a value in w, as
+// engine/volume/device_vertices.h lays them out) first, or defines TSFSL_WORD(i) and
+// TSFSL_VERTEX(v) to read them another way (texel buffers).
 #ifndef FACETRAY_TSFSL_GLSL
 #define FACETRAY_TSFSL_GLSL
 
@@ -10,7 +11,7 @@
 #define TSFSL_WORD(i) words[i]
 #endif
 #ifndef TSFSL_VERTEX
-#define TSFSL_VERTEX(v) vec3(vertices[3u * (v)], vertices[3u * (v) + 1u], vertices[3u * (v) + 2u])
+#define TSFSL_VERTEX(v) vertices[v].xyz
 #endif
 
 // Whether the array may hold fans (faces of more than TSFSL_MAX_PLAIN_VERTICES vertices): a

@@ -46,7 +46,7 @@ TEST(BoundaryShell, EntryShellIsEnteredWhereTheSubmeshIs) {
         for (size_t f = 0; f < shell.exit.boundaryFaces.size(); ++f)
             EXPECT_EQ(shell.exit.boundaryFaces[f], shell.entry.boundaryFaces[f] | kBoundaryEntryTurnedAroundBit);
         EXPECT_EQ(shell.bytes(), 4 * shell.entry.tsfsl.words.size() + 8 * shell.entry.boundaryFaces.size() +
-                                     4 * shell.entry.tsfsl.vertices.size());
+                                     16 * (shell.entry.tsfsl.vertices.size() / 3));  // a 16-byte texel a vertex
         EXPECT_LT(shell.bytes(), 2 * brick.deviceBytes()) << "a shell is far smaller than its brick";
         const RaySetupLayer original = referenceRaySetup(brick, camera(size), size, size, zero);
         const RaySetupLayer entry = referenceRaySetup(shell.entry, camera(size), size, size, zero);

@@ -27,9 +27,9 @@ constexpr const char* kSceneJson = R"({
   "render": {"size": [40, 40], "max_cells_per_brick": 1500, "boundary": {"style": "silhouette"}}
 })";
 
-// The scene's mesh takes 4.1 MiB unbudgeted and 1.3 MiB with every brick resampled: this
+// The scene's mesh takes 4.3 MiB unbudgeted and 1.5 MiB with every brick resampled: this
 // budget mixes the two.
-constexpr double kMixedBudgetMib = 2.9;
+constexpr double kMixedBudgetMib = 3.0;
 
 class HybridRendererTest : public testing::GpuTest {
 protected:

@@ -14,6 +14,7 @@
 #include "ray_setup/ray_setup_support.h"
 #include "support/gpu_test.h"
 #include "tsfsl/test_meshes.h"
+#include "volume/device_vertices.h"
 #include "volume/ray_setup_pass.h"
 #include "volume/ray_setup_reference.h"
 
@@ -35,12 +36,11 @@ struct DeviceBrick {
     std::optional<volume::SetupBox> walkTo;  // none: every ray starts at its nearest entry
     DeviceBrick(gpu::Context& context, const Brick& brick)
         : words(context, brick.tsfsl.words.size() * sizeof(uint32_t)),
-          vertices(context, brick.tsfsl.vertices.size() * sizeof(float)),
+          vertices(gpu::deviceArray(context, volume::deviceVertices(brick.tsfsl.vertices, {}))),
           boundaryFaces(context, std::max<size_t>(brick.boundaryFaces.size(), 1) * sizeof(uint32_t)),
           boundaryFaceCount(uint32_t(brick.boundaryFaces.size())),
           maxFaceTriangles(volume::largestFaceTriangleCount(brick.tsfsl.words, brick.boundaryFaces)) {
         words.upload<uint32_t>(brick.tsfsl.words);
-        vertices.upload<float>(brick.tsfsl.vertices);
         if (boundaryFaceCount) boundaryFaces.upload<uint32_t>(brick.boundaryFaces);
     }
     volume::RaySetupBrick view() const {

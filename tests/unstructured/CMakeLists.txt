@@ -5,7 +5,8 @@ target_compile_definitions(facetray_unstructured_test_support PRIVATE
 target_link_libraries(facetray_unstructured_test_support PUBLIC facetray_volume_core facetray_ray_setup_test_support
                       facetray_tsfsl_test_support)
 
-facetray_add_test(unstructured_cell_test SOURCES cell_crossing_test.cpp mean_value_test.cpp traversal_budget_test.cpp
+facetray_add_test(unstructured_cell_test SOURCES cell_crossing_test.cpp device_vertices_test.cpp mean_value_test.cpp
+                  traversal_budget_test.cpp
                   LIBS facetray_unstructured_test_support)
 facetray_add_test(unstructured_reference_test SOURCES reference_render_test.cpp boundary_model_test.cpp
                   LIBS facetray_unstructured_test_support)
