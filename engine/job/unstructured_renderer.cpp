@@ -9,6 +9,7 @@
 #include "gpu/context.h"
 #include "job/frame_runner.h"
 #include "mesh/point_interpolation.h"
+#include "volume/empty_space.h"
 #include "volume/optical_model.h"
 #include "volume/unstructured_reference.h"
 
@@ -190,6 +191,7 @@ void UnstructuredRenderer::setOptics(const scene::Scene& scene) {
     const bool drawBoundary = volume::drawsBoundary(frame_);
     if (range == scalarRange_ && drawBoundary == bricks_.drawsBoundary()) {
         bricks_.updateOccupancy(&frame_, table_);
+        orderBricks();
         return;
     }
     scalarRange_ = range;
@@ -216,6 +218,8 @@ void UnstructuredRenderer::setQuality(scene::Quality quality) {
 void UnstructuredRenderer::useSampling(std::vector<volume::UnstructuredSampling> sampling) {
     sampling_ = std::move(sampling);
     brickValues_ = brickValues(bricked_, field_, sampling_);
+    valueRanges_.clear();
+    for (const volume::BrickValues& values : brickValues_) valueRanges_.push_back(volume::scalarRange(values));
     classifyBricks();
 }
 
@@ -227,7 +231,15 @@ void UnstructuredRenderer::classifyBricks() {
 void UnstructuredRenderer::orderBricks() {
     order_.clear();
     for (uint32_t b : volume::brickOrder(bricked_.tree, frame_.camera))
-        if (bricks_.drawn(b)) order_.push_back(b);
+        if (bricks_.drawn(b) && mayBeVisible(b)) order_.push_back(b);
+}
+
+bool UnstructuredRenderer::mayBeVisible(uint32_t brick) const {
+    if (bricks_.kind(brick) != volume::BrickKind::Unstructured) return true;
+    const volume::SamplingMode mode = sampling_[brick].mode;
+    const bool inRange = mode == volume::SamplingMode::Constant || mode == volume::SamplingMode::Linear ||
+                         bricks_.unstructured().hasOnlyTetrahedra(brick);
+    return volume::unstructuredBrickMayBeVisible(valueRanges_[brick], inRange, frame_, table_);
 }
 
 uint32_t UnstructuredRenderer::surfaceLayerCount() const {

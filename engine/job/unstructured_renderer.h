@@ -105,8 +105,10 @@ private:
     void classifyBricks();
     // Throws for optics the renderer cannot take with its surfaces.
     void checkOptics(const scene::Scene& scene) const;
-    // order_: the drawn bricks in visibility order for frame_'s camera.
+    // order_: the drawn bricks in visibility order for frame_'s camera, without the
+    // unstructured bricks whose values the transfer function makes wholly transparent.
     void orderBricks();
+    bool mayBeVisible(uint32_t brick) const;
 
     gpu::Context& context_;
     std::shared_ptr<const mesh::Mesh> mesh_;
@@ -126,6 +128,7 @@ private:
     SceneField field_;  // the last setField's, for a camera or quality that changes the sampling
     std::vector<volume::UnstructuredSampling> sampling_;  // per brick
     std::vector<volume::BrickValues> brickValues_;
+    std::vector<glm::vec2> valueRanges_;  // per brick, the scalars of brickValues_
     std::vector<volume::BrickValues> cellValues_;  // per brick, (scalar, DOI) per local cell
     glm::vec2 scalarRange_;
     volume::VolumePipelines volumePipelines_;

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "scene/transfer_function.h"
+#include "volume/optical_model.h"
 
 namespace facetray::volume {
 
@@ -44,6 +45,24 @@ bool rangeMayBeVisible(float lo, float hi, float s_min, float inverse_window_wid
     for (size_t i = first; i <= end; ++i)
         if (table[i].a > 0.0f) return true;
     return false;
+}
+
+glm::vec2 scalarRange(std::span<const glm::vec2> values) {
+    glm::vec2 range(INFINITY, -INFINITY);
+    for (const glm::vec2& v : values) {
+        if (std::isnan(v.x)) return glm::vec2(NAN);
+        range = {std::min(range.x, v.x), std::max(range.y, v.x)};
+    }
+    return range;
+}
+
+bool unstructuredBrickMayBeVisible(glm::vec2 range, bool samplesStayInRange, const MarchFrame& frame,
+                                   std::span<const glm::vec4> table) {
+    const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
+    if (mip || drawsBoundary(frame) || !samplesStayInRange) return true;
+    if (std::isnan(range.x) || std::isnan(range.y)) return true;
+    if (range.x > range.y) return false;  // no values: no cells to sample
+    return rangeMayBeVisible(range.x, range.y, frame.window_and_step.x, frame.window_and_step.y, table);
 }
 
 std::vector<uint32_t> occupancyWords(const MacroCellGrid& grid, const MarchBrick& brick, const MarchFrame& frame,

@@ -31,6 +31,19 @@ MacroCellGrid buildMacroCells(std::span<const float> voxels, const glm::uvec3& r
 // lookup of any windowed value in that range interpolates between.
 bool rangeMayBeVisible(float lo, float hi, float s_min, float inverse_window_width, std::span<const glm::vec4> table);
 
+// The smallest and largest scalar (x) of (scalar, DOI) values; (inf, -inf) for none, NaN
+// where one is NaN.
+glm::vec2 scalarRange(std::span<const glm::vec2> values);
+
+// Whether an unstructured brick whose (scalar, DOI) values span the scalars `range` may add
+// anything to a frame: false where the frame draws no boundary, composites by opacity and every
+// windowed value in the range maps to zero opacity (rangeMayBeVisible), so that the renderer may
+// leave the brick out. That holds only where the traversal samples no value outside the range
+// of the brick's values (samplesStayInRange): the constant and linear modes and bricks of
+// tetrahedra; mean value samples in non-convex cells may leave it. A NaN range may be visible.
+bool unstructuredBrickMayBeVisible(glm::vec2 range, bool samplesStayInRange, const MarchFrame& frame,
+                                   std::span<const glm::vec4> table);
+
 // The words the shader reads (binding 4 of march_structured.comp): a header of
 // (dims.x, dims.y, dims.z, kMacroCellVoxels, world size of one voxel x, y, z as float bits, 0)
 // and one word per macro cell, 1 where it may be visible.

@@ -2,6 +2,7 @@
 // the automatic switch to constant sampling where cells project to a pixel or less.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -85,6 +86,35 @@ TEST_F(UnstructuredRendererTest, FacesCoveringMostOfTheImageMatchTheReference) {
     // Up to 1/255 where early termination (at transparency 1/255) falls on one side on the GPU
     // and on the other on the host (a pixel or two of this view); a cut ray setup misses half the cube.
     testing::expectImagesMatch("hexahedron_close_up", image, reference, 5e-3, 1e-5);
+}
+
+// hotRoomDual in 14 bricks, whose transfer function is transparent below 300.48 K: the bricks
+// of cool air hold nothing to see and are left out of the frame (empty_space.h). The same frame
+// with a boundary drawn at opacity 0 traverses every brick and adds nothing either, so both
+// images are the same.
+TEST_F(UnstructuredRendererTest, BricksTheTransferFunctionHidesAreLeftOut) {
+    auto traversals = [](const FrameReport& report) {
+        return std::count_if(report.passes.begin(), report.passes.end(),
+                             [](const graph::PassTiming& p) { return p.name == "tsfsl_traverse"; });
+    };
+    io::RgbaImage images[2];
+    long passes[2];
+    for (int withBoundary : {0, 1}) {
+        scene::Scene s = scene::loadScene(std::filesystem::path(FACETRAY_SOURCE_DIR) / "scenes/hotroom_temperature.json");
+        applyOverrides(s, {.width = 64u, .height = 64u});
+        s.render.max_cells_per_brick = 1500;
+        s.render.depth_layers = 2;
+        s.render.boundary.style = withBoundary ? scene::BoundaryStyle::Silhouette : scene::BoundaryStyle::None;
+        s.render.boundary.opacity = 0.0f;
+        auto renderer = makeRenderer(context(), s);
+        passes[withBoundary] = traversals(renderer->renderFrame(images[withBoundary], false));
+    }
+    EXPECT_GT(passes[0], 0);
+    EXPECT_LT(passes[0], passes[1]) << "some bricks hold only air the transfer function hides";
+    double coverage = 0.0;
+    for (size_t i = 3; i < images[0].pixels.size(); i += 4) coverage += images[0].pixels[i];
+    ASSERT_GT(coverage, 0.05) << "the plume must show, or the comparison proves nothing";
+    testing::expectImagesMatch("hotroom_hidden_bricks", images[0], images[1], 1e-5, 1e-6);
 }
 
 // Five unit cubes one above the other, a unit apart, seen from above (orthographic, 32x32
