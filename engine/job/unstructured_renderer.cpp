@@ -235,7 +235,12 @@ void UnstructuredRenderer::orderBricks() {
 }
 
 bool UnstructuredRenderer::mayBeVisible(uint32_t brick) const {
-    if (bricks_.kind(brick) != volume::BrickKind::Unstructured) return true;
+    const volume::BrickKind kind = bricks_.kind(brick);
+    // Resampled voxels whose macro cells are all empty (occupancy, empty_space.h) add nothing
+    // where no boundary is drawn; an empty brick is drawn only for its boundary.
+    if (kind == volume::BrickKind::Structured)
+        return volume::drawsBoundary(frame_) || volume::anyMacroCellMayBeVisible(bricks_.occupancyWords(brick));
+    if (kind != volume::BrickKind::Unstructured) return true;
     const volume::SamplingMode mode = sampling_[brick].mode;
     const bool inRange = mode == volume::SamplingMode::Constant || mode == volume::SamplingMode::Linear ||
                          bricks_.unstructured().hasOnlyTetrahedra(brick);

@@ -52,6 +52,9 @@ public:
     // finish_composite on the host (finishPixel): a composited accumulation image over the background.
     void finishOnHost(io::RgbaImage& accumulation) const;
     const scene::PackedCamera& camera() const { return frame_.camera; }
+    // What the volume passes read of the frame: its MarchFrame and transfer table.
+    const volume::MarchFrame& frame() const { return frame_; }
+    std::span<const glm::vec4> transferTable() const { return table_; }
     FrameReport renderProgressive(io::RgbaImage& image, uint32_t bricksPerUpdate, const ProgressCallback& show) override;
     void renderReference(io::RgbaImage& image, unsigned threads) const override;
     MemoryReport memory() const override;
@@ -105,8 +108,8 @@ private:
     void classifyBricks();
     // Throws for optics the renderer cannot take with its surfaces.
     void checkOptics(const scene::Scene& scene) const;
-    // order_: the drawn bricks in visibility order for frame_'s camera, without the
-    // unstructured bricks whose values the transfer function makes wholly transparent.
+    // order_: the drawn bricks in visibility order for frame_'s camera, without the bricks
+    // whose values the transfer function makes wholly transparent.
     void orderBricks();
     bool mayBeVisible(uint32_t brick) const;
 

@@ -65,9 +65,14 @@ bool unstructuredBrickMayBeVisible(glm::vec2 range, bool samplesStayInRange, con
     return rangeMayBeVisible(range.x, range.y, frame.window_and_step.x, frame.window_and_step.y, table);
 }
 
+bool anyMacroCellMayBeVisible(std::span<const uint32_t> occupancy) {
+    return occupancy.size() <= kOccupancyHeaderWords ||
+           std::any_of(occupancy.begin() + kOccupancyHeaderWords, occupancy.end(), [](uint32_t w) { return w != 0u; });
+}
+
 std::vector<uint32_t> occupancyWords(const MacroCellGrid& grid, const MarchBrick& brick, const MarchFrame& frame,
                                      std::span<const glm::vec4> table) {
-    std::vector<uint32_t> words(8 + grid.range.size());
+    std::vector<uint32_t> words(kOccupancyHeaderWords + grid.range.size());
     words[0] = grid.dims.x;
     words[1] = grid.dims.y;
     words[2] = grid.dims.z;
@@ -79,13 +84,13 @@ std::vector<uint32_t> occupancyWords(const MacroCellGrid& grid, const MarchBrick
     const float s_min = frame.window_and_step.x, inverse_width = frame.window_and_step.y;
     const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
     for (size_t m = 0; m < grid.range.size(); ++m)
-        words[8 + m] = mip || rangeMayBeVisible(grid.range[m].x, grid.range[m].y, s_min, inverse_width, table) ? 1u : 0u;
+        words[kOccupancyHeaderWords + m] = mip || rangeMayBeVisible(grid.range[m].x, grid.range[m].y, s_min, inverse_width, table) ? 1u : 0u;
     return words;
 }
 
 uint64_t occupancyWordCount(const glm::uvec3& resolution) {
     const glm::uvec3 dims = (resolution - 1u + kMacroCellVoxels - 1u) / kMacroCellVoxels;
-    return 8 + uint64_t(dims.x) * dims.y * dims.z;
+    return kOccupancyHeaderWords + uint64_t(dims.x) * dims.y * dims.z;
 }
 
 std::vector<uint32_t> resampledOccupancyWords(std::span<const glm::vec2> voxels, const glm::uvec3& resolution,
@@ -102,7 +107,7 @@ std::vector<uint32_t> resampledOccupancyWords(std::span<const glm::vec2> voxels,
     const MacroCellGrid interest = buildMacroCells(doi, resolution);
     const bool mip = frame.mode_table_size.x == uint32_t(MarchMode::MaximumIntensity);
     for (size_t m = 0; m < interest.range.size(); ++m)
-        if (!mip && !(interest.range[m].y > 0.0f)) words[8 + m] = 0u;
+        if (!mip && !(interest.range[m].y > 0.0f)) words[kOccupancyHeaderWords + m] = 0u;
     return words;
 }
 

@@ -17,6 +17,8 @@
 namespace facetray::volume {
 
 inline constexpr uint32_t kMacroCellVoxels = 8;
+// The words before the macro cells' flags in occupancyWords.
+inline constexpr uint32_t kOccupancyHeaderWords = 8;
 
 struct MacroCellGrid {
     glm::uvec3 dims{0};          // macro cells per axis
@@ -45,10 +47,15 @@ bool unstructuredBrickMayBeVisible(glm::vec2 range, bool samplesStayInRange, con
                                    std::span<const glm::vec4> table);
 
 // The words the shader reads (binding 4 of march_structured.comp): a header of
+// kOccupancyHeaderWords
 // (dims.x, dims.y, dims.z, kMacroCellVoxels, world size of one voxel x, y, z as float bits, 0)
 // and one word per macro cell, 1 where it may be visible.
 std::vector<uint32_t> occupancyWords(const MacroCellGrid& grid, const MarchBrick& brick, const MarchFrame& frame,
                                      std::span<const glm::vec4> table);
+
+// Whether some macro cell of occupancy words (occupancyWords, resampledOccupancyWords) may be
+// visible: where none is, the brick's march adds nothing.
+bool anyMacroCellMayBeVisible(std::span<const uint32_t> occupancy);
 
 // How many words occupancyWords writes for a brick of this many voxels per axis (>= 2).
 uint64_t occupancyWordCount(const glm::uvec3& resolution);

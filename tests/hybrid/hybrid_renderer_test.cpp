@@ -14,6 +14,8 @@
 #include "mesh/generators/generate.h"
 #include "support/gpu_test.h"
 #include "support/image_compare.h"
+#include "volume/empty_space.h"
+#include "volume/resampled_march_reference.h"
 #include "volume/unstructured_reference.h"
 
 namespace facetray::job {
@@ -147,6 +149,44 @@ TEST_F(HybridRendererTest, EmptySpaceSkippingMatchesTheReference) {
     r->renderFrame(image, false);
     r->renderReference(reference, 2);
     testing::expectImagesMatch("hybrid_empty_space", image, reference, 5e-4, 1e-5);
+}
+
+TEST_F(HybridRendererTest, ResampledBricksWithNothingToSeeAreLeftOut) {
+    // No opacity below 0.45 of the range: of the four resampled bricks (the cooler ones: the
+    // warm ones are the more important and keep their cells) two have no macro cell that may be
+    // visible and are left out of the frame, two are marched; the frame is still the reference's.
+    scene::Scene s = scene(kMixedBudgetMib);
+    s.render.boundary.style = scene::BoundaryStyle::None;
+    s.transfer.opacity = {{0.0f, 0.0f}, {0.45f, 0.0f}, {1.0f, 0.9f}};
+    auto r = renderer(s);
+    const HybridBricks& bricks = dynamic_cast<const UnstructuredRenderer&>(*r).bricks();
+    uint32_t hidden = 0, shown = 0;
+    for (uint32_t b = 0; b < bricks.counts().unstructured + bricks.counts().structured; ++b) {
+        if (bricks.kind(b) != volume::BrickKind::Structured) continue;
+        ++(volume::anyMacroCellMayBeVisible(bricks.occupancyWords(b)) ? shown : hidden);
+    }
+    ASSERT_GT(hidden, 0u) << "a brick must hide everything, or the test proves nothing";
+    ASSERT_GT(shown, 0u);
+    // What a hidden brick would add, marched by the reference without skipping a macro cell: nothing.
+    const auto& hybrid = dynamic_cast<const UnstructuredRenderer&>(*r);
+    for (uint32_t b = 0; b < bricks.counts().unstructured + bricks.counts().structured; ++b) {
+        if (bricks.kind(b) != volume::BrickKind::Structured || volume::anyMacroCellMayBeVisible(bricks.occupancyWords(b)))
+            continue;
+        const volume::MarchFrame& frame = hybrid.frame();
+        volume::AccumulationImage alone(frame.mode_table_size.z, frame.mode_table_size.w);
+        volume::renderResampledBrickReference(bricks.hostShell(b), bricks.downloadVoxels(b), bricks.params(b, false),
+                                              frame, hybrid.transferTable(), s.render.depth_layers, alone);
+        float largest = 0.0f;
+        for (const glm::vec4& p : alone.pixels) largest = std::max({largest, p.r, p.g, p.b, p.a});
+        EXPECT_LT(largest, 1e-6f) << "brick " << b;
+    }
+    io::RgbaImage image, reference;
+    const FrameReport report = r->renderFrame(image, false);
+    const auto marches = std::count_if(report.passes.begin(), report.passes.end(),
+                                       [](const graph::PassTiming& p) { return p.name == "march_resampled"; });
+    EXPECT_EQ(marches, long(shown) * s.render.depth_layers);
+    r->renderReference(reference, 2);
+    testing::expectImagesMatch("hybrid_hidden_resampled", image, reference, 5e-4, 1e-5);
 }
 
 // Whether a ray crosses the face two kD-leaf boxes share (a split plane clipped to both).
