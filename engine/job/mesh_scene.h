@@ -26,7 +26,13 @@ MeshScene loadMeshScene(gpu::Context& context, scene::Scene& scene);
 // sampling modes.
 SceneField loadSceneField(const mesh::Mesh& mesh, scene::Scene& scene);
 
-// Camera and transfer range the scene left open are taken from the data.
+// Camera and transfer range the scene left open are taken from the data; a constant field
+// (constantFieldWarning) is warned of.
 void fitSceneToData(scene::Scene& scene, const glm::vec3& boundsMin, const glm::vec3& boundsMax, glm::vec2 range);
+
+// What to tell the user where the scene leaves the transfer range open and the field's
+// values span `range` with a single value: every sample then maps to the transfer function's
+// first entry, often transparent. Empty otherwise.
+std::string constantFieldWarning(const scene::Scene& scene, glm::vec2 range);
 
 }  // namespace facetray::job

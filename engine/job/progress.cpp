@@ -27,6 +27,8 @@ std::string currentProgressStep() {
     return runningSteps.empty() ? std::string() : runningSteps.back();
 }
 
+void printWarning(const std::string& message) { std::fprintf(stderr, "facetray: warning: %s\n", message.c_str()); }
+
 ProgressStep::ProgressStep(std::string what)
     : what_(std::move(what)), start_(std::chrono::steady_clock::now()), uncaught_(std::uncaught_exceptions()) {
     {

@@ -12,6 +12,10 @@ namespace facetray::job {
 // it waits for a renderer.
 std::string currentProgressStep();
 
+// One line on stderr, "facetray: warning: <message>", even where FACETRAY_QUIET silences
+// the steps: something the user should know about the result.
+void printWarning(const std::string& message);
+
 class ProgressStep {
 public:
     explicit ProgressStep(std::string what);  // prints "what ..."

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "job/line_renderer.h"
@@ -60,12 +61,23 @@ void fitSceneToData(scene::Scene& scene, const glm::vec3& boundsMin, const glm::
         scene.camera.frameBounds(boundsMin, boundsMax);
     }
     scene.reframeCamera = false;
+    if (const std::string warning = constantFieldWarning(scene, range); !warning.empty()) printWarning(warning);
     if (!scene.transferRangeGiven) {
         if (range.y <= range.x) range.y = range.x + 1.0f;  // a constant field still renders
         scene.transfer.s_min = range.x;
         scene.transfer.s_max = range.y;
         scene.transferRangeGiven = true;
     }
+}
+
+std::string constantFieldWarning(const scene::Scene& scene, glm::vec2 range) {
+    if (scene.transferRangeGiven || range.y > range.x) return {};
+    std::ostringstream text;
+    text << scene.data.path << ": " << (scene.data.field.empty() ? "the field" : "field '" + scene.data.field + "'")
+         << " is " << range.x << " everywhere" << (scene.data.time.empty() ? "" : " at time " + scene.data.time)
+         << ", so every sample takes the first entry of the transfer function (fitted to [" << range.x << ", "
+         << range.x + 1.0f << "]); give transfer_function.range to choose";
+    return text.str();
 }
 
 SceneField loadSceneField(const mesh::Mesh& mesh, scene::Scene& scene) {

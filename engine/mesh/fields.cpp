@@ -33,6 +33,20 @@ derived::Expression expressionFor(std::string_view name, const FieldCatalog& cat
     }
 }
 
+// The time steps for an error message: all of a few, the first and last five of many.
+std::string timeStepList(const std::vector<std::string>& steps) {
+    constexpr size_t kShown = 5;
+    std::string list;
+    for (size_t i = 0; i < steps.size(); ++i) {
+        if (steps.size() > 4 * kShown && i == kShown) {
+            list += " ... (" + std::to_string(steps.size()) + " in all)";
+            i = steps.size() - kShown;
+        }
+        list += " " + steps[i];
+    }
+    return list;
+}
+
 }  // namespace
 
 const FieldInfo* FieldCatalog::find(const std::string& name) const {
@@ -80,7 +94,7 @@ FieldData FieldCatalog::load(const Mesh& mesh, std::string_view name, std::strin
     const std::string* step = findTime(time);
     if (!step)
         throw MeshError(mesh.sourceName + ": field '" + std::string(name) + "' has no time step '" +
-                        std::string(time) + "'.");
+                        std::string(time) + "' (it has:" + timeStepList(timeSteps) + ").");
     if (!loader) throw MeshError(mesh.sourceName + ": this mesh has no field loader.");
 
     if (derived::looksLikeExpression(name) && !find(info->name)) {

@@ -96,7 +96,10 @@ TEST_F(HotRoomDual, UniformInternalFieldAtTimeZero) {
 
 TEST_F(HotRoomDual, UnknownFieldOrTimeNamesIt) {
     EXPECT_NE(errorOf([&] { mesh().fields.load(mesh(), "Q", "500"); }).find("no field named 'Q'"), std::string::npos);
-    EXPECT_NE(errorOf([&] { mesh().fields.load(mesh(), "T", "501"); }).find("no time step '501'"), std::string::npos);
+    const std::string noStep = errorOf([&] { mesh().fields.load(mesh(), "T", "501"); });
+    EXPECT_NE(noStep.find("no time step '501'"), std::string::npos);
+    // 21 steps: the first and last five named.
+    EXPECT_NE(noStep.find("(it has: 0 50 100 150 200 ... (21 in all) 800 850 900 950 1000)"), std::string::npos) << noStep;
 }
 
 // The case in OpenFOAM's binary format (and gzipped ASCII) reads back to the same mesh and fields.

@@ -72,6 +72,21 @@ TEST_F(CommandLineTest, DumpWritesEveryImageOfAMeshFrame) {
     EXPECT_TRUE(std::filesystem::exists(dir_ / "dump" / "tsfsl_traverse.accumulation.exr"));
 }
 
+// hotRoomDual's p_rgh is 100070 in every cell at time 100: the fitted transfer range cannot
+// tell values apart, and the image shows nothing; the user is told why.
+TEST_F(CommandLineTest, AConstantFieldIsWarnedOf) {
+    const std::string scene = std::string(FACETRAY_SOURCE_DIR) + "/scenes/hotroom_temperature.json";
+    CommandResult run = runFacetray("render " + scene + " --field p_rgh --time 100 --size 16x16 -o " +
+                                    (dir_ / "o.png").string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_NE(run.output.find("hotRoomDual: field 'p_rgh' is 100070 everywhere at time 100"), std::string::npos)
+        << run.output;
+    EXPECT_NE(run.output.find("facetray: warning: "), std::string::npos) << run.output;
+    run = runFacetray("render " + scene + " --size 16x16 -o " + (dir_ / "o.png").string());
+    ASSERT_EQ(run.status, 0) << run.output;
+    EXPECT_EQ(run.output.find("warning"), std::string::npos) << "temperature varies: " << run.output;
+}
+
 TEST_F(CommandLineTest, SizeOverrideIsApplied) {
     auto scene = writeScene(std::string("{") + kGoodData + "}");
     CommandResult run = runFacetray("render " + scene + " -o " + (dir_ / "o.png").string() + " --size 20x10");
