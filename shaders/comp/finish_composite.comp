@@ -16,6 +16,7 @@ layout(set = 0, binding = 2, rgba32f) uniform readonly image2D accumulation_imag
 layout(set = 0, binding = 3, rgba32f) uniform writeonly image2D output_image;
 
 void main() {
+    loadMarchFrame();
     const ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
     if (texel.x >= int(frame.mode_table_size.z) || texel.y >= int(frame.mode_table_size.w)) return;
     imageStore(output_image, texel, finishPixel(imageLoad(accumulation_image, texel)));

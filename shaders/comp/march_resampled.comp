@@ -53,18 +53,22 @@ layout(set = 0, binding = 11, rg32f) uniform readonly image2D ray_interval_image
 // Header: macro cells per axis, voxel cells per macro cell, world size of one voxel (float
 // bits); then one flag per macro cell, 0 where every sample has zero opacity.
 layout(std430, set = 0, binding = 12) readonly buffer Occupancy {
-    uvec4 macro_dims;
-    uvec4 voxel_size_bits;
+    uvec4 stored_macro_dims;
+    uvec4 stored_voxel_size_bits;
     uint occupied[];
 };
+// The header, copied at the start of main (march_frame.glsl says why).
+uvec4 macro_dims = uvec4(1u), voxel_size_bits = uvec4(0u);
 
-DISPATCH_PARAMETERS(13) ResampledBrickParams {
+struct ResampledBrickParams {
     vec4 bounds_min;   // xyz: brick box; w: 1 with voxels, 0 for an empty brick (boundary only)
     vec4 bounds_max;   // xyz: brick box; w: 1 to tint the samples (the resampled-brick view)
     vec4 voxel_scale;  // xyz: (resolution - 1) / (bounds_max - bounds_min)
     uvec4 resolution;  // xyz: voxels per axis; w: 1 to skip the empty macro cells of binding 12
     ivec4 pixel_rect;  // x0, y0, x1, y1 inclusive
-} brick;
+};
+DISPATCH_PARAMETERS(13) ResampledBrickParamsBuffer { ResampledBrickParams values; } brickBuffer;
+ResampledBrickParams brick;  // copied at the start of main
 
 #include "tsfsl.glsl"
 #include "ray_box.glsl"
@@ -131,6 +135,12 @@ void compositeBoundary(inout vec3 color, inout float transmittance, Ray ray, uin
 }
 
 void main() {
+    loadMarchFrame();
+    brick = brickBuffer.values;
+    if (brick.resolution.w != 0u) {  // binding 12 holds occupancy words only then
+        macro_dims = stored_macro_dims;
+        voxel_size_bits = stored_voxel_size_bits;
+    }
     const uvec2 pixel = gl_GlobalInvocationID.xy + uvec2(brick.pixel_rect.xy);
     if (any(greaterThan(ivec2(pixel), brick.pixel_rect.zw))) return;
     const ivec2 texel = ivec2(pixel);

@@ -38,10 +38,12 @@ layout(set = 0, binding = ACCUMULATION_BINDING, rgba32f) uniform image2D accumul
 // Header: macro cells per axis, voxel cells per macro cell, world size of one voxel (float
 // bits); then one flag per macro cell, 0 where every sample has zero opacity.
 layout(std430, set = 0, binding = 4) readonly buffer Occupancy {
-    uvec4 macro_dims;
-    uvec4 voxel_size_bits;
+    uvec4 stored_macro_dims;
+    uvec4 stored_voxel_size_bits;
     uint occupied[];
 };
+// The header, copied at the start of main (march_frame.glsl says why).
+uvec4 macro_dims = uvec4(1u), voxel_size_bits = uvec4(0u);
 
 const float FAR_AWAY = 3.0e38;
 const float MAX_SAMPLES = 1.0e9;      // per ray and brick
@@ -93,6 +95,9 @@ float macroCellExit(Ray ray, uvec3 m) {
 }
 
 void main() {
+    loadMarchParams();
+    macro_dims = stored_macro_dims;
+    voxel_size_bits = stored_voxel_size_bits;
     const uvec2 pixel = gl_GlobalInvocationID.xy;
     if (pixel.x >= frame.mode_table_size.z || pixel.y >= frame.mode_table_size.w) return;
 

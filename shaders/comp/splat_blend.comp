@@ -31,6 +31,7 @@ layout(std430, set = 0, binding = 5) readonly buffer TileSplats { uint tile_spla
 layout(set = 0, binding = 6, rgba32f) uniform image2D accumulation_image;
 
 void main() {
+    loadMarchFrame();
     const uvec2 pixel = gl_GlobalInvocationID.xy;
     if (pixel.x >= frame.mode_table_size.z || pixel.y >= frame.mode_table_size.w) return;
     const uint tile = (pixel.y / SPLAT_TILE_SIZE) * params.tiles.x + pixel.x / SPLAT_TILE_SIZE;

@@ -26,6 +26,7 @@ layout(std430, set = 0, binding = 4) readonly buffer Values { vec2 values[]; };
 layout(std430, set = 0, binding = 5) writeonly buffer Colors { vec4 colors[]; };
 
 void main() {
+    loadMarchFrame();
     const uint i = gl_GlobalInvocationID.x;
     if (i >= params.counts.x) return;
     const vec2 v = values[cell[i]];

@@ -28,6 +28,7 @@ layout(set = 0, binding = 5, r32ui) uniform readonly uimage2D triangle_image;
 layout(set = 0, binding = 6, rgba32f) uniform writeonly image2D color_image;
 
 void main() {
+    loadMarchFrame();
     const uvec2 pixel = gl_GlobalInvocationID.xy;
     if (pixel.x >= frame.mode_table_size.z || pixel.y >= frame.mode_table_size.w) return;
     const ivec2 texel = ivec2(pixel);

@@ -77,7 +77,7 @@ layout(set = 0, binding = 9, rg32f) uniform readonly image2D ray_interval_image;
 layout(std430, set = 0, binding = 10) buffer TraversalFailures { uint failures[]; };
 layout(std430, set = 0, binding = 11) buffer TraversalResume { uint resume[]; };
 
-DISPATCH_PARAMETERS(12) UnstructuredBrickParams {
+struct UnstructuredBrickParams {
     vec4 box_min;      // xyz: brick box; w: adaptive threshold
     vec4 box_max;      // xyz: brick box; w: relative t tolerance
     uvec4 mode_counts; // sampling mode (read as samplingMode), pointCount, step limit, face limit
@@ -87,7 +87,10 @@ DISPATCH_PARAMETERS(12) UnstructuredBrickParams {
     uvec4 slot_dispatch; // x: the traversal-check slot of this brick and layer, y: dispatch (0 the
                          // first), z: records per slot, w: loop runs per ray (0: no budget)
     uvec4 resume_layout; // x: list word, y: list capacity, z: state word
-} brick;
+};
+DISPATCH_PARAMETERS(12) BrickParamsBuffer { UnstructuredBrickParams values; } brickBuffer;
+// A copy made at the start of main, as march_frame.glsl's frame.
+UnstructuredBrickParams brick;
 
 #include "tsfsl.glsl"
 #include "unstructured_face_geometry.glsl"
@@ -621,6 +624,8 @@ void suspendRay(uvec2 pixel, FaceRef cell, float tCur, vec2 s0, uint steps, vec4
 }
 
 void main() {
+    loadMarchFrame();
+    brick = brickBuffer.values;
     const uint dispatchIndex = brick.slot_dispatch.y;
     uvec2 pixel;
     if (dispatchIndex == 0u) {

@@ -15,15 +15,23 @@ const uint MARCH_MODE_EMISSION_ABSORPTION = 0u;
 const uint MARCH_MODE_MAXIMUM_INTENSITY = 1u;
 const uint MARCH_MODE_ISO_SURFACE = 2u;
 
-// Once per frame (160 bytes), in a storage buffer for the reason dispatch_parameters.glsl gives.
-layout(std430, set = 0, binding = MARCH_FRAME_BINDING) readonly buffer MarchFrame {
+struct MarchFrameValues {
     PackedCamera camera;
     vec4 window_and_step;             // s_min, 1 / (s_max - s_min), step / unit_distance, step
     vec4 background_and_termination;  // background rgb, termination transmittance
     uvec4 mode_table_size;            // mode, transfer table entries, image width, height
     vec4 optics;                      // f_alpha, c_l, boundary c_alpha, silhouette exponent p
     vec4 boundary;                    // boundary colour b_c, boundary style
-} frame;
+};
+
+// Once per frame (160 bytes), in a storage buffer for the reason dispatch_parameters.glsl gives.
+layout(std430, set = 0, binding = MARCH_FRAME_BINDING) readonly buffer MarchFrame { MarchFrameValues values; } frameBuffer;
+
+// What the passes read: a copy that loadMarchFrame() makes at the start of main. llvmpipe loads
+// a storage-buffer member lane by lane (a loop over the lanes) wherever it is read, in every
+// iteration of a shader's loops; a copy lives in registers.
+MarchFrameValues frame;
+void loadMarchFrame() { frame = frameBuffer.values; }
 
 // The compositing mode (MARCH_MODE_*) and the boundary style (BOUNDARY_* of optical_model.glsl)
 // as the passes test them: the frame's values, or specialization constants where the

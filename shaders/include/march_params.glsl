@@ -10,11 +10,18 @@
 
 // Once per brick (64 bytes): vertex-centred voxels, voxel 0 at bounds_min, voxel
 // resolution - 1 at bounds_max.
-DISPATCH_PARAMETERS(MARCH_BRICK_BINDING) MarchBrick {
+struct MarchBrick {
     vec4 bounds_min;   // xyz
     vec4 bounds_max;   // xyz
     vec4 voxel_scale;  // xyz: (resolution - 1) / (bounds_max - bounds_min)
     uvec4 resolution;  // xyz: voxels per axis; w: offset of voxel 0 in the voxel buffer
-} brick;
+};
+DISPATCH_PARAMETERS(MARCH_BRICK_BINDING) MarchBrickBuffer { MarchBrick values; } brickBuffer;
+// loadMarchParams() at the start of main copies both (march_frame.glsl says why).
+MarchBrick brick;
+void loadMarchParams() {
+    loadMarchFrame();
+    brick = brickBuffer.values;
+}
 
 #endif

@@ -44,7 +44,7 @@ layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
 #ifndef RAY_SETUP_PARAMETERS_BINDING
 #error "define RAY_SETUP_PARAMETERS_BINDING before including ray_setup.glsl"
 #endif
-DISPATCH_PARAMETERS(RAY_SETUP_PARAMETERS_BINDING) RaySetupPush {
+struct RaySetupPush {
     PackedCamera camera;
     uvec4 sizes;  // image width, image height, boundary face count, start offset in ulps
     ivec4 rect;   // x0, y0, x1, y1: the only pixels written (inclusive)
@@ -52,7 +52,10 @@ DISPATCH_PARAMETERS(RAY_SETUP_PARAMETERS_BINDING) RaySetupPush {
                   // y: 1 where the start tiles tell which pixels may start, 0 where all may
     vec4 box_min;  // xyz: the box rays are walked to; w: 1 where they are, 0 where not
     vec4 box_max;  // xyz
-} setup;
+};
+DISPATCH_PARAMETERS(RAY_SETUP_PARAMETERS_BINDING) RaySetupPushBuffer { RaySetupPush values; } setupBuffer;
+// A copy made at the start of main (march_frame.glsl says why).
+RaySetupPush setup;
 
 layout(std430, set = 0, binding = 0) readonly buffer Words { uint words[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Vertices { vec4 vertices[]; };
@@ -285,6 +288,7 @@ void rasteriseTriangle(bool hasTriangle, vec3 p0, vec3 p1, vec3 p2, uint faceRef
 }
 
 void main() {
+    setup = setupBuffer.values;
     // Dispatched (face groups, row slices): gl_WorkGroupID.y is the slice. Lanes past the
     // last face take part in their subgroup's loops with no triangles of their own.
     const bool hasFace = gl_GlobalInvocationID.x < setup.sizes.z;
