@@ -23,10 +23,12 @@ layout(std430, set = 0, binding = 0) readonly buffer Columns { float columns[]; 
 layout(std430, set = 0, binding = 1) readonly buffer Criteria { Criterion criteria[]; };
 layout(std430, set = 0, binding = 2) writeonly buffer Doi { float doi[]; };
 
-DISPATCH_PARAMETERS(3) Counts {
+struct Counts {
     uvec4 counts;  // items, criteria, AND norm, OR norm
     uvec4 view;    // outputs, view feature, view owns criteria, 0
-} params;
+};
+DISPATCH_PARAMETERS(3) CountsBuffer { Counts values; } paramsBuffer;
+Counts params;  // copied at the start of main (dispatch_parameters.glsl)
 
 float brushDoi(Criterion c, float v) {
     float d = 0.0;
@@ -43,6 +45,7 @@ float fuzzyAnd(float a, float b) { return params.counts.z == 0u ? min(a, b) : a 
 float fuzzyOr(float a, float b) { return params.counts.w == 0u ? max(a, b) : a + b - a * b; }
 
 void main() {
+    params = paramsBuffer.values;
     const uint i = gl_GlobalInvocationID.x;
     const uint items = params.counts.x;
     if (i >= items) return;

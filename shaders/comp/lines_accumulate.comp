@@ -15,16 +15,18 @@ layout(local_size_x = 16) in;  // small groups balance lines of unequal length o
 layout(std430, binding = 0) readonly buffer Segments { WeightedSegment segments[]; };
 layout(std430, binding = 1) buffer Sums { int sums[]; };
 
-DISPATCH_PARAMETERS(2) Params {
+struct Params {
     uint width;
     uint height;
     uint segmentCount;
     uint stride;  // ints per pixel: 10, or 18 with the direction fields
 };
+DISPATCH_PARAMETERS(2) ParamsBuffer { Params values; } paramsBuffer;
+Params params;  // copied at the start of main (dispatch_parameters.glsl)
 
 // Adds the segment's share at `pixel`, t along it (the visit of accumulateTensorsFixed).
 void add(ivec2 pixel, float t, float share, WeightedSegment s, vec4 tensor, vec2 v) {
-    const uint base = stride * (uint(pixel.y) * width + uint(pixel.x));
+    const uint base = params.stride * (uint(pixel.y) * params.width + uint(pixel.x));
     const float weight = s.start.x * share;
     atomicAdd(sums[base + 0], linesFixedPoint(weight * tensor.x));
     atomicAdd(sums[base + 1], linesFixedPoint(weight * tensor.y));
@@ -39,7 +41,7 @@ void add(ivec2 pixel, float t, float share, WeightedSegment s, vec4 tensor, vec2
     }
     if (doi.x != 0.0) atomicAdd(sums[base + 8], linesFixedPoint(doi.x));
     if (doi.y != 0.0) atomicAdd(sums[base + 9], linesFixedPoint(doi.y));
-    if (stride == LINES_SUMS_PER_PIXEL) return;
+    if (params.stride == LINES_SUMS_PER_PIXEL) return;
     const float levels[4] = float[4](weight, doi.x, doi.y, doi.z);
     for (uint k = 0u; k < 4u; ++k) {
         atomicAdd(sums[base + 10u + 2u * k], linesFixedPoint(levels[k] * v.x));
@@ -48,8 +50,9 @@ void add(ivec2 pixel, float t, float share, WeightedSegment s, vec4 tensor, vec2
 }
 
 void main() {
+    params = paramsBuffer.values;
     const uint index = gl_GlobalInvocationID.x;
-    if (index >= segmentCount) return;
+    if (index >= params.segmentCount) return;
     const WeightedSegment s = segments[index];
     const vec2 p0 = s.ends.xy, p1 = s.ends.zw;
     const vec2 d = p1 - p0;
@@ -61,7 +64,7 @@ void main() {
     const float major0 = alongX ? p0.x : p0.y, major1 = alongX ? p1.x : p1.y;
     const float minor0 = alongX ? p0.y : p0.x;
     const float dMajor = alongX ? d.x : d.y, dMinor = alongX ? d.y : d.x;
-    const int majorSize = int(alongX ? width : height), minorSize = int(alongX ? height : width);
+    const int majorSize = int(alongX ? params.width : params.height), minorSize = int(alongX ? params.height : params.width);
     if (abs(dMajor) < 1e-6) return;
     const int first = max(0, int(ceil(min(major0, major1) - 0.5)));
     const int last = min(majorSize - 1, int(ceil(max(major0, major1) - 0.5)) - 1);

@@ -13,15 +13,18 @@ layout(set = 0, binding = 0, rgba32f) uniform readonly image2D diffusion_image;
 layout(set = 0, binding = 1, r32f) uniform readonly image2D u_image;
 layout(set = 0, binding = 2, r32f) uniform writeonly image2D out_image;
 
-DISPATCH_PARAMETERS(3) Params {
+struct Params {
     ivec2 size;
     float keep;
     float unused;
 };
+DISPATCH_PARAMETERS(3) ParamsBuffer { Params values; } paramsBuffer;
+Params params;  // copied at the start of main (dispatch_parameters.glsl)
 
 void main() {
+    params = paramsBuffer.values;
     const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-    if (p.x >= size.x || p.y >= size.y) return;
+    if (p.x >= params.size.x || p.y >= params.size.y) return;
     const vec4 d = imageLoad(diffusion_image, p);
-    imageStore(out_image, p, vec4(imageLoad(u_image, p).r + keep * (d.x + d.y + d.z)));
+    imageStore(out_image, p, vec4(imageLoad(u_image, p).r + params.keep * (d.x + d.y + d.z)));
 }

@@ -28,17 +28,19 @@ layout(set = 0, binding = 15, r32f) uniform readonly image2D noise2;
 layout(set = 0, binding = 16, r32f) uniform readonly image2D noise3;
 layout(set = 0, binding = 17, r32f) uniform writeonly image2D s_image;
 
-DISPATCH_PARAMETERS(18) Params {
+struct Params {
     ivec2 size;  // level 1
     int levels;  // m
     int n;
     int d;
 };
+DISPATCH_PARAMETERS(18) ParamsBuffer { Params values; } paramsBuffer;
+Params params;  // copied at the start of main (dispatch_parameters.glsl)
 
 const int MAX_LEVELS = 13;
 
 ivec2 levelSize(int level) {
-    ivec2 s = size;
+    ivec2 s = params.size;
     for (int i = 1; i < level; ++i) s = (s + 1) / 2;
     return s;
 }
@@ -75,7 +77,7 @@ float loadNoise(int level, ivec2 p) {
 // One level read at full-resolution pixel p, bilinear, clamped (sampleLevel).
 float sampleLevel(bool isNoise, int level, ivec2 p) {
     const ivec2 ls = levelSize(level);
-    const vec2 s = (vec2(p) + 0.5) * vec2(ls) / vec2(size) - 0.5;
+    const vec2 s = (vec2(p) + 0.5) * vec2(ls) / vec2(params.size) - 0.5;
     const vec2 f = floor(s);
     const vec2 t = s - f;
     const ivec2 i = ivec2(f);
@@ -91,23 +93,24 @@ float sampleLevel(bool isNoise, int level, ivec2 p) {
 
 float A[MAX_LEVELS];
 
-float at(int j) { return A[clamp(j, 1, levels) - 1]; }
-float dropAt(int j) { return j >= 1 && j <= levels ? max(-(at(j + 1) - 2.0 * at(j) + at(j - 1)), 0.0) : 0.0; }
+float at(int j) { return A[clamp(j, 1, params.levels) - 1]; }
+float dropAt(int j) { return j >= 1 && j <= params.levels ? max(-(at(j + 1) - 2.0 * at(j) + at(j - 1)), 0.0) : 0.0; }
 
 void main() {
+    params = paramsBuffer.values;
     const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-    if (p.x >= size.x || p.y >= size.y) return;
-    for (int j = 0; j < levels; ++j) A[j] = sampleLevel(false, j + 1, p);
+    if (p.x >= params.size.x || p.y >= params.size.y) return;
+    for (int j = 0; j < params.levels; ++j) A[j] = sampleLevel(false, j + 1, p);
     float w[4] = float[4](0.0, 0.0, 0.0, 0.0);
-    if (n == 1) {
+    if (params.n == 1) {
         w[0] = 1.0;
     } else {
-        for (int j = 1; j <= d; ++j) w[0] += dropAt(j);
-        for (int i = 2; i < n; ++i) w[i - 1] = dropAt(i + d - 1);
-        for (int j = n + d - 1; j <= levels; ++j) w[n - 1] += dropAt(j);
+        for (int j = 1; j <= params.d; ++j) w[0] += dropAt(j);
+        for (int i = 2; i < params.n; ++i) w[i - 1] = dropAt(i + params.d - 1);
+        for (int j = params.n + params.d - 1; j <= params.levels; ++j) w[params.n - 1] += dropAt(j);
     }
     float sum = 0.0, weighted = 0.0;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < params.n; ++i) {
         sum += w[i];
         if (w[i] > 0.0) weighted += w[i] * sampleLevel(true, i + 1, p);
     }

@@ -22,12 +22,14 @@ struct Splat {
 layout(std430, set = 0, binding = 0) readonly buffer Splats { Splat splats[]; };
 layout(std430, set = 0, binding = 1) buffer Sums { uint sums[]; };
 
-DISPATCH_PARAMETERS(2) ResamplePush {
+struct ResamplePush {
     vec4 bounds_min;   // xyz
     vec4 spacing;      // xyz: world distance between voxels; w: fixed-point scale
     uvec4 resolution;  // xyz: voxels per axis; w: splat count
     vec4 range;        // x: scalar of normalised 0, y: range width (normalise pass)
-} grid;
+};
+DISPATCH_PARAMETERS(2) ResamplePushBuffer { ResamplePush values; } gridBuffer;
+ResamplePush grid;  // copied at the start of main (dispatch_parameters.glsl)
 
 float splatWeight(float d2, float radius) {
     const float r2 = radius * radius;
@@ -35,6 +37,7 @@ float splatWeight(float d2, float radius) {
 }
 
 void main() {
+    grid = gridBuffer.values;
     const uint index = gl_GlobalInvocationID.x;
     if (index >= grid.resolution.w) return;
     const Splat s = splats[index];

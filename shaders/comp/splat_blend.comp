@@ -22,7 +22,9 @@ const float SPLAT_CUTOFF_SIGMAS = 2.5;
 
 layout(local_size_x = 16, local_size_y = 16, local_size_z = 1) in;
 
-DISPATCH_PARAMETERS(7) Params { uvec4 tiles; } params;  // x: tiles per row, y: first entry, z: entries
+struct Params { uvec4 tiles; };  // x: tiles per row, y: first entry, z: entries
+DISPATCH_PARAMETERS(7) ParamsBuffer { Params values; } paramsBuffer;
+Params params;  // copied at the start of main (dispatch_parameters.glsl)
 
 layout(std430, set = 0, binding = 2) readonly buffer Screen { vec4 screen[]; };
 layout(std430, set = 0, binding = 3) readonly buffer Colors { vec4 colors[]; };
@@ -31,6 +33,7 @@ layout(std430, set = 0, binding = 5) readonly buffer TileSplats { uint tile_spla
 layout(set = 0, binding = 6, rgba32f) uniform image2D accumulation_image;
 
 void main() {
+    params = paramsBuffer.values;
     loadMarchFrame();
     const uvec2 pixel = gl_GlobalInvocationID.xy;
     if (pixel.x >= frame.mode_table_size.z || pixel.y >= frame.mode_table_size.w) return;

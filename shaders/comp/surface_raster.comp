@@ -15,11 +15,13 @@
 
 layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
 
-DISPATCH_PARAMETERS(4) Params {
+struct Params {
     PackedCamera camera;
     uvec4 sizes;  // image width, height, triangle count, mode | (has previous layer << 1)
     uvec4 rows;   // x: row slices; dispatched (triangle groups, row slices)
-} params;
+};
+DISPATCH_PARAMETERS(4) ParamsBuffer { Params values; } paramsBuffer;
+Params params;  // copied at the start of main (dispatch_parameters.glsl)
 
 layout(std430, set = 0, binding = 0) readonly buffer Vertices { vec4 vertices[]; };
 layout(set = 0, binding = 1, r32ui) uniform readonly uimage2D previous_depth_image;
@@ -40,6 +42,7 @@ bool projectToPixels(vec3 p, out vec2 pixel) {
 }
 
 void main() {
+    params = paramsBuffer.values;
     const uint triangle = gl_GlobalInvocationID.x;
     if (triangle >= params.sizes.z) return;
     const vec3 v0 = vertices[3u * triangle].xyz, v1 = vertices[3u * triangle + 1u].xyz, v2 = vertices[3u * triangle + 2u].xyz;
