@@ -8,11 +8,18 @@
 
 namespace facetray::volume {
 
-VertexValue fanCentroidValue(std::span<const uint32_t> words, uint32_t address, std::span<const VertexValue> pointValues) {
-    const mesh::tsfsl::FaceGeometry face = mesh::tsfsl::faceGeometry(words, address);
+namespace {
+
+VertexValue ringMean(std::span<const uint32_t> ring, std::span<const VertexValue> pointValues) {
     VertexValue sum(0.0f);
-    for (const uint32_t v : face.ring) sum += pointValues[v];
-    return sum / float(face.ring.size());
+    for (const uint32_t v : ring) sum += pointValues[v];
+    return sum / float(ring.size());
+}
+
+}  // namespace
+
+VertexValue fanCentroidValue(std::span<const uint32_t> words, uint32_t address, std::span<const VertexValue> pointValues) {
+    return ringMean(mesh::tsfsl::faceGeometry(words, address).ring, pointValues);
 }
 
 std::vector<VertexValue> vertexValues(const mesh::tsfsl::PackedTsfsl& tsfsl, std::span<const VertexValue> pointValues) {
@@ -23,7 +30,7 @@ std::vector<VertexValue> vertexValues(const mesh::tsfsl::PackedTsfsl& tsfsl, std
     values.resize(tsfsl.vertexCount());
     for (const uint32_t address : tsfsl.faceAddress) {
         const mesh::tsfsl::FaceGeometry face = mesh::tsfsl::faceGeometry(tsfsl.words, address);
-        if (face.fan) values[face.centroid] = fanCentroidValue(tsfsl.words, address, pointValues);
+        if (face.fan) values[face.centroid] = ringMean(face.ring, pointValues);
     }
     return values;
 }

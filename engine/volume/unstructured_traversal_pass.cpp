@@ -116,8 +116,10 @@ void UnstructuredVolume::update(const mesh::bricks::BrickedMesh& bricked, const 
                                         " values, its " + (constant ? "cells" : "points") + " need " +
                                         std::to_string(expected));
         if (constant) {
-            // (scalar, DOI) per cell; the vertex texels keep w at 0.
-            brick.vertices.buffer().upload<glm::vec4>(deviceVertices(bricked.bricks[b].tsfsl.vertices, {}));
+            // (scalar, DOI) per cell; the vertex texels hold w = 0, written once when the brick
+            // comes from point values (or was just uploaded: its parameters say Linear then).
+            if (brick.params.mode_counts.x != uint32_t(SamplingMode::Constant))
+                brick.vertices.buffer().upload<glm::vec4>(deviceVertices(bricked.bricks[b].tsfsl.vertices, {}));
             replaceTexels(context_, brick.values, VK_FORMAT_R32G32_SFLOAT, std::span<const VertexValue>(brickValues[b]));
         } else {
             // The scalar in each vertex texel's w, the DOI per vertex (device_vertices.h).
