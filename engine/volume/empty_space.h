@@ -47,9 +47,8 @@ bool unstructuredBrickMayBeVisible(glm::vec2 range, bool samplesStayInRange, con
                                    std::span<const glm::vec4> table);
 
 // The words the shader reads (binding 4 of march_structured.comp): a header of
-// kOccupancyHeaderWords
-// (dims.x, dims.y, dims.z, kMacroCellVoxels, world size of one voxel x, y, z as float bits, 0)
-// and one word per macro cell, 1 where it may be visible.
+// kOccupancyHeaderWords (dims.x, dims.y, dims.z, kMacroCellVoxels, world size of one voxel
+// x, y, z as float bits, 0) and one word per macro cell, 1 where it may be visible.
 std::vector<uint32_t> occupancyWords(const MacroCellGrid& grid, const MarchBrick& brick, const MarchFrame& frame,
                                      std::span<const glm::vec4> table);
 

@@ -1,8 +1,8 @@
 // The Vulkan side of polyhedral rendering: a bricked mesh resident on the GPU (per brick its
 // TSFSL words, vertex texels (device_vertices.h), boundary entries and field values, one
-// buffer each so every one stays below the device's storage-buffer range) and the frame-graph pass that traverses one
-// depth layer of one brick (shaders/comp/unstructured_traverse.comp). The mathematics is the
-// C++ reference in unstructured_traversal.h.
+// buffer each so every one stays below the device's storage-buffer range) and the frame-graph
+// pass that traverses one depth layer of one brick (shaders/comp/unstructured_traverse.comp).
+// The mathematics is the C++ reference in unstructured_traversal.h.
 //
 // Per frame, for every brick in brickOrder() and every layer (as renderUnstructuredReference):
 //   RaySetupImages entry = addRaySetup(graph, setupPipelines, volume.raySetupBrick(b), view, previousExit);
