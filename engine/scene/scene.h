@@ -82,9 +82,10 @@ struct RenderSettings {
     float termination_transparency = 1.0f / 255.0f;
     // Unstructured bricks: how often a ray may leave and re-enter a non-convex mesh per brick.
     uint32_t depth_layers = 4;
-    // Meshes: the most cells a kD-tree brick owns (thesis §2.3.1.1: 64K keeps indices small),
-    // kMinCellsPerBrick to kMaxCellsPerBrick.
-    uint32_t max_cells_per_brick = 65536;
+    // Meshes: the most cells a kD-tree brick owns, kMinCellsPerBrick to kMaxCellsPerBrick, or
+    // mesh::bricks::kAutomaticCellsPerBrick (0): 65536, 262144 in a mesh of tetrahedra only
+    // (mesh::bricks::automaticMaxCellsPerBrick).
+    uint32_t max_cells_per_brick = 0;
     // Meshes: device memory for brick data in MiB; 0: no budget (thesis §2.3.1.2). Bricks
     // beyond it are resampled into structured bricks.
     double gpu_budget_mib = 0.0;

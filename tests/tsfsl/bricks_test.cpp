@@ -220,6 +220,18 @@ TEST(Bricks, SmallMeshIsOneBrickEqualToTheWholeMesh) {
     EXPECT_EQ(bm.tree.frontToBack({0, 0, 1}), std::vector<uint32_t>{0});
 }
 
+TEST(Bricks, AMeshOfTetrahedraOnlyGetsLargerBricksWhereNoLimitIsNamed) {
+    const Mesh tets = tetBlock(2, 2, 2, 0.1), hexes = hexBlock(2, 2, 2, 0.1), prisms = prismStack(5, 3);
+    EXPECT_EQ(automaticMaxCellsPerBrick(tets, CellFaces::build(tets)), kTetrahedralMaxCellsPerBrick);
+    EXPECT_EQ(automaticMaxCellsPerBrick(hexes, CellFaces::build(hexes)), kDefaultMaxCellsPerBrick);
+    EXPECT_EQ(automaticMaxCellsPerBrick(prisms, CellFaces::build(prisms)), kDefaultMaxCellsPerBrick);
+    // 66,792 tetrahedra: several bricks of kDefaultMaxCellsPerBrick, one automatic brick.
+    const Mesh many = tetBlock(22, 22, 23);
+    ASSERT_GT(many.cellCount, kDefaultMaxCellsPerBrick);
+    EXPECT_GT(buildBricks(many, kDefaultMaxCellsPerBrick).bricks.size(), 1u);
+    EXPECT_EQ(buildBricks(many).bricks.size(), 1u);
+}
+
 TEST(Bricks, LimitBelowACellNeighbourhoodIsAClearError) {
     const Mesh m = hexBlock(4, 4, 4, 0.2);
     try {

@@ -15,7 +15,7 @@ namespace {
 struct InfoOptions {
     std::string mesh;
     bool json = false;
-    uint32_t maxCellsPerBrick = mesh::bricks::kDefaultMaxCellsPerBrick;
+    uint32_t maxCellsPerBrick = mesh::bricks::kAutomaticCellsPerBrick;
 };
 
 nlohmann::json statisticsJson(const mesh::Mesh& m, const mesh::stats::MeshStatistics& s) {
@@ -85,8 +85,8 @@ Command addInfoCommand(CLI::App& app) {
     CLI::App* info = app.add_subcommand("info", "Describe a mesh: counts, cell types, fields, TSFSL memory");
     info->add_option("mesh", options->mesh, "OpenFOAM case directory, .vtu, .vtk, or gen:NAME[?key=value&...]")->required();
     info->add_flag("--json", options->json, "Print JSON (the keys DESIGN.md lists)");
-    info->add_option("--max-cells-per-brick", options->maxCellsPerBrick, "kD-tree brick size limit")
-        ->capture_default_str()
+    info->add_option("--max-cells-per-brick", options->maxCellsPerBrick,
+                     "kD-tree brick size limit (default: 65536 cells, 262144 in a mesh of tetrahedra only)")
         ->check(CLI::Range(scene::kMinCellsPerBrick, scene::kMaxCellsPerBrick));
     return [options] { runInfo(*options); };
 }

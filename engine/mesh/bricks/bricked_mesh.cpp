@@ -4,6 +4,7 @@
 #include <string>
 
 #include "mesh/bricks/submesh.h"
+#include "mesh/cell_types.h"
 #include "mesh/tsfsl/layout.h"
 
 namespace facetray::mesh::bricks {
@@ -40,6 +41,12 @@ Brick makeBrick(const Mesh& mesh, const CellFaces& cellFaces, const std::vector<
 
 }  // namespace
 
+uint32_t automaticMaxCellsPerBrick(const Mesh& mesh, const CellFaces& cellFaces) {
+    for (uint32_t c = 0; c < mesh.cellCount; ++c)
+        if (classifyCell(mesh, cellFaces, c) != CellType::Tet) return kDefaultMaxCellsPerBrick;
+    return kTetrahedralMaxCellsPerBrick;
+}
+
 size_t BrickedMesh::deviceBytes() const {
     size_t bytes = 0;
     for (const Brick& b : bricks) bytes += b.deviceBytes();
@@ -55,9 +62,10 @@ uint64_t BrickedMesh::cellsStored() const {
 BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick, const PartRegion* part) {
     BrickedMesh result;
     const std::vector<Bounds> cellBoxes = cellBounds(mesh);
+    const CellFaces cellFaces = CellFaces::build(mesh);
+    if (maxCellsPerBrick == kAutomaticCellsPerBrick) maxCellsPerBrick = automaticMaxCellsPerBrick(mesh, cellFaces);
     KdPartition partition =
         buildKdTree(mesh, cellBoxes, maxCellsPerBrick, part ? std::optional<Bounds>(part->box) : std::nullopt);
-    const CellFaces cellFaces = CellFaces::build(mesh);
     result.tree = std::move(partition.tree);
     for (uint32_t leaf = 0; leaf < result.tree.leafCount(); ++leaf) {
         result.bricks.push_back(

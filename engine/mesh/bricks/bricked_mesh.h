@@ -13,7 +13,20 @@
 
 namespace facetray::mesh::bricks {
 
+// The most cells a brick owns where the caller names no limit (kAutomaticCellsPerBrick).
+// The thesis keeps 64K so that 16-bit indices do (§2.3.1.1); ours are wider, and what decides
+// is speed: each brick costs a ray setup per depth layer and a restart of every ray crossing
+// it. A mesh of tetrahedra only, which rays walk cheaply cell to cell, is faster in bricks
+// four times as large (docs/performance.md, "Brick size"); other cells cost a ray enough per
+// cell that longer walks in larger bricks outrun the driver's loop budget and wait for more
+// dispatches (traversal_budget.h).
 inline constexpr uint32_t kDefaultMaxCellsPerBrick = 65536;
+inline constexpr uint32_t kTetrahedralMaxCellsPerBrick = 262144;
+inline constexpr uint32_t kAutomaticCellsPerBrick = 0;
+
+// kTetrahedralMaxCellsPerBrick where every cell of the mesh is a tetrahedron (classifyCell),
+// else kDefaultMaxCellsPerBrick; cellFaces is CellFaces::build(mesh).
+uint32_t automaticMaxCellsPerBrick(const Mesh& mesh, const CellFaces& cellFaces);
 
 struct Brick {
     Bounds box;                          // the kD-tree leaf box; cells may reach beyond it
@@ -48,7 +61,8 @@ struct PartRegion {
     std::vector<bool> onMeshBoundary;
 };
 
-BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick = kDefaultMaxCellsPerBrick,
+// maxCellsPerBrick kAutomaticCellsPerBrick: automaticMaxCellsPerBrick(mesh).
+BrickedMesh buildBricks(const Mesh& mesh, uint32_t maxCellsPerBrick = kAutomaticCellsPerBrick,
                         const PartRegion* part = nullptr);
 
 }  // namespace facetray::mesh::bricks
