@@ -14,12 +14,12 @@
 namespace facetray::mesh::bricks {
 
 // The most cells a brick owns where the caller names no limit (kAutomaticCellsPerBrick).
-// The thesis keeps 64K so that 16-bit indices do (§2.3.1.1); ours are wider, and what decides
-// is speed: each brick costs a ray setup per depth layer and a restart of every ray crossing
-// it. A mesh of tetrahedra only, which rays walk cheaply cell to cell, is faster in bricks
-// four times as large (docs/performance.md, "Brick size"); other cells cost a ray enough per
-// cell that longer walks in larger bricks outrun the driver's loop budget and wait for more
-// dispatches (traversal_budget.h).
+// The thesis keeps 64K so that 16-bit indices do (§2.3.1.1). Ours are wider; what bounds a
+// brick is its array's 24-bit word addresses (mesh/tsfsl/layout.h), and within them fewer,
+// larger bricks are faster: each brick costs a ray setup per depth layer and a restart of
+// every ray crossing it (docs/performance.md, "Brick size"). A tetrahedron takes about 10
+// words, so 262,144 of them fill a sixth of the addresses; a general polyhedron takes tens
+// (gen:poly about 70), which 65,536 cells a brick keep well inside them.
 inline constexpr uint32_t kDefaultMaxCellsPerBrick = 65536;
 inline constexpr uint32_t kTetrahedralMaxCellsPerBrick = 262144;
 inline constexpr uint32_t kAutomaticCellsPerBrick = 0;
