@@ -51,9 +51,10 @@ std::vector<volume::BrickDemand> HybridBricks::demand(const BrickInputs& inputs)
         const mesh::bricks::Brick& brick = bricked_.bricks[b];
         const volume::BrickValues& cells = inputs.cellValues[b];
         volume::BrickDemand& d = out[b];
-        d.interest = std::any_of(cells.begin(), cells.end(), [](const glm::vec2& v) { return v.y > 0.0f; }) ||
-                     std::any_of(inputs.values[b].begin(), inputs.values[b].end(),
-                                 [](const glm::vec2& v) { return v.y > 0.0f; });
+        const bool hidden = b < inputs.hidden.size() && inputs.hidden[b];
+        d.interest = !hidden && (std::any_of(cells.begin(), cells.end(), [](const glm::vec2& v) { return v.y > 0.0f; }) ||
+                                 std::any_of(inputs.values[b].begin(), inputs.values[b].end(),
+                                             [](const glm::vec2& v) { return v.y > 0.0f; }));
         d.importance = volume::brickImportance(cells, inputs.scalarRange).value();
         d.unstructuredBytes = volume::unstructuredDeviceBytes(brick, inputs.sampling[b].mode);
         d.shellBytes = shellBytes_[b];

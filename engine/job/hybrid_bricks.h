@@ -37,6 +37,9 @@ struct BrickInputs {
     // whose samples all have alpha 0 (empty-space skipping); null: no skipping.
     const volume::MarchFrame* frame = nullptr;
     std::span<const glm::vec4> table = {};
+    // Per brick (or none): the transfer function makes its cells wholly transparent, so it is
+    // planned as an empty brick, like one of DOI 0, and leaves its memory to the others.
+    std::vector<bool> hidden = {};
 };
 
 class HybridBricks {

@@ -189,7 +189,7 @@ void UnstructuredRenderer::setOptics(const scene::Scene& scene) {
     frameResources_.update(frame_, table_);
     const glm::vec2 range(scene.transfer.s_min, scene.transfer.s_max);
     const bool drawBoundary = volume::drawsBoundary(frame_);
-    if (range == scalarRange_ && drawBoundary == bricks_.drawsBoundary()) {
+    if (range == scalarRange_ && drawBoundary == bricks_.drawsBoundary() && hiddenByTransferFunction() == hidden_) {
         bricks_.updateOccupancy(&frame_, table_);
         orderBricks();
         return;
@@ -224,8 +224,17 @@ void UnstructuredRenderer::useSampling(std::vector<volume::UnstructuredSampling>
 }
 
 void UnstructuredRenderer::classifyBricks() {
-    bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_, &frame_, table_});
+    hidden_ = hiddenByTransferFunction();
+    bricks_.classify({brickValues_, sampling_, cellValues_, scalarRange_, &frame_, table_, hidden_});
     orderBricks();
+}
+
+std::vector<bool> UnstructuredRenderer::hiddenByTransferFunction() const {
+    std::vector<bool> hidden(bricked_.bricks.size(), false);
+    if (bricks_.budgetBytes() == 0) return hidden;
+    // Whether a brick is of tetrahedra only is known once it is resident: here none counts as such.
+    for (uint32_t b = 0; b < hidden.size(); ++b) hidden[b] = !cellsMayBeVisible(b, false);
+    return hidden;
 }
 
 void UnstructuredRenderer::orderBricks() {
@@ -241,9 +250,12 @@ bool UnstructuredRenderer::mayBeVisible(uint32_t brick) const {
     if (kind == volume::BrickKind::Structured)
         return volume::drawsBoundary(frame_) || volume::anyMacroCellMayBeVisible(bricks_.occupancyWords(brick));
     if (kind != volume::BrickKind::Unstructured) return true;
+    return cellsMayBeVisible(brick, bricks_.unstructured().hasOnlyTetrahedra(brick));
+}
+
+bool UnstructuredRenderer::cellsMayBeVisible(uint32_t brick, bool tetrahedra) const {
     const volume::SamplingMode mode = sampling_[brick].mode;
-    const bool inRange = mode == volume::SamplingMode::Constant || mode == volume::SamplingMode::Linear ||
-                         bricks_.unstructured().hasOnlyTetrahedra(brick);
+    const bool inRange = mode == volume::SamplingMode::Constant || mode == volume::SamplingMode::Linear || tetrahedra;
     return volume::unstructuredBrickMayBeVisible(valueRanges_[brick], inRange, frame_, table_);
 }
 

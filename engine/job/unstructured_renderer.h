@@ -106,12 +106,18 @@ private:
     void useSampling(std::vector<volume::UnstructuredSampling> sampling);
     // The memory plan for brickValues_, sampling_, cellValues_, scalarRange_ and frame_; then the order.
     void classifyBricks();
+    // Per brick, under a memory budget, whether the transfer function hides its cells wholly
+    // (cellsMayBeVisible), so that the plan leaves it empty; without a budget none is.
+    std::vector<bool> hiddenByTransferFunction() const;
     // Throws for optics the renderer cannot take with its surfaces.
     void checkOptics(const scene::Scene& scene) const;
     // order_: the drawn bricks in visibility order for frame_'s camera, without the bricks
     // whose values the transfer function makes wholly transparent.
     void orderBricks();
     bool mayBeVisible(uint32_t brick) const;
+    // volume::unstructuredBrickMayBeVisible for the brick's values in its sampling mode;
+    // tetrahedra: its cells are all tetrahedra, where every mode samples within their values.
+    bool cellsMayBeVisible(uint32_t brick, bool tetrahedra) const;
 
     gpu::Context& context_;
     std::shared_ptr<const mesh::Mesh> mesh_;
@@ -132,6 +138,7 @@ private:
     std::vector<volume::UnstructuredSampling> sampling_;  // per brick
     std::vector<volume::BrickValues> brickValues_;
     std::vector<glm::vec2> valueRanges_;  // per brick, the scalars of brickValues_
+    std::vector<bool> hidden_;  // the last plan's hiddenByTransferFunction()
     std::vector<volume::BrickValues> cellValues_;  // per brick, (scalar, DOI) per local cell
     glm::vec2 scalarRange_;
     volume::VolumePipelines volumePipelines_;

@@ -1,7 +1,7 @@
 // The memory manager's decisions (thesis §2.3.1.2, Figure 2.8), plain C++: given a device
 // budget for brick data, which bricks keep their original cells (TSFSL), which are resampled
-// into structured bricks, and which are empty (DOI 0 everywhere: only their mesh boundary is
-// drawn). Bricks are taken in order of importance (brick_importance.h): the original form as
+// into structured bricks, and which are empty (DOI 0 everywhere, or cells the transfer function
+// hides: only their mesh boundary is drawn). Bricks are taken in order of importance (brick_importance.h): the original form as
 // long as the budget lasts, resampled voxels for the rest. The budget is a hard limit: the
 // plan's bytes, scratch for resampling included, never exceed it. The device side that
 // follows a plan is job/hybrid_bricks.h.
@@ -30,7 +30,7 @@ inline uint64_t bufferBytes(uint64_t count, uint64_t elementBytes) { return (cou
 
 // What a brick needs in each form.
 struct BrickDemand {
-    bool interest = true;           // some DOI above 0
+    bool interest = true;           // some DOI above 0, and not hidden by the transfer function
     float importance = 0.0f;        // BrickImportance::value()
     uint64_t unstructuredBytes = 0;  // TSFSL words, vertices, boundary list and values
     uint64_t shellBytes = 0;         // its boundary shell (drawn for structured and empty bricks)

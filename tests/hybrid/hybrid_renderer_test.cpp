@@ -189,6 +189,47 @@ TEST_F(HybridRendererTest, ResampledBricksWithNothingToSeeAreLeftOut) {
     testing::expectImagesMatch("hybrid_hidden_resampled", image, reference, 5e-4, 1e-5);
 }
 
+TEST_F(HybridRendererTest, BricksTheTransferFunctionHidesLeaveTheirMemoryToOthers) {
+    // No opacity below 0.8 of the range and no boundary: under the budget the bricks whose
+    // values all lie below (two of the eight) are planned empty, like bricks of DOI 0, and
+    // cost nothing.
+    scene::Scene hiding = scene(kMixedBudgetMib), showing = scene(kMixedBudgetMib);
+    hiding.render.boundary.style = showing.render.boundary.style = scene::BoundaryStyle::None;
+    hiding.transfer.opacity = {{0.0f, 0.0f}, {0.8f, 0.0f}, {1.0f, 0.9f}};
+    auto kinds = [](const Renderer& r) {
+        const HybridBricks& bricks = dynamic_cast<const UnstructuredRenderer&>(r).bricks();
+        const BrickCounts c = bricks.counts();
+        std::vector<volume::BrickKind> out;
+        for (uint32_t b = 0; b < c.unstructured + c.structured + c.empty; ++b) out.push_back(bricks.kind(b));
+        return out;
+    };
+    auto count = [](const std::vector<volume::BrickKind>& k, volume::BrickKind kind) {
+        return std::count(k.begin(), k.end(), kind);
+    };
+    auto r = renderer(hiding);
+    auto fresh = renderer(showing);
+    const std::vector<volume::BrickKind> hidingKinds = kinds(*r), showingKinds = kinds(*fresh);
+    ASSERT_GT(count(hidingKinds, volume::BrickKind::Empty), 0) << "a brick must be hidden, or the test proves nothing";
+    EXPECT_EQ(count(showingKinds, volume::BrickKind::Empty), 0);
+    // What they leave keeps another brick's cells.
+    EXPECT_GT(count(hidingKinds, volume::BrickKind::Unstructured), count(showingKinds, volume::BrickKind::Unstructured));
+    EXPECT_LE(dynamic_cast<const UnstructuredRenderer&>(*r).bricks().peakBytes(), uint64_t(kMixedBudgetMib * 1048576.0));
+    io::RgbaImage image, reference;
+    r->renderFrame(image, false);
+    r->renderReference(reference, 2);
+    testing::expectImagesMatch("hybrid_hidden_unstructured", image, reference, 5e-4, 1e-5);
+
+    // A transfer function that shows them again plans them again: as a renderer made with it.
+    r->setOptics(showing);
+    EXPECT_EQ(kinds(*r), showingKinds);
+    io::RgbaImage shown, freshImage;
+    r->renderFrame(shown, false);
+    fresh->renderFrame(freshImage, false);
+    testing::expectImagesMatch("hybrid_hidden_shown_again", shown, freshImage, 1e-6, 1e-7);
+    r->setOptics(hiding);
+    EXPECT_EQ(kinds(*r), hidingKinds);
+}
+
 // Whether a ray crosses the face two kD-leaf boxes share (a split plane clipped to both).
 bool crossesSharedFace(const scene::Ray& ray, const mesh::Bounds& a, const mesh::Bounds& b) {
     for (int k = 0; k < 3; ++k) {
