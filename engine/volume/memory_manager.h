@@ -1,10 +1,10 @@
 // The memory manager's decisions (thesis §2.3.1.2, Figure 2.8), plain C++: given a device
 // budget for brick data, which bricks keep their original cells (TSFSL), which are resampled
-// into structured bricks, and which are empty (DOI 0 everywhere, or cells the transfer function
-// hides: only their mesh boundary is drawn). Bricks are taken in order of importance (brick_importance.h): the original form as
-// long as the budget lasts, resampled voxels for the rest. The budget is a hard limit: the
-// plan's bytes, scratch for resampling included, never exceed it. The device side that
-// follows a plan is job/hybrid_bricks.h.
+// into structured bricks, and which are empty (DOI 0 everywhere, or cells the transfer
+// function hides: only their mesh boundary is drawn). Bricks are taken in order of importance
+// (brick_importance.h): the original form as long as the budget lasts, resampled voxels for
+// the rest. The budget is a hard limit: the plan's bytes, scratch for resampling included,
+// never exceed it. The device side that follows a plan is job/hybrid_bricks.h.
 #pragma once
 
 #include <cstdint>
