@@ -29,15 +29,17 @@ cmake --build build-sanitize -j2 --target "${targets[@]}"
 # would report, so the suppressions file names those libraries.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:halt_on_error=1:strict_string_checks=1
 export LSAN_OPTIONS=suppressions=$PWD/tools/lsan.supp:print_suppressions=0
-# LeakSanitizer names a leaking library only while it is loaded. Lavapipe (Mesa 22.3.6-1+deb12u2)
-# leaks an allocation that is reported after the Vulkan loader has unloaded the driver, as
-# "<unknown module>", which no suppression matches: preloaded (after the ASan runtime, which must
-# come first), the driver stays loaded and lsan.supp applies to it.
-lavapipe_icd=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
-if [ -f "$lavapipe_icd" ]; then
-  compiler=$(sed -n 's/^CMAKE_CXX_COMPILER:FILEPATH=//p' build-sanitize/CMakeCache.txt)
-  lavapipe=$(sed -n 's/.*"library_path": *"\([^"]*\)".*/\1/p' "$lavapipe_icd")
-  export LD_PRELOAD="$("$compiler" -print-file-name=libasan.so) $lavapipe"
-fi
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-ctest --test-dir build-sanitize --output-on-failure -j2 -E "$exclude"
+# The tests that make a Vulkan device. LeakSanitizer names a leaking library only while it is
+# loaded; lavapipe (Mesa 22.3.6-1+deb12u2) leaks an allocation that is reported after the
+# Vulkan loader has unloaded the driver, as "<unknown module>", which no suppression matches.
+# Preloaded (after the ASan runtime, which must come first) the driver stays loaded and
+# lsan.supp applies to it. Only these tests get the preload: others start programs (gmsh,
+# OpenFOAM, Python) that are not built with ASan and would have their own leaks reported.
+gpu_tests='^(FrameGraphExecute|ContextTest|ContextErrors|RaySetupPass|Meshes/RaySetupPassMeshes)\.'
+ctest --test-dir build-sanitize --output-on-failure -j2 -E "$exclude|$gpu_tests"
+lavapipe_icd=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json
+compiler=$(sed -n 's/^CMAKE_CXX_COMPILER:FILEPATH=//p' build-sanitize/CMakeCache.txt)
+lavapipe=$(sed -n 's/.*"library_path": *"\([^"]*\)".*/\1/p' "$lavapipe_icd")
+LD_PRELOAD="$("$compiler" -print-file-name=libasan.so) $lavapipe" \
+  ctest --test-dir build-sanitize --output-on-failure -j2 -R "$gpu_tests" -E "$exclude"
