@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "mesh/tsfsl/tetrahedron_table.h"
 #include "mesh/tsfsl/traversal.h"
 #include "volume/memory_manager.h"
 
@@ -52,7 +53,9 @@ uint64_t unstructuredDeviceBytes(const mesh::bricks::Brick& brick, SamplingMode 
            bufferBytes(brick.tsfsl.vertexCount(), sizeof(glm::vec4)) +
            bufferBytes(brick.boundaryFaces.size(), sizeof(uint32_t)) +
            (cellValues ? bufferBytes(brick.globalCells.size(), sizeof(VertexValue))
-                       : bufferBytes(brick.tsfsl.vertexCount(), sizeof(float)));
+                       : bufferBytes(brick.tsfsl.vertexCount(), sizeof(float))) +
+           bufferBytes(mesh::tsfsl::tetrahedronTableBytes(brick.tsfsl.words, brick.tsfsl.cellAddress) / sizeof(glm::uvec4),
+                       sizeof(glm::uvec4));
 }
 
 }  // namespace facetray::volume

@@ -34,7 +34,8 @@ std::vector<VertexValue> vertexValues(const mesh::tsfsl::PackedTsfsl& tsfsl, std
 std::vector<glm::vec4> deviceVertices(std::span<const float> positions, std::span<const VertexValue> values);
 
 // The bytes a brick holds on the device when sampled in `mode`: TSFSL words, vertex texels,
-// boundary entries, and the DOI per vertex (point values) or (scalar, DOI) per cell.
+// boundary entries, the DOI per vertex (point values) or (scalar, DOI) per cell, and the
+// neighbour table of a brick of tetrahedra (one texel for other bricks).
 uint64_t unstructuredDeviceBytes(const mesh::bricks::Brick& brick, SamplingMode mode);
 
 }  // namespace facetray::volume

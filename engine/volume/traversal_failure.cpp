@@ -83,7 +83,10 @@ std::string describe(const TraversalFailure& f) {
                     (f.marker == kStepLimitExceeded ? "the step limit exceeded"
                      : f.marker == kLoopCut          ? "the shader's loops cut short by the driver"
                                                      : "no exit face found") + " after " +
-                    std::to_string(f.steps) + " steps, in the cell of face " + hex(f.cell) + " at t " +
+                    std::to_string(f.steps) + " steps, in " +
+                    ((f.cell & kTetrahedronCellBit) != 0u ? "tetrahedron " + std::to_string(f.cell & ~kTetrahedronCellBit)
+                                                          : "the cell of face " + hex(f.cell)) +
+                    " at t " +
                     floatText(f.tCurrent) + "; ray origin " + vectorText({&f.origin.x, 3}) + ", direction " +
                     vectorText({&f.direction.x, 3}) + ", entry face " + hex(f.entryFace) + " at depth " +
                     floatText(std::bit_cast<float>(f.entryDepth)) + ", interval " + vectorText({&f.interval.x, 2}) +

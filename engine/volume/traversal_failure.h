@@ -21,6 +21,8 @@ namespace facetray::volume {
 // unstructured_traversal.h).
 inline constexpr uint32_t kRecentFaces = 8;
 
+inline constexpr uint32_t kTetrahedronCellBit = 1u << 31;
+
 struct TraversalFailure {
     uint32_t pixelX = 0, pixelY = 0;
     uint32_t marker = 0;  // kStepLimitExceeded, kExitNotFound or (the shader only) kLoopCut
@@ -29,7 +31,9 @@ struct TraversalFailure {
     glm::vec3 origin{0.0f}, direction{0.0f};
     glm::vec2 interval{0.0f};      // the ray interval image's (near, far), unclipped
     float tCurrent = 0.0f;         // where the ray was when it failed
-    uint32_t cell = 0;             // the cell it was in: face reference (address | flag bit)
+    // The cell it was in: a face reference (address | flag bit), or in a brick of tetrahedra
+    // past a layer's first cell kTetrahedronCellBit | its local index.
+    uint32_t cell = 0;
     // Entry-face addresses of the last cells entered, newest first (0xFFFFFFFF: none).
     std::array<uint32_t, kRecentFaces> recent{};
     glm::vec4 accumulation{0.0f};  // the pixel's accumulation when the layer started

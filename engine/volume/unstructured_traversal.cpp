@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "mesh/tsfsl/layout.h"
+#include "mesh/tsfsl/tetrahedron_table.h"
 #include "mesh/tsfsl/traversal.h"
 #include "volume/device_vertices.h"
 #include "volume/ray_face_intersection.h"
@@ -226,25 +227,16 @@ CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray
 UnstructuredBrickView brickView(const mesh::bricks::Brick& brick, std::span<const VertexValue> values,
                                 const UnstructuredSampling& sampling) {
     return {brick.tsfsl.words, brick.tsfsl.vertices, values, makeUnstructuredBrickParams(brick, sampling),
-            tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress)};
+            tsfsl::tetrahedronTable(brick.tsfsl.words, brick.tsfsl.cellAddress)};
 }
 
-TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const ShearedRay& sheared, tsfsl::FaceRef cell,
+TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const ShearedRay& sheared, uint32_t cell,
                                 const glm::uvec3& entry, float tCurrent) {
     TetrahedronStep step;
     CellCrossing& crossing = step.crossing;
-    const std::span<const uint32_t> words = brick.words;
-    const tsfsl::FaceRef f1 = nextFace(words, cell, crossing.cell);
-    const tsfsl::FaceRef f2 = nextFace(words, f1, crossing.cell);
-    const tsfsl::FaceRef f3 = nextFace(words, f2, crossing.cell);
-    // For the cell index: the cycle closes after four faces, as everyCellIsTetrahedron checked
-    // of every cell.
-    nextFace(words, f3, crossing.cell);
+    crossing.cell = cell;
     crossing.closed = true;
-    const glm::uvec3 v1 = faceTriangle(words, f1.address, words[f1.address], 0u),
-                     v2 = faceTriangle(words, f2.address, words[f2.address], 0u);
-    auto known = [&](uint32_t v) { return v == entry.x || v == entry.y || v == entry.z; };
-    const uint32_t fourth = !known(v1.x) ? v1.x : !known(v1.y) ? v1.y : v1.z;
+    const uint32_t fourth = tsfsl::vertexOppositeFace(brick.tetrahedra, cell, entry.x, entry.y, entry.z);
 
     const bool values = SamplingMode(brick.params.mode_counts.x) != SamplingMode::Constant;
     struct Corner {
@@ -276,11 +268,7 @@ TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const Sheare
     const float exy = left == 2 ? eab : left == 0 ? ebc : eca;
     const float edx = left == 2 ? eda : left == 0 ? edb : edc;
     const float edy = left == 2 ? edb : left == 0 ? edc : eda;
-    const uint32_t leftVertex = entry[left];
-    const uint32_t exitSum = entry.x + entry.y + entry.z + fourth - leftVertex;
-    const tsfsl::FaceRef exitFace = v1.x + v1.y + v1.z == exitSum   ? f1
-                                    : v2.x + v2.y + v2.z == exitSum ? f2
-                                                                    : f3;
+    step.across = tsfsl::acrossFace(brick.tetrahedra, cell, entry[left]);
     // Barycentric weights of (x, y, d): e(y, d) = -e(d, y), e(d, x), e(x, y).
     const float wx = -edy, wy = edx;
     const float sum = wx + wy + exy;
@@ -291,7 +279,8 @@ TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const Sheare
         const float inverse = 1.0f / sum;
         weights = {wx * inverse, wy * inverse, exy * inverse};
     }
-    crossing.exit = {true, t, exitFace.address, exitFace.cellInFront, 0u};
+    const bool boundaryExit = (step.across & tsfsl::kAcrossBoundaryBit) != 0u;
+    crossing.exit = {true, t, boundaryExit ? tsfsl::linkOf(step.across) : 0u, boundaryExit, 0u};
     step.exitValue = weights.x * x.value + weights.y * y.value + weights.z * d.value;
     step.exitEntry = {entry[(left + 1) % 3], entry[(left + 2) % 3], fourth};
     return step;
@@ -348,7 +337,11 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
     VertexValue s0(0.0f);
     bool first = true;
     uint32_t steps = 0;
-    glm::uvec3 walkEntry(0u);  // brick.tetrahedra: the face the ray entered its cell through (walkTetrahedron)
+    // Walking tetrahedra (walkTetrahedron): the face the ray entered its cell through, the
+    // cell's local index, and the neighbour table's word across the exit.
+    const bool walks = brick.walksTetrahedra();
+    glm::uvec3 walkEntry(0u);
+    uint32_t walkCell = 0, across = 0;
     for (;; ++steps) {
         if (steps >= p.mode_counts.z) {
             result.exitDepth = kStepLimitExceeded;
@@ -356,16 +349,21 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
         }
         CellCrossing crossing;
         VertexValue exitValue(0.0f);
-        if (brick.tetrahedra && !first) {
-            const TetrahedronStep step = walkTetrahedron(brick, sheared, cell, walkEntry, tCur);
+        if (walks && !first) {
+            const TetrahedronStep step = walkTetrahedron(brick, sheared, walkCell, walkEntry, tCur);
             crossing = step.crossing;
             exitValue = step.exitValue;
             walkEntry = step.exitEntry;
+            across = step.across;
         } else {
             crossing = crossCell(brick, ray, sheared, cell, tCur, p.box_max.w * (std::abs(tCur) + diagonal), recent, first);
             if (mode != SamplingMode::Constant && crossing.exit.found) exitValue = hitValue(brick, sheared, crossing.exit);
-            if (brick.tetrahedra && crossing.exit.found)
+            if (walks && crossing.exit.found) {
                 walkEntry = faceTriangle(brick.words, crossing.exit.address, brick.words[crossing.exit.address], 0u);
+                across = tsfsl::acrossFace(brick.tetrahedra, crossing.cell,
+                                           tsfsl::vertexOppositeFace(brick.tetrahedra, crossing.cell, walkEntry.x,
+                                                                     walkEntry.y, walkEntry.z));
+            }
         }
         if (!crossing.closed) {
             result.exitDepth = kStepLimitExceeded;
@@ -397,8 +395,8 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
             }
             s.s0 = s0;
             // A tetrahedron's mean value interpolant is the linear one: no mean value sample.
-            s.meanValue = !brick.tetrahedra && (mode == SamplingMode::MeanValue ||
-                                                (mode == SamplingMode::Adaptive && s.t1 - s.t0 > p.box_min.w));
+            s.meanValue = !walks && (mode == SamplingMode::MeanValue ||
+                                     (mode == SamplingMode::Adaptive && s.t1 - s.t0 > p.box_min.w));
             if (s.meanValue) {
                 const float tMid = 0.5f * (s.t0 + s.t1);
                 s.sMid = meanValueAt(brick, cell, ray.origin + tMid * ray.direction,
@@ -410,7 +408,9 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
         if (compositeSegment(state, frame, table, s, std::max(tCur, tb0), std::min(s.t1, tb1), inverseUnitDistance) ||
             s.t1 >= tb1)
             break;
-        if (exitHit.cellInFront && tsfsl::linkOf(brick.words[exitHit.address]) == tsfsl::kNoLink) {
+        const bool leavesSubmesh = walks ? (across & tsfsl::kAcrossBoundaryBit) != 0u
+                                         : exitHit.cellInFront && tsfsl::linkOf(brick.words[exitHit.address]) == tsfsl::kNoLink;
+        if (leavesSubmesh) {
             // Faces without a cell behind them inside the box lie on the mesh boundary (the
             // faces towards other bricks' cells lie outside it).
             if (boundary && s.t1 >= tb0) compositeBoundary(state, frame, brick, ray, exitHit, false);
@@ -418,8 +418,12 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
                 result.exitDepth = std::bit_cast<uint32_t>(s.t1);
             break;
         }
-        cell = {exitHit.address, !exitHit.cellInFront};
-        recent.add(cell.address);
+        if (walks) {
+            walkCell = across;
+        } else {
+            cell = {exitHit.address, !exitHit.cellInFront};
+            recent.add(cell.address);
+        }
         tCur = s.t1;
         s0 = s.s1;
         first = false;
@@ -434,7 +438,7 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
         f.direction = ray.direction;
         f.interval = interval;
         f.tCurrent = tCur;
-        f.cell = faceReference(cell.address, cell.cellInFront);
+        f.cell = walks && !first ? walkCell | kTetrahedronCellBit : faceReference(cell.address, cell.cellInFront);
         f.recent = recent.newestFirst();
         f.accumulation = accumulation;
     }

@@ -16,7 +16,8 @@
 // (no cell behind), passes the far side of the brick box, or terminates early. A non-convex
 // cell is simply entered again later; every step counts against 4 x cells + 64. In a brick
 // of tetrahedra the cells after a layer's first are crossed by walkTetrahedron instead, which
-// needs neither the tolerance nor the recent faces.
+// needs neither the tolerance nor the recent faces, and reads the brick's neighbour table
+// (mesh/tsfsl/tetrahedron_table.h) where the loop above follows the TSFSL face cycle.
 //
 // exit_depth per pixel: floatBitsToUint(t) where the ray left the submesh inside the box
 // (the next depth layer starts beyond it), kNoFurtherLayer, or a failure marker
@@ -75,9 +76,11 @@ struct UnstructuredBrickView {
     // (scalar, DOI) per local cell (Constant) or per local point (other modes)
     std::span<const VertexValue> values;
     UnstructuredBrickParams params;
-    // Every cell a tetrahedron (mesh::tsfsl::everyCellIsTetrahedron): rays walk on by
-    // walkTetrahedron after a layer's first cell.
-    bool tetrahedra = false;
+    // Where every cell is a tetrahedron, the brick's neighbour table
+    // (mesh/tsfsl/tetrahedron_table.h), made with the view: rays walk on by walkTetrahedron
+    // after a layer's first cell. Empty for other bricks.
+    std::vector<uint32_t> tetrahedra;
+    bool walksTetrahedra() const { return !tetrahedra.empty(); }
 };
 
 // The view of a brick's arrays with `values` (per cell or point, as `sampling` needs) and the
@@ -128,7 +131,9 @@ CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray
                        bool findEntry);
 
 // A step through a tetrahedron of a brick of tetrahedra, after a layer's first cell (which
-// crossCell crosses). The ray entered `cell` through its triangle `entry` (a, b, c: vertex
+// crossCell crosses). The ray entered `cell` (its local index: the neighbour table, not the
+// TSFSL array, gives its fourth vertex and what lies across its faces) through its triangle
+// `entry` (a, b, c: vertex
 // indices in the order the walk keeps them), inside it or on its boundary by the signs of the
 // sheared edge functions. It leaves through one of the three faces through the fourth vertex
 // d: a face (x, y, d) holds the ray where e(d, x) lies on the side of the orientation of
@@ -139,13 +144,16 @@ CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray
 // among equals. Three edge functions decide where crossCell makes four triangle tests, and
 // the exit's own three give t and the barycentric value, with no tolerance: the signs are
 // exact and the exit holds the ray by the same signs, so the next step starts inside its
-// entry. exitEntry is the exit (x, y, d), the next cell's entry in the order the walk keeps.
+// entry. exitEntry is the exit (x, y, d), the next cell's entry in the order the walk keeps,
+// and `across` the table's word across it: the next cell, or the exit face on the boundary
+// (crossing.exit names that face only there).
 struct TetrahedronStep {
     CellCrossing crossing;
     VertexValue exitValue{0.0f};  // point values only (not with constant sampling)
     glm::uvec3 exitEntry{0u};
+    uint32_t across = 0;
 };
-TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const ShearedRay& sheared, mesh::tsfsl::FaceRef cell,
+TetrahedronStep walkTetrahedron(const UnstructuredBrickView& brick, const ShearedRay& sheared, uint32_t cell,
                                 const glm::uvec3& entry, float tCurrent);
 
 inline uint32_t faceReference(uint32_t address, bool cellInFront) {

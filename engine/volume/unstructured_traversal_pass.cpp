@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "mesh/tsfsl/traversal.h"
+#include "mesh/tsfsl/tetrahedron_table.h"
 #include "volume/device_vertices.h"
 
 namespace facetray::volume {
@@ -65,17 +65,21 @@ UnstructuredVolume::UnstructuredVolume(gpu::Context& context, uint32_t brickCoun
 
 UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context, const mesh::bricks::Brick& brick) {
     // The sampling fields of the parameters and the vertex texels are written by update().
+    const std::vector<uint32_t> table = mesh::tsfsl::tetrahedronTable(brick.tsfsl.words, brick.tsfsl.cellAddress);
+    // Other bricks bind one texel the shader never reads.
+    const std::vector<uint32_t> noTable(4, 0u);
     return {makeUnstructuredBrickParams(brick, {}),
             uint32_t(brick.globalCells.size()),
             brick.tsfsl.pointCount,
             uint32_t(brick.boundaryFaces.size()),
             largestFaceTriangleCount(brick.tsfsl.words, brick.boundaryFaces),
             brick.tsfsl.centroidCount > 0,
-            mesh::tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress),
+            !table.empty(),
             texelArray(context, VK_FORMAT_R32_UINT, 1, std::span<const uint32_t>(brick.tsfsl.words)),
             gpu::TexelBuffer(context, VK_FORMAT_R32G32B32A32_SFLOAT, brick.tsfsl.vertexCount()),
             gpu::deviceArray(context, brick.boundaryFaces),
-            {}};
+            {},
+            texelArray(context, VK_FORMAT_R32G32B32A32_UINT, 4, std::span<const uint32_t>(table.empty() ? noTable : table))};
 }
 
 void UnstructuredVolume::setResident(const mesh::bricks::BrickedMesh& bricked, const std::vector<bool>& resident) {
@@ -144,7 +148,8 @@ RaySetupBrick UnstructuredVolume::raySetupBrick(uint32_t brick) const {
 VkDeviceSize UnstructuredVolume::residentBytes() const {
     VkDeviceSize total = 0;
     for (const DeviceBrick& b : bricks_)
-        total += b.words.buffer().size() + b.vertices.buffer().size() + b.boundaryFaces.size() + b.values.buffer().size();
+        total += b.words.buffer().size() + b.vertices.buffer().size() + b.boundaryFaces.size() + b.values.buffer().size() +
+                 b.tetrahedronTable.buffer().size();
     return total;
 }
 
@@ -159,7 +164,8 @@ const gpu::ComputePipeline& UnstructuredPipelines::traverse(const TraversalVaria
                            gpu::BindingType::UniformTexelBuffer, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
                            gpu::BindingType::StorageImage, gpu::BindingType::StorageImage,
-                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer},
+                           gpu::BindingType::StorageBuffer, gpu::BindingType::StorageBuffer,
+                           gpu::BindingType::UniformTexelBuffer},
                           sizeof(TraversalPush),
                           {uint32_t(variant.sampling), uint32_t(variant.compositing), uint32_t(variant.boundary),
                            uint32_t(variant.fans), uint32_t(variant.tetrahedra)}});
@@ -214,7 +220,8 @@ TraversalImages addUnstructuredTraversal(FrameGraph& graph, UnstructuredPipeline
                 gpu::BoundResource resources[] = {frame.frameBuffer(),    volume.words(brick),  volume.vertices(brick),
                                                   volume.values(brick),   frame.table(),        ctx.image(entryFace),
                                                   ctx.image(entryDepth),  ctx.image(acc),       ctx.image(exit),
-                                                  ctx.image(rayInterval), ctx.buffer(failures), ctx.buffer(waiting)};
+                                                  ctx.image(rayInterval), ctx.buffer(failures), ctx.buffer(waiting),
+                                                  volume.tetrahedronTable(brick)};
                 if (dispatch == 0)
                     traverse->dispatch(ctx.commandBuffer(), resources, &push, gpu::groupCount(rect.width(), 8),
                                        gpu::groupCount(rect.height(), 8));

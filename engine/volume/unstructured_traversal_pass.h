@@ -77,6 +77,9 @@ public:
     const gpu::TexelBuffer& vertices(uint32_t brick) const { return bricks_[brick].vertices; }
     const gpu::Buffer& boundaryFaces(uint32_t brick) const { return bricks_[brick].boundaryFaces; }
     const gpu::TexelBuffer& values(uint32_t brick) const { return bricks_[brick].values; }
+    // rgba32ui: the neighbour table (mesh/tsfsl/tetrahedron_table.h) of a brick of tetrahedra,
+    // one unread texel for others.
+    const gpu::TexelBuffer& tetrahedronTable(uint32_t brick) const { return bricks_[brick].tetrahedronTable; }
     // What the ray setup passes read of the brick.
     RaySetupBrick raySetupBrick(uint32_t brick) const;
     VkDeviceSize residentBytes() const;
@@ -90,6 +93,7 @@ private:
         gpu::TexelBuffer words, vertices;
         gpu::Buffer boundaryFaces;
         gpu::TexelBuffer values;
+        gpu::TexelBuffer tetrahedronTable;
     };
     static DeviceBrick upload(gpu::Context& context, const mesh::bricks::Brick& brick);
     gpu::Context& context_;

@@ -26,7 +26,10 @@
 //                                                   writes its state (traversal_failure.h)
 //   binding 11 storage buffer  uint resume[]        rays waiting for the next dispatch
 //                                                   (traversal_resume_pass.h)
-//   binding 12 storage buffer  the dispatch's parameters: UnstructuredBrickParams (std430, 96
+//   binding 12 uniform texel buffer  rgba32ui  the neighbour table of a brick of tetrahedra
+//                                             (mesh/tsfsl/tetrahedron_table.h), two texels a
+//                                             cell: its vertices, what lies across its faces
+//   binding 13 storage buffer  the dispatch's parameters: UnstructuredBrickParams (std430, 96
 //                              bytes), then uvec4 slot_dispatch, uvec4 resume_layout (TraversalPush
 //                              of unstructured_traversal_pass.cpp).
 // Local size 8x8x1. The first dispatch of a brick and layer: ceil(rect width / 8) x
@@ -67,6 +70,7 @@ layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(set = 0, binding = 1) uniform usamplerBuffer wordTexels;
 layout(set = 0, binding = 2) uniform samplerBuffer vertexTexels;
 layout(set = 0, binding = 3) uniform samplerBuffer valueTexels;
+layout(set = 0, binding = 12) uniform usamplerBuffer tetrahedronTexels;
 #define TSFSL_WORD(i) texelFetch(wordTexels, int(i)).r
 #define TSFSL_VERTEX(v) texelFetch(vertexTexels, int(v)).xyz
 layout(set = 0, binding = 5, r32ui) uniform readonly uimage2D entry_face_image;
@@ -88,7 +92,7 @@ struct UnstructuredBrickParams {
                          // first), z: records per slot, w: loop runs per ray (0: no budget)
     uvec4 resume_layout; // x: list word, y: list capacity, z: state word
 };
-DISPATCH_PARAMETERS(12) BrickParamsBuffer { UnstructuredBrickParams values; } brickBuffer;
+DISPATCH_PARAMETERS(13) BrickParamsBuffer { UnstructuredBrickParams values; } brickBuffer;
 // A copy made at the start of main, as march_frame.glsl's frame.
 UnstructuredBrickParams brick;
 
@@ -157,7 +161,7 @@ const uint TRAVERSAL_RECORD_WORD = 4u;
 // The first failed ray of the slot writes its TraversalFailure (traversal_failure.h, toWords):
 // enough to replay exactly this ray on the host.
 void recordFailure(uvec2 pixel, uint marker, uint steps, uint entryFace, uint entryDepth, Ray ray, vec2 interval,
-                   float tCur, FaceRef cell, vec4 accumulation) {
+                   float tCur, uint cellWord, vec4 accumulation) {
     const uint base = TRAVERSAL_CHECK_WORDS * brick.slot_dispatch.x;
     if (atomicAdd(failures[base + 3u], 1u) != 0u) return;
     const uint r = base + TRAVERSAL_RECORD_WORD;
@@ -176,7 +180,7 @@ void recordFailure(uvec2 pixel, uint marker, uint steps, uint entryFace, uint en
     failures[r + 11u] = floatBitsToUint(interval.x);
     failures[r + 12u] = floatBitsToUint(interval.y);
     failures[r + 13u] = floatBitsToUint(tCur);
-    failures[r + 14u] = cell.address | (cell.cellInFront ? TSFSL_FLAG_BIT : 0u);
+    failures[r + 14u] = cellWord;
     failures[r + 15u] = recentNewer.x;
     failures[r + 16u] = recentNewer.y;
     failures[r + 17u] = recentNewer.z;
@@ -359,7 +363,8 @@ struct CellCrossing {
     uint cell;
     bool closed;
     vec2 exitValue;  // the value where the ray leaves (not with constant sampling)
-    uint exitHeader; // the exit face's header word
+    uint exitHeader; // the exit face's header word (not where the walk crossed the cell)
+    uint across;     // in a brick of tetrahedra: the neighbour table's word across the exit
 };
 
 // One triangle of a face, its sheared vertices (apex, q1, q2) wound with the normal out of the
@@ -395,7 +400,7 @@ void loadTetrahedronEntryFace(FaceRef cell, ShearedRay sheared) {
 // on the first is fetched and sheared, the others were (the host sets brickTetrahedra only where
 // every cell has four triangles on four distinct vertices).
 CellCrossing crossTetrahedron(FaceRef cell, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
-    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0), 0u);
+    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0), 0u, 0u);
     FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
     FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
     FaceRef face = cell;
@@ -424,7 +429,7 @@ CellCrossing crossTetrahedron(FaceRef cell, ShearedRay sheared, float tCur, floa
 
 CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, float tolerance, bool findEntry) {
     if (brickTetrahedra) return crossTetrahedron(cell, sheared, tCur, tolerance, findEntry);
-    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0), 0u);
+    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0), 0u, 0u);
     FaceHit behind = FaceHit(-FAR_AWAY, 0u, 0u);
     FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
     uint faces = 0u;
@@ -478,6 +483,22 @@ uint faceHoldsRay(bool positive, float edx, float edy, float exy) {
     return !closed ? 0u : sum == 0.0 ? 1u : strict ? 3u : 2u;
 }
 
+// The neighbour table of a brick of tetrahedra (mesh/tsfsl/tetrahedron_table.h): per cell its
+// vertices, then per vertex what lies across the face opposite it, the next cell's local index
+// or ACROSS_BOUNDARY_BIT | the face reference where no cell of the brick lies behind.
+const uint ACROSS_BOUNDARY_BIT = 0x80000000u;
+const uint TETRAHEDRON_CELL_BIT = 0x80000000u;  // kTetrahedronCellBit of a failure's cell word
+uvec4 tetrahedronVertices(uint cell) { return texelFetch(tetrahedronTexels, int(2u * cell)); }
+uvec4 tetrahedronAcross(uint cell) { return texelFetch(tetrahedronTexels, int(2u * cell + 1u)); }
+uint acrossFace(uvec4 vertices, uvec4 across, uint opposite) {
+    return vertices.x == opposite ? across.x : vertices.y == opposite ? across.y : vertices.z == opposite ? across.z : across.w;
+}
+// The cell's vertex not on `face`: the vertex sum less the face's (unsigned, wrapping alike).
+uint vertexOppositeFace(uvec4 vertices, uvec3 face) {
+    return vertices.x + vertices.y + vertices.z + vertices.w - face.x - face.y - face.z;
+}
+bool leavesBrickCells(uint across) { return (across & ACROSS_BOUNDARY_BIT) != 0u; }
+
 // The face a ray walking tetrahedra entered its cell through: its vertices in the order the
 // walk keeps them and their corners.
 struct TetrahedronEntry {
@@ -492,24 +513,18 @@ void enterThrough(uvec3 v) {
 }
 
 // walkTetrahedron of the reference (unstructured_traversal.h), the same operations in the same
-// order: three edge functions from the fourth vertex d decide the exit where crossTetrahedron
-// makes four triangle tests, the exit's own edge functions give t and the barycentric value,
-// and the exit (x, y, d) is the next cell's entry (walkEntry), its corners already sheared.
-CellCrossing walkTetrahedron(FaceRef cell, ShearedRay sheared, float tCur) {
-    CellCrossing crossing = CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), 0u, false, vec2(0.0), 0u);
+// order: the neighbour table gives the fourth vertex d, three edge functions from d decide the
+// exit where crossTetrahedron makes four triangle tests, the exit's own edge functions give t
+// and the barycentric value, the table names what lies across the exit, and the exit (x, y, d)
+// is the next cell's entry (walkEntry), its corners already sheared.
+CellCrossing walkTetrahedron(uint cellIndex, ShearedRay sheared, float tCur) {
+    CellCrossing crossing =
+        CellCrossing(FaceHit(FAR_AWAY, 0u, 0u), FaceHit(-FAR_AWAY, 0u, 0u), cellIndex, true, vec2(0.0), 0u, 0u);
     const uvec3 entry = walkEntry.vertices;
-    const FaceRef f1 = nextFace(cell, TSFSL_WORD(cell.address), crossing.cell);
-    const uint h1 = TSFSL_WORD(f1.address);
-    const FaceRef f2 = nextFace(f1, h1, crossing.cell);
-    const uint h2 = TSFSL_WORD(f2.address);
-    const FaceRef f3 = nextFace(f2, h2, crossing.cell);
-    const uint h3 = TSFSL_WORD(f3.address);
-    // Only for the cell index where the sampling needs it: the cycle closes after four faces,
-    // as everyCellIsTetrahedron checked of every cell.
-    nextFace(f3, h3, crossing.cell);
-    crossing.closed = true;
-    const uvec3 v1 = triangleFaceVertices(f1.address), v2 = triangleFaceVertices(f2.address);
-    const uint fourth = all(notEqual(uvec3(v1.x), entry)) ? v1.x : all(notEqual(uvec3(v1.y), entry)) ? v1.y : v1.z;
+    // Both texels depend on the cell index alone: their fetches overlap.
+    const uvec4 vertices = tetrahedronVertices(cellIndex);
+    const uvec4 across = tetrahedronAcross(cellIndex);
+    const uint fourth = vertexOppositeFace(vertices, entry);
     const TetrahedronCorner a = walkEntry.c0, b = walkEntry.c1, c = walkEntry.c2;
     const TetrahedronCorner d = loadTetrahedronCorner(sheared, fourth);
     work += 8u;  // what crossCell counts: one triangle and one face, four times
@@ -530,10 +545,7 @@ CellCrossing walkTetrahedron(FaceRef cell, ShearedRay sheared, float tCur) {
     const float exy = left == 2u ? eab : left == 0u ? ebc : eca;
     const float edx = left == 2u ? eda : left == 0u ? edb : edc;
     const float edy = left == 2u ? edb : left == 0u ? edc : eda;
-    const uint exitSum = entry.x + entry.y + entry.z + fourth - entry[left];
-    const bool exitF1 = v1.x + v1.y + v1.z == exitSum, exitF2 = v2.x + v2.y + v2.z == exitSum;
-    const FaceRef exitFace = exitF1 ? f1 : exitF2 ? f2 : f3;
-    crossing.exitHeader = exitF1 ? h1 : exitF2 ? h2 : h3;
+    crossing.across = acrossFace(vertices, across, entry[left]);
 
     // Barycentric weights of (x, y, d): e(y, d) = -e(d, y), e(d, x), e(x, y).
     precise float wx = -edy;
@@ -548,7 +560,7 @@ CellCrossing walkTetrahedron(FaceRef cell, ShearedRay sheared, float tCur) {
         precise vec3 w = vec3(wx * inverse, wy * inverse, exy * inverse);
         weights = w;
     }
-    crossing.exit = FaceHit(t, exitFace.address | (exitFace.cellInFront ? TSFSL_FLAG_BIT : 0u), 0u);
+    crossing.exit = FaceHit(t, leavesBrickCells(crossing.across) ? crossing.across & ~ACROSS_BOUNDARY_BIT : 0u, 0u);
     crossing.exitValue = weights.x * x.value + weights.y * y.value + weights.z * d.value;
     walkEntry = TetrahedronEntry(uvec3(entry[(left + 1u) % 3u], entry[(left + 2u) % 3u], fourth), x, y, d);
     return crossing;
@@ -562,10 +574,10 @@ CellCrossing crossCellToExit(FaceRef cell, Ray ray, ShearedRay sheared, float tC
     return crossing;
 }
 
-// The crossing of a cell after a layer's first: walkTetrahedron in bricks of tetrahedra,
-// crossCellToExit elsewhere.
-CellCrossing nextCrossing(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, float tolerance) {
-    if (brickTetrahedra) return walkTetrahedron(cell, sheared, tCur);
+// The crossing of a cell after a layer's first: walkTetrahedron of walkCell in bricks of
+// tetrahedra, crossCellToExit of `cell` elsewhere.
+CellCrossing nextCrossing(FaceRef cell, uint walkCell, Ray ray, ShearedRay sheared, float tCur, float tolerance) {
+    if (brickTetrahedra) return walkTetrahedron(walkCell, sheared, tCur);
     return crossCellToExit(cell, ray, sheared, tCur, tolerance, false);
 }
 
@@ -590,9 +602,9 @@ bool waitingPixel(uint dispatchIndex, out uvec2 pixel) {
 
 // Leaves the ray waiting for the next dispatch: its state, then its pixel in the list that
 // dispatch reads, counted in the indirect arguments (one group per 64 rays).
-void suspendRay(uvec2 pixel, FaceRef cell, float tCur, vec2 s0, uint steps, vec4 layerAccumulation) {
+void suspendRay(uvec2 pixel, uint cellWord, float tCur, vec2 s0, uint steps, vec4 layerAccumulation) {
     const uint state = resumeState(pixel);
-    resume[state] = cell.address | (cell.cellInFront ? TSFSL_FLAG_BIT : 0u);
+    resume[state] = cellWord;
     resume[state + 1u] = floatBitsToUint(tCur);
     resume[state + 2u] = floatBitsToUint(s0.x);
     resume[state + 3u] = floatBitsToUint(s0.y);
@@ -668,12 +680,14 @@ void main() {
     uint steps = 0u;
     vec4 layerAccumulation = accumulation;
     uvec3 resumedEntry = uvec3(0u);
+    uint walkCell = 0u;  // in a brick of tetrahedra, past the layer's first cell: its local index
     if (dispatchIndex == 0u) {
         addRecent(cell.address);
     } else {
         const uint state = resumeState(pixel);
         const uint cellWord = resume[state];
         cell = FaceRef(cellWord & TSFSL_LINK_MASK, (cellWord & TSFSL_FLAG_BIT) != 0u);
+        walkCell = cellWord & ~TETRAHEDRON_CELL_BIT;
         tCur = uintBitsToFloat(resume[state + 1u]);
         s0 = uintBitsToFloat(uvec2(resume[state + 2u], resume[state + 3u]));
         steps = resume[state + 4u];
@@ -690,17 +704,24 @@ void main() {
     // boundary needs it: where the first segment starts and its value there, and the mesh
     // boundary where the ray enters it inside this brick's box (after the checks the loop's
     // first step makes of the same cell, as the reference orders them). A ray that waited in a
-    // brick of tetrahedra walks on from the cell it waited in.
+    // brick of tetrahedra walks on from the cell it waited in; after its first cell a ray
+    // there goes on to the cell the neighbour table names across the exit.
     const bool findEntry = mode != SAMPLING_CONSTANT || boundary;
-    if (brickTetrahedra) loadTetrahedronEntryFace(cell, sheared);
-    CellCrossing crossing =
-        crossCellToExit(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal), findEntry);
-    if (brickTetrahedra) enterThrough(triangleFaceVertices(hitAddress(crossing.exit)));
+    CellCrossing crossing;
     if (brickTetrahedra && !first) {
         walkEntry = TetrahedronEntry(resumedEntry, loadTetrahedronCorner(sheared, resumedEntry.x),
                                      loadTetrahedronCorner(sheared, resumedEntry.y),
                                      loadTetrahedronCorner(sheared, resumedEntry.z));
-        crossing = walkTetrahedron(cell, sheared, tCur);
+        crossing = walkTetrahedron(walkCell, sheared, tCur);
+    } else {
+        if (brickTetrahedra) loadTetrahedronEntryFace(cell, sheared);
+        crossing = crossCellToExit(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal), findEntry);
+        if (brickTetrahedra) {
+            enterThrough(triangleFaceVertices(hitAddress(crossing.exit)));
+            const uvec4 vertices = tetrahedronVertices(crossing.cell);
+            crossing.across = acrossFace(vertices, tetrahedronAcross(crossing.cell),
+                                         vertexOppositeFace(vertices, walkEntry.vertices));
+        }
     }
     FaceHit entryHit = FaceHit(-FAR_AWAY, 0u, 0u);
     float firstSegmentStart = tCur;
@@ -769,7 +790,10 @@ void main() {
             ended = true;
             break;
         }
-        if (hitCellInFront(exitHit) && (crossing.exitHeader & TSFSL_LINK_MASK) == TSFSL_NO_LINK) {
+        const bool leavesSubmesh = brickTetrahedra ? leavesBrickCells(crossing.across)
+                                                   : hitCellInFront(exitHit) &&
+                                                         (crossing.exitHeader & TSFSL_LINK_MASK) == TSFSL_NO_LINK;
+        if (leavesSubmesh) {
             // Faces without a cell behind them inside the box lie on the mesh boundary.
             if (boundary && s.t1 >= tb0) compositeBoundary(color, transmittance, sampled, ray, exitHit, false);
             if (mayMeetCellsAgain(ray, s.t1, brick.box_max.w * (abs(s.t1) + diagonal)))
@@ -777,8 +801,12 @@ void main() {
             ended = true;
             break;
         }
-        cell = FaceRef(hitAddress(exitHit), !hitCellInFront(exitHit));
-        addRecent(cell.address);
+        if (brickTetrahedra) {
+            walkCell = crossing.across;
+        } else {
+            cell = FaceRef(hitAddress(exitHit), !hitCellInFront(exitHit));
+            addRecent(cell.address);
+        }
         tCur = s.t1;
         s0 = s.s1;
         first = false;
@@ -787,19 +815,21 @@ void main() {
             ended = true;
             break;
         }
-        crossing = nextCrossing(cell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal));
+        crossing = nextCrossing(cell, walkCell, ray, sheared, tCur, brick.box_max.w * (abs(tCur) + diagonal));
     }
     if (loopCut || !ended) {
         exitDepth = LOOP_CUT;
         suspended = false;
     }
+    const uint cellWord = brickTetrahedra && !first ? walkCell | TETRAHEDRON_CELL_BIT
+                                                    : cell.address | (cell.cellInFront ? TSFSL_FLAG_BIT : 0u);
     if (suspended) {
-        suspendRay(pixel, cell, tCur, s0, steps + 1u, layerAccumulation);
+        suspendRay(pixel, cellWord, tCur, s0, steps + 1u, layerAccumulation);
     } else {
         imageStore(exit_depth_image, texel, uvec4(exitDepth));
         if (exitDepth == STEP_LIMIT_EXCEEDED || exitDepth == EXIT_NOT_FOUND || exitDepth == LOOP_CUT)
             recordFailure(pixel, exitDepth, steps, entryFace, imageLoad(entry_depth_image, texel).r, ray, interval,
-                          tCur, cell, layerAccumulation);
+                          tCur, cellWord, layerAccumulation);
     }
     if (sampled)
         imageStore(accumulation_image, texel, mip ? vec4(largest, 0.0, 0.0, 1.0) : vec4(color, 1.0 - transmittance));

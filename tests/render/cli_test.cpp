@@ -135,7 +135,8 @@ TEST_F(CommandLineTest, InfoReportsTheKeysOfDesign) {
     ASSERT_EQ(run.status, 0) << run.output;
     for (const char* key : {"\"cells\"", "\"faces\"", "\"boundary_faces\"", "\"points\"", "\"cell_types\"", "\"polyhedron\"",
                             "\"max_faces_per_cell\"", "\"max_vertices_per_face\"", "\"tet_equivalent\"", "\"bricks\"",
-                            "\"tsfsl_bytes\"", "\"bytes_per_cell\"", "\"bytes_per_tet_equivalent\""})
+                            "\"tsfsl_bytes\"", "\"tetrahedron_table_bytes\"", "\"bytes_per_cell\"",
+                            "\"bytes_per_tet_equivalent\""})
         EXPECT_NE(run.output.find(key), std::string::npos) << key;
     // Derived fields are listed with the stored ones.
     const nlohmann::json info = nlohmann::json::parse(run.output.substr(run.output.find('{'), run.output.rfind('}') - run.output.find('{') + 1));

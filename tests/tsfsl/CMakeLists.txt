@@ -3,6 +3,7 @@ target_include_directories(facetray_tsfsl_test_support PUBLIC ${PROJECT_SOURCE_D
 target_link_libraries(facetray_tsfsl_test_support PUBLIC facetray_tsfsl GTest::gtest)
 
 facetray_add_test(tsfsl_test SOURCES tsfsl_test.cpp LIBS facetray_tsfsl_test_support)
+facetray_add_test(tetrahedron_table_test SOURCES tetrahedron_table_test.cpp LIBS facetray_tsfsl_test_support)
 facetray_add_test(bricks_test SOURCES bricks_test.cpp LIBS facetray_tsfsl_test_support)
 facetray_add_test(statistics_test SOURCES statistics_test.cpp LIBS facetray_tsfsl_test_support)
 facetray_add_test(real_meshes_test SOURCES real_meshes_test.cpp LIBS facetray_tsfsl_test_support)

@@ -33,6 +33,8 @@ TEST(Statistics, SingleTet) {
     EXPECT_EQ(s.tsfslBytes, 18u * 4 + 4u * 12 + 4u * 4);
     EXPECT_DOUBLE_EQ(s.bytesPerCell, 136.0);
     EXPECT_DOUBLE_EQ(s.bytesPerTetEquivalent, 34.0);
+    // Beside it the neighbour table: four vertices and four neighbours.
+    EXPECT_EQ(s.tetrahedronTableBytes, 8u * 4);
 }
 
 TEST(Statistics, HexBlock) {
@@ -46,6 +48,7 @@ TEST(Statistics, HexBlock) {
     EXPECT_EQ(s.tetEquivalent, 12u * 2 * 2 + 24u * 2);
     // 36 faces x 5 words + 8 x 2; 27 vertices; 24 boundary entries.
     EXPECT_EQ(s.tsfslBytes, (36u * 5 + 16u) * 4 + 27u * 12 + 24u * 4);
+    EXPECT_EQ(s.tetrahedronTableBytes, 0u) << "hexahedra have no neighbour table";
 }
 
 TEST(Statistics, FannedFacesCountOneTrianglePerEdgeAndStoreACentroid) {

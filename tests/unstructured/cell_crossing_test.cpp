@@ -11,6 +11,7 @@
 #include "tsfsl/test_meshes.h"
 #include "unstructured/unstructured_support.h"
 #include "mesh/tsfsl/layout.h"
+#include "mesh/tsfsl/tetrahedron_table.h"
 #include "volume/unstructured_face_geometry.h"
 
 namespace facetray::unstructured_test {
@@ -33,10 +34,10 @@ Traced trace(const mesh::bricks::Brick& brick, const scene::Ray& ray,
     const std::vector<volume::VertexValue> values(brick.globalCells.size(), volume::VertexValue(0.5f, 1.0f));
     const Entry entry = bruteForceEntry(brick, ray);
     Traced traced;
-    const bool tetrahedra =
-        walkTetrahedra && mesh::tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress);
+    std::vector<uint32_t> table;
+    if (walkTetrahedra) table = mesh::tsfsl::tetrahedronTable(brick.tsfsl.words, brick.tsfsl.cellAddress);
     traced.result = volume::traverseRay(setup.frame, setup.table,
-                                        {brick.tsfsl.words, brick.tsfsl.vertices, values, params, tetrahedra}, ray,
+                                        {brick.tsfsl.words, brick.tsfsl.vertices, values, params, std::move(table)}, ray,
                                         entry.face, entry.depth, glm::vec4(0.0f), volume::kWholeRay, &traced.segments);
     return traced;
 }

@@ -56,6 +56,10 @@ TEST(TraversalFailure, WordsRoundTripAndTheDescriptionNamesEveryBit) {
     for (const char* part : {"pixel (113, 367): the step limit exceeded after 4711 steps", "0x40001234", "0x3f19999a",
                              "entered through faces 0x00000042 0x00001234;"})
         EXPECT_NE(text.find(part), std::string::npos) << part << " in " << text;
+    EXPECT_NE(text.find("in the cell of face 0x00000042 at t"), std::string::npos) << text;
+    // Walking a brick of tetrahedra, a ray knows its cell by index.
+    f.cell = volume::kTetrahedronCellBit | 1234u;
+    EXPECT_NE(volume::describe(f).find("in tetrahedron 1234 at t"), std::string::npos) << volume::describe(f);
     EXPECT_THROW(volume::traversalFailureFromWords(std::span(words).first(5)), std::invalid_argument);
 }
 

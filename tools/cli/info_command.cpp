@@ -45,6 +45,7 @@ nlohmann::json statisticsJson(const mesh::Mesh& m, const mesh::stats::MeshStatis
             {"bricks", s.bricks},
             {"cells_in_bricks", s.cellsInBricks},
             {"tsfsl_bytes", s.tsfslBytes},
+            {"tetrahedron_table_bytes", s.tetrahedronTableBytes},
             {"bytes_per_cell", s.bytesPerCell},
             {"bytes_per_tet_equivalent", s.bytesPerTetEquivalent},
             {"fields", fields},
@@ -67,7 +68,8 @@ void runInfo(const InfoOptions& options) {
     }
     std::cout << info["source"].get<std::string>() << "\n";
     for (const char* key : {"cells", "faces", "boundary_faces", "points", "max_faces_per_cell", "max_vertices_per_face",
-                            "tet_equivalent", "bricks", "tsfsl_bytes", "bytes_per_cell", "bytes_per_tet_equivalent"})
+                            "tet_equivalent", "bricks", "tsfsl_bytes", "tetrahedron_table_bytes", "bytes_per_cell",
+                            "bytes_per_tet_equivalent"})
         std::cout << "  " << std::left << std::setw(26) << key << info[key] << "\n";
     std::cout << "  cell_types                 " << info["cell_types"].dump() << "\n";
     for (bool derived : {false, true}) {

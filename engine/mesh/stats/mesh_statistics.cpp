@@ -1,6 +1,7 @@
 #include "mesh/stats/mesh_statistics.h"
 
 #include "mesh/tsfsl/layout.h"
+#include "mesh/tsfsl/tetrahedron_table.h"
 
 namespace facetray::mesh::stats {
 
@@ -28,6 +29,8 @@ MeshStatistics computeStatistics(const Mesh& mesh, const bricks::BrickedMesh& br
     s.bricks = static_cast<uint32_t>(bricked.bricks.size());
     s.cellsInBricks = bricked.cellsStored();
     s.tsfslBytes = bricked.deviceBytes();
+    for (const bricks::Brick& brick : bricked.bricks)
+        s.tetrahedronTableBytes += tsfsl::tetrahedronTableBytes(brick.tsfsl.words, brick.tsfsl.cellAddress);
     if (s.cells > 0) s.bytesPerCell = static_cast<double>(s.tsfslBytes) / static_cast<double>(s.cells);
     if (s.tetEquivalent > 0)
         s.bytesPerTetEquivalent = static_cast<double>(s.tsfslBytes) / static_cast<double>(s.tetEquivalent);

@@ -23,6 +23,9 @@ struct MeshStatistics {
     uint32_t bricks = 0;
     uint64_t cellsInBricks = 0;  // submesh sizes summed: cells near brick walls count more than once
     uint64_t tsfslBytes = 0;     // every brick's words, vertices (centroids included) and boundary list
+    // The neighbour tables of bricks of tetrahedra (tsfsl/tetrahedron_table.h), which the
+    // device holds beside their TSFSL arrays; not in tsfslBytes.
+    uint64_t tetrahedronTableBytes = 0;
     double bytesPerCell = 0.0;
     double bytesPerTetEquivalent = 0.0;
 };
