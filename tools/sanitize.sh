@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-targets=(mesh_tests cell_builder_test vtk_reader_test tsfsl_test bricks_test statistics_test real_meshes_test
+targets=(mesh_tests cell_builder_test vtk_reader_test tsfsl_test tetrahedron_table_test bricks_test statistics_test real_meshes_test
          gltf_export_test gltf_import_test scene_camera_test scene_transfer_function_test volume_sources_test
          volume_reference_marcher_test unstructured_cell_test unstructured_reference_test ray_setup_reference_test
          atomic_file_test deep_nesting_test fuzz_openfoam_replay fuzz_vtu_replay fuzz_legacy_vtk_replay fuzz_nrrd_replay
