@@ -255,8 +255,11 @@ vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
     uint unusedCell = 0u;
     FaceRef face = start;
     uint faces = 0u;
+    // The next header and each ring word fetched ahead, as in crossCell.
+    uint header = TSFSL_WORD(face.address);
     do {
-        const uint header = TSFSL_WORD(face.address);
+        const FaceRef next = nextFace(face, header, unusedCell);
+        const uint nextHeader = TSFSL_WORD(next.address);
         const float orientation = face.cellInFront ? 1.0 : -1.0;
         const uint triangles = faceTriangleCount(header);
         const bool fan = brickHasFans && triangles > 2u;
@@ -266,16 +269,19 @@ vec2 meanValueAt(FaceRef start, vec3 x, float vertexEpsilon, vec2 fallback) {
         const uint ring = faceRingWord(face.address, fan);
         uint v = TSFSL_WORD(ring);
         MeanValueVertex b = meanValueVertex(x, vertexPosition(v), storedValue(v));
+        uint ahead = TSFSL_WORD(ring + ringVertexAfter(0u, triangles, fan));
         uint i = 0u;
         for (; i < triangles; ++i) {
-            v = TSFSL_WORD(ring + ringVertexAfter(i, triangles, fan));
+            v = ahead;
+            ahead = TSFSL_WORD(ring + ringVertexAfter(min(i + 1u, triangles - 1u), triangles, fan));
             const MeanValueVertex c = meanValueVertex(x, vertexPosition(v), storedValue(v));
             addMeanValueTriangle(sums, apex, b, c, orientation, vertexEpsilon);
             b = c;
         }
         loopCut = loopCut || i < triangles;
         work += i + 1u;
-        face = nextFace(face, header, unusedCell);
+        face = next;
+        header = nextHeader;
     } while (face.address != start.address && !sums.exact && ++faces < brick.mode_counts.w);
     loopCut = loopCut || (face.address != start.address && !sums.exact && faces < brick.mode_counts.w);
     return meanValueResult(sums, fallback);
@@ -434,8 +440,13 @@ CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, fl
     FaceHit behindAny = FaceHit(-FAR_AWAY, 0u, 0u);
     uint faces = 0u;
     FaceRef face = cell;
+    // Each face's header names the next face: the next header is fetched before this face's
+    // triangles are tested, and each ring word a triangle ahead, so that the loads overlap
+    // the arithmetic instead of waiting one after the other.
+    uint header = TSFSL_WORD(face.address);
     do {
-        const uint header = TSFSL_WORD(face.address);
+        const FaceRef next = nextFace(face, header, crossing.cell);
+        const uint nextHeader = TSFSL_WORD(next.address);
         const uint size = tsfslSize(header);
         const bool fan = brickHasFans && size > TSFSL_MAX_PLAIN_VERTICES;
         const uint triangles = fan ? size - TSFSL_FAN_EXTRA_WORDS : size - 2u;
@@ -448,9 +459,11 @@ CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, fl
             const uint ring = faceRingWord(face.address, fan);
             const vec3 apex = shearVertex(sheared, apexPosition);
             vec3 b = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring)));
+            uint ahead = TSFSL_WORD(ring + ringVertexAfter(0u, triangles, fan));
             uint i = 0u;
             for (; i < triangles; ++i) {
-                const vec3 c = shearVertex(sheared, vertexPosition(TSFSL_WORD(ring + ringVertexAfter(i, triangles, fan))));
+                const vec3 c = shearVertex(sheared, vertexPosition(ahead));
+                ahead = TSFSL_WORD(ring + ringVertexAfter(min(i + 1u, triangles - 1u), triangles, fan));
                 // (apex, q1, q2) winds with its normal out of the current cell.
                 const vec3 q1 = face.cellInFront ? c : b;
                 const vec3 q2 = face.cellInFront ? b : c;
@@ -462,7 +475,8 @@ CellCrossing crossCell(FaceRef cell, Ray ray, ShearedRay sheared, float tCur, fl
             work += i;
         }
         ++work;
-        face = nextFace(face, header, crossing.cell);
+        face = next;
+        header = nextHeader;
     } while (face.address != cell.address && ++faces < brick.mode_counts.w);
     crossing.closed = face.address == cell.address;
     loopCut = loopCut || (!crossing.closed && faces < brick.mode_counts.w);
