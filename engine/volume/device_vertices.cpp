@@ -9,6 +9,8 @@
 
 namespace facetray::volume {
 
+using mesh::tsfsl::tetrahedronTableBytes;
+
 namespace {
 
 VertexValue ringMean(std::span<const uint32_t> ring, std::span<const VertexValue> pointValues) {
@@ -54,7 +56,7 @@ uint64_t unstructuredDeviceBytes(const mesh::bricks::Brick& brick, SamplingMode 
            bufferBytes(brick.boundaryFaces.size(), sizeof(uint32_t)) +
            (cellValues ? bufferBytes(brick.globalCells.size(), sizeof(VertexValue))
                        : bufferBytes(brick.tsfsl.vertexCount(), sizeof(float))) +
-           bufferBytes(mesh::tsfsl::tetrahedronTableBytes(brick.tsfsl.words, brick.tsfsl.cellAddress) / sizeof(glm::uvec4),
+           bufferBytes(tetrahedronTableBytes(brick.tsfsl.words, brick.tsfsl.cellAddress) / sizeof(glm::uvec4),
                        sizeof(glm::uvec4));
 }
 

@@ -408,8 +408,9 @@ LayerRayResult traverseRay(const MarchFrame& frame, std::span<const glm::vec4> t
         if (compositeSegment(state, frame, table, s, std::max(tCur, tb0), std::min(s.t1, tb1), inverseUnitDistance) ||
             s.t1 >= tb1)
             break;
-        const bool leavesSubmesh = walks ? (across & tsfsl::kAcrossBoundaryBit) != 0u
-                                         : exitHit.cellInFront && tsfsl::linkOf(brick.words[exitHit.address]) == tsfsl::kNoLink;
+        const bool leavesSubmesh =
+            walks ? (across & tsfsl::kAcrossBoundaryBit) != 0u
+                  : exitHit.cellInFront && tsfsl::linkOf(brick.words[exitHit.address]) == tsfsl::kNoLink;
         if (leavesSubmesh) {
             // Faces without a cell behind them inside the box lie on the mesh boundary (the
             // faces towards other bricks' cells lie outside it).

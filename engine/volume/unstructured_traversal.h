@@ -133,12 +133,11 @@ CellCrossing crossCell(const UnstructuredBrickView& brick, const scene::Ray& ray
 // A step through a tetrahedron of a brick of tetrahedra, after a layer's first cell (which
 // crossCell crosses). The ray entered `cell` (its local index: the neighbour table, not the
 // TSFSL array, gives its fourth vertex and what lies across its faces) through its triangle
-// `entry` (a, b, c: vertex
-// indices in the order the walk keeps them), inside it or on its boundary by the signs of the
-// sheared edge functions. It leaves through one of the three faces through the fourth vertex
-// d: a face (x, y, d) holds the ray where e(d, x) lies on the side of the orientation of
-// (a, b, c) (the sign of e(a, b) + e(b, c) + e(c, a)) and e(d, y) on the other, zero counting
-// as either (edgeFunction; e(x, y) is the entry's and holds already). Of the faces that hold
+// `entry` (a, b, c: vertex indices in the order the walk keeps them), inside it or on its
+// boundary by the signs of the sheared edge functions. It leaves through one of the three
+// faces through the fourth vertex d: a face (x, y, d) holds the ray where e(d, x) lies on the
+// side of the orientation of (a, b, c) (the sign of e(a, b) + e(b, c) + e(c, a)) and e(d, y)
+// on the other, zero counting as either (edgeFunction; e(x, y) is the entry's and holds already). Of the faces that hold
 // it the walk takes one the ray is strictly inside, else one it lies on the boundary of, else
 // one seen edge-on (a ray running inside a face), the first of (a, b, d), (b, c, d), (c, a, d)
 // among equals. Three edge functions decide where crossCell makes four triangle tests, and

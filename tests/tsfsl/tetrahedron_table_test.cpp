@@ -48,7 +48,7 @@ size_t expectTableOf(const PackedTsfsl& tsfsl) {
             face.erase(opposite);
             const uint32_t across = table[c * kTetrahedronTableWords + 4 + k];
             EXPECT_EQ(acrossFace(table, c, opposite), across);
-            const std::array<uint32_t, 3> f(std::to_array<uint32_t>({*face.begin(), *std::next(face.begin()), *face.rbegin()}));
+            const std::array<uint32_t, 3> f{*face.begin(), *std::next(face.begin()), *face.rbegin()};
             EXPECT_EQ(vertexOppositeFace(table, c, f[2], f[0], f[1]), opposite);
             if ((across & kAcrossBoundaryBit) != 0u) {
                 ++boundaryFaces;
@@ -58,7 +58,8 @@ size_t expectTableOf(const PackedTsfsl& tsfsl) {
                 EXPECT_FALSE(stepAcross(tsfsl.words, {address, true})) << "cell " << c << ", face " << k;
             } else {
                 if (across >= cells || across == c) {
-                    ADD_FAILURE() << "cell " << c << ", face " << k << ": across " << across << " of " << cells << " cells";
+                    ADD_FAILURE() << "cell " << c << ", face " << k << ": across " << across << " of " << cells
+                                  << " cells";
                     continue;
                 }
                 std::set<uint32_t> shared;

@@ -1,7 +1,6 @@
 #include "mesh/tsfsl/tetrahedron_table.h"
 
 #include <algorithm>
-#include <array>
 
 #include "mesh/tsfsl/layout.h"
 #include "mesh/tsfsl/traversal.h"
@@ -14,15 +13,18 @@ std::vector<uint32_t> tetrahedronTable(std::span<const uint32_t> words, std::spa
     for (size_t c = 0; c < cellAddress.size(); ++c) {
         uint32_t* vertices = table.data() + c * kTetrahedronTableWords;
         uint32_t* across = vertices + 4;
+        auto notIn = [](const uint32_t* set, size_t count) {
+            return [=](uint32_t v) { return std::find(set, set + count, v) == set + count; };
+        };
         const std::vector<FaceRef> faces = facesOfCell(words, {cellAddress[c], true});
-        // The vertices of the first face, then the one the second adds: every face leaves out one.
+        // The vertices of the first face, then the one the second adds: each face leaves out one.
         const uint32_t* first = words.data() + faces[0].address + 1;
         std::copy(first, first + 3, vertices);
         const uint32_t* second = words.data() + faces[1].address + 1;
-        vertices[3] = *std::find_if(second, second + 3, [&](uint32_t v) { return std::find(vertices, vertices + 3, v) == vertices + 3; });
+        vertices[3] = *std::find_if(second, second + 3, notIn(vertices, 3));
         for (const FaceRef& face : faces) {
             const uint32_t* v = words.data() + face.address + 1;
-            const uint32_t k = uint32_t(std::find_if(vertices, vertices + 4, [&](uint32_t x) { return std::find(v, v + 3, x) == v + 3; }) - vertices);
+            const size_t k = std::find_if(vertices, vertices + 4, notIn(v, 3)) - vertices;
             const std::optional<FaceRef> behind = stepAcross(words, face);
             across[k] = behind ? cellIndexOf(words, *behind)
                                : kAcrossBoundaryBit | face.address | (face.cellInFront ? kFlagBit : 0u);
