@@ -3,13 +3,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "mesh/tsfsl/tetrahedron_table.h"
 #include "mesh/tsfsl/traversal.h"
 #include "volume/memory_manager.h"
 
 namespace facetray::volume {
-
-using mesh::tsfsl::tetrahedronTableBytes;
 
 namespace {
 
@@ -56,8 +53,7 @@ uint64_t unstructuredDeviceBytes(const mesh::bricks::Brick& brick, SamplingMode 
            bufferBytes(brick.boundaryFaces.size(), sizeof(uint32_t)) +
            (cellValues ? bufferBytes(brick.globalCells.size(), sizeof(VertexValue))
                        : bufferBytes(brick.tsfsl.vertexCount(), sizeof(float))) +
-           bufferBytes(tetrahedronTableBytes(brick.tsfsl.words, brick.tsfsl.cellAddress) / sizeof(glm::uvec4),
-                       sizeof(glm::uvec4));
+           bufferBytes(brick.tetrahedronTableBytes() / sizeof(glm::uvec4), sizeof(glm::uvec4));
 }
 
 }  // namespace facetray::volume

@@ -65,7 +65,9 @@ UnstructuredVolume::UnstructuredVolume(gpu::Context& context, uint32_t brickCoun
 
 UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context, const mesh::bricks::Brick& brick) {
     // The sampling fields of the parameters and the vertex texels are written by update().
-    const std::vector<uint32_t> table = mesh::tsfsl::tetrahedronTable(brick.tsfsl.words, brick.tsfsl.cellAddress);
+    const std::vector<uint32_t> table =
+        brick.tetrahedra ? mesh::tsfsl::tetrahedronTable(brick.tsfsl.words, brick.tsfsl.cellAddress)
+                         : std::vector<uint32_t>();
     // Other bricks bind one texel the shader never reads.
     const std::vector<uint32_t> noTable(4, 0u);
     return {makeUnstructuredBrickParams(brick, {}),
@@ -74,7 +76,7 @@ UnstructuredVolume::DeviceBrick UnstructuredVolume::upload(gpu::Context& context
             uint32_t(brick.boundaryFaces.size()),
             largestFaceTriangleCount(brick.tsfsl.words, brick.boundaryFaces),
             brick.tsfsl.centroidCount > 0,
-            !table.empty(),
+            brick.tetrahedra,
             texelArray(context, VK_FORMAT_R32_UINT, 1, std::span<const uint32_t>(brick.tsfsl.words)),
             gpu::TexelBuffer(context, VK_FORMAT_R32G32B32A32_SFLOAT, brick.tsfsl.vertexCount()),
             gpu::deviceArray(context, brick.boundaryFaces),

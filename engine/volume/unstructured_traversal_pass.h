@@ -68,7 +68,7 @@ public:
     const UnstructuredBrickParams& params(uint32_t brick) const { return bricks_[brick].params; }
     // Whether the brick has faces of more than four vertices (centroid fans).
     bool hasFanFaces(uint32_t brick) const { return bricks_[brick].fanFaces; }
-    // Whether every cell of the brick is a tetrahedron (mesh::tsfsl::everyCellIsTetrahedron).
+    // Whether every cell of the brick is a tetrahedron (mesh::bricks::Brick::tetrahedra).
     bool hasOnlyTetrahedra(uint32_t brick) const { return bricks_[brick].tetrahedra; }
     // The traversal reads words, vertices and values through texel buffers, the ray setup
     // the same words and vertices as storage buffers. values: the DOI per vertex (r32f) with

@@ -86,7 +86,11 @@ TEST(TetrahedronTable, FacesTowardsOtherBricksLieOnTheBoundaryOfEach) {
     const mesh::bricks::BrickedMesh bricked = mesh::bricks::buildBricks(tets, 60);
     ASSERT_GT(bricked.bricks.size(), 2u);
     size_t boundaryFaces = 0;
-    for (const mesh::bricks::Brick& brick : bricked.bricks) boundaryFaces += expectTableOf(brick.tsfsl);
+    for (const mesh::bricks::Brick& brick : bricked.bricks) {
+        EXPECT_TRUE(brick.tetrahedra);
+        EXPECT_EQ(brick.tetrahedronTableBytes(), brick.tsfsl.cellAddress.size() * kTetrahedronTableWords * 4);
+        boundaryFaces += expectTableOf(brick.tsfsl);
+    }
     // Each face between two bricks counts in both.
     EXPECT_GT(boundaryFaces, size_t(2 * (4 * 3 + 4 * 3 + 3 * 3) * 2));
 }
@@ -96,6 +100,9 @@ TEST(TetrahedronTable, OnlyBricksOfTetrahedraHaveOne) {
     EXPECT_TRUE(tetrahedronTable(hexes.words, hexes.cellAddress).empty());
     const PackedTsfsl merged = buildTsfsl(agglomerate(tetBlock(1, 1, 1), {0, 0, 1, 2, 3, 4}));
     EXPECT_TRUE(tetrahedronTable(merged.words, merged.cellAddress).empty());
+    const mesh::bricks::BrickedMesh hexBricks = mesh::bricks::buildBricks(hexBlock(2, 2, 2));
+    EXPECT_FALSE(hexBricks.bricks[0].tetrahedra);
+    EXPECT_EQ(hexBricks.bricks[0].tetrahedronTableBytes(), 0u);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "mesh/bricks/submesh.h"
 #include "mesh/cell_types.h"
 #include "mesh/tsfsl/layout.h"
+#include "mesh/tsfsl/traversal.h"
 
 namespace facetray::mesh::bricks {
 namespace {
@@ -26,6 +27,7 @@ Brick makeBrick(const Mesh& mesh, const CellFaces& cellFaces, const std::vector<
         brick.cellBounds.extend(cellBoxes[c].hi);
     }
     brick.tsfsl = tsfsl::buildTsfsl(sub.mesh);
+    brick.tetrahedra = tsfsl::everyCellIsTetrahedron(brick.tsfsl.words, brick.tsfsl.cellAddress);
     for (uint32_t f = 0; f < sub.mesh.faceCount(); ++f) {
         if (!sub.mesh.isBoundaryFace(f)) continue;
         // Face sequence generation turns every boundary face toward its one cell, so a ray

@@ -10,6 +10,7 @@
 #include "mesh/bricks/kd_tree.h"
 #include "mesh/mesh.h"
 #include "mesh/tsfsl/packed.h"
+#include "mesh/tsfsl/tetrahedron_table.h"
 
 namespace facetray::mesh::bricks {
 
@@ -40,9 +41,17 @@ struct Brick {
     // header address, the flag a ray entering through it starts with, and whether it lies on
     // the mesh boundary (otherwise its other cell belongs to another brick's submesh only).
     std::vector<uint32_t> boundaryFaces;
+    // Every cell a tetrahedron (tsfsl::everyCellIsTetrahedron), found once when the brick is
+    // built: the memory plan asks for tetrahedronTableBytes() at every re-plan.
+    bool tetrahedra = false;
 
     // What the renderer keeps on the device: words, vertices and the boundary face list.
     size_t deviceBytes() const { return tsfsl.bytes() + boundaryFaces.size() * sizeof(uint32_t); }
+    // The neighbour table the device holds beside them for a brick of tetrahedra
+    // (tsfsl/tetrahedron_table.h), 0 for other bricks.
+    uint64_t tetrahedronTableBytes() const {
+        return tetrahedra ? uint64_t(tsfsl.cellAddress.size()) * tsfsl::kTetrahedronTableWords * sizeof(uint32_t) : 0;
+    }
 };
 
 struct BrickedMesh {

@@ -1,7 +1,6 @@
 #include "mesh/stats/mesh_statistics.h"
 
 #include "mesh/tsfsl/layout.h"
-#include "mesh/tsfsl/tetrahedron_table.h"
 
 namespace facetray::mesh::stats {
 
@@ -29,8 +28,7 @@ MeshStatistics computeStatistics(const Mesh& mesh, const bricks::BrickedMesh& br
     s.bricks = static_cast<uint32_t>(bricked.bricks.size());
     s.cellsInBricks = bricked.cellsStored();
     s.tsfslBytes = bricked.deviceBytes();
-    for (const bricks::Brick& brick : bricked.bricks)
-        s.tetrahedronTableBytes += tsfsl::tetrahedronTableBytes(brick.tsfsl.words, brick.tsfsl.cellAddress);
+    for (const bricks::Brick& brick : bricked.bricks) s.tetrahedronTableBytes += brick.tetrahedronTableBytes();
     if (s.cells > 0) s.bytesPerCell = static_cast<double>(s.tsfslBytes) / static_cast<double>(s.cells);
     if (s.tetEquivalent > 0)
         s.bytesPerTetEquivalent = static_cast<double>(s.tsfslBytes) / static_cast<double>(s.tetEquivalent);

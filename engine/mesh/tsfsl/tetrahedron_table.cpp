@@ -33,11 +33,6 @@ std::vector<uint32_t> tetrahedronTable(std::span<const uint32_t> words, std::spa
     return table;
 }
 
-uint64_t tetrahedronTableBytes(std::span<const uint32_t> words, std::span<const uint32_t> cellAddress) {
-    if (cellAddress.empty() || !everyCellIsTetrahedron(words, cellAddress)) return 0;
-    return uint64_t(cellAddress.size()) * kTetrahedronTableWords * sizeof(uint32_t);
-}
-
 uint32_t acrossFace(std::span<const uint32_t> table, uint32_t cell, uint32_t opposite) {
     const uint32_t* vertices = table.data() + size_t(cell) * kTetrahedronTableWords;
     const uint32_t k = vertices[0] == opposite ? 0u : vertices[1] == opposite ? 1u : vertices[2] == opposite ? 2u : 3u;

@@ -26,9 +26,6 @@ inline constexpr uint32_t kAcrossBoundaryBit = 1u << 31;
 // as PackedTsfsl holds it), empty for any other brick.
 std::vector<uint32_t> tetrahedronTable(std::span<const uint32_t> words, std::span<const uint32_t> cellAddress);
 
-// The bytes of that table: kTetrahedronTableWords words a cell in a brick of tetrahedra, else 0.
-uint64_t tetrahedronTableBytes(std::span<const uint32_t> words, std::span<const uint32_t> cellAddress);
-
 // The word across the face of cell `cell` that leaves out vertex `opposite`, one of the cell's.
 uint32_t acrossFace(std::span<const uint32_t> table, uint32_t cell, uint32_t opposite);
 
